@@ -1,0 +1,31 @@
+#pragma once
+// Configuration-space occupancy map over the joint limits. Cell i of joint j is centred at
+// min_j + (i + 0.5) * (max_j - min_j) / n_j (DESIGN.md section 2). Joint 0 varies slowest in `cells`.
+#include <cstdint>
+#include <vector>
+
+#include "c2g/common/types.hpp"
+#include "c2g/robot/robot_model.hpp"
+
+namespace c2g {
+
+struct CMap {
+  std::vector<int> n;            // cells per joint
+  std::vector<JointLimit> limits;
+  std::vector<uint8_t> cells;    // 1 = in collision; row-major, joint 0 slowest (NumPy C order)
+
+  int dims() const { return static_cast<int>(n.size()); }
+  std::size_t total() const { return cells.size(); }
+  double step(int j) const { return (limits[j].max - limits[j].min) / n[j]; }
+  Config center(std::size_t flat) const;
+  std::size_t flat(const std::vector<int>& idx) const;
+  std::vector<int> unflat(std::size_t flat) const;
+  // Cell containing q (clamped to the grid, q must be within limits).
+  std::vector<int> cell_of(const Config& q) const;
+  bool blocked(std::size_t flat) const { return cells[flat] != 0; }
+  double free_fraction() const;
+};
+
+CMap empty_cmap(const RobotModel& robot);
+
+}  // namespace c2g

@@ -1,0 +1,42 @@
+#pragma once
+// Training data for the c2g-HOF network, generated on the fly and reproducible from a seed: random workspaces with
+// a deliberate share of narrow passages, a random free goal, Dijkstra labels, and configurations sampled uniformly,
+// densely near C-obstacle boundaries and near the goal (paper, section 5).
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "c2g/cmap/cmap.hpp"
+#include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/robot/robot_model.hpp"
+#include "c2g/workspace/workspace.hpp"
+
+namespace c2g {
+
+struct DatasetOptions {
+  int image_side = 128;             // overhead image pixels per side (1 m x 1 m)
+  int points = 512;                 // labelled configurations per sample
+  double narrow_share = 0.5;        // share of workspaces built around a narrow passage
+  double clearance_penalty = 1.0;   // extra edge cost factor entering a cell next to a C-obstacle
+  double extrude_min = 0.08, extrude_max = 0.3;  // arm3 obstacle heights (metres)
+};
+
+// One training example: a workspace's C-map, a goal and labelled configurations.
+struct Sample {
+  CMap cmap;
+  Config goal;
+  std::vector<float> q;       // points x dof, radians
+  std::vector<float> label;   // cost-to-go in radians
+};
+
+// Random overhead image (grey, 0 = obstacle, 255 = free) around the robot's base, from `rng`.
+std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share, std::mt19937_64& rng);
+Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng);
+
+// Dijkstra with the clearance penalty used for training labels (penalty 0 gives the plain grid cost-to-go).
+CostField clearance_dijkstra(const CMap& cmap, std::size_t goal, double penalty);
+
+// Sample number `index` of the stream seeded by `seed`: the same (seed, index) always gives the same sample.
+Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index);
+
+}  // namespace c2g

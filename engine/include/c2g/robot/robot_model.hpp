@@ -1,0 +1,56 @@
+#pragma once
+// A robot as the planner sees it: joint limits, a C-map resolution and capsule bodies from forward kinematics.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "c2g/common/types.hpp"
+
+namespace c2g {
+
+// A segment [a, b] inflated by `radius` (metres, workspace frame).
+struct Capsule {
+  Eigen::Vector3d a, b;
+  double radius;
+};
+
+struct JointLimit {
+  double min, max;
+};
+
+class RobotModel {
+ public:
+  virtual ~RobotModel() = default;
+  virtual std::string kind() const = 0;
+  int dof() const { return static_cast<int>(limits_.size()); }
+  const std::vector<JointLimit>& limits() const { return limits_; }
+  const std::vector<int>& cmap_cells() const { return cells_; }
+
+  // Bodies that may touch the workspace, in the world frame.
+  virtual std::vector<Capsule> bodies(const Config& q) const = 0;
+  // Number of leading joints body i depends on (the fast C-map builder tabulates bodies over these only).
+  virtual std::vector<int> body_joint_prefix() const = 0;
+  // Collisions that do not depend on the workspace: the table plane and self-collision.
+  virtual bool self_or_table_collision(const Config& q) const = 0;
+  // Upper bound of how far (metres) any body point moves per radian of joint j (used to size checks).
+  virtual std::vector<double> lever_arms() const = 0;
+  // Axis-aligned box that contains every body at every configuration (crop region for big workspaces).
+  virtual void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const = 0;
+  // Base position; workspace sources may override it (robot standing elsewhere in a scan).
+  virtual Eigen::Vector3d base() const = 0;
+  virtual void set_base(const Eigen::Vector3d& base) = 0;
+
+  // Within joint limits and finite, with the right joint count.
+  bool within_limits(const Config& q) const;
+
+ protected:
+  std::vector<JointLimit> limits_;
+  std::vector<int> cells_;
+};
+
+// Loads models/robots/*.yaml; throws InputError naming the offending key.
+std::shared_ptr<RobotModel> load_robot(const std::string& path);
+std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& yaml_text, const std::string& source_name);
+
+}  // namespace c2g

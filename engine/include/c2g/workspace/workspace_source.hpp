@@ -1,0 +1,59 @@
+#pragma once
+// Workspace sources: overhead image, overhead depth image, OctoMap. Each throws InputError with a clear message.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "c2g/robot/robot_model.hpp"
+#include "c2g/workspace/workspace.hpp"
+
+namespace c2g {
+
+struct ImageOptions {
+  double mpp = 1.0 / 256.0;  // metres per pixel
+  int threshold = 128;       // grey < threshold is occupied
+  double extrude = 0.0;      // arm3: obstacle height above the table (0 = refuse for arm3)
+};
+
+struct DepthOptions {
+  double fx = 0, fy = 0, cx = 0, cy = 0;          // pinhole intrinsics (pixels)
+  Eigen::Vector3d cam_pos = Eigen::Vector3d(0, 0, 1);   // camera position in the workspace frame
+  Eigen::Vector3d cam_rpy = Eigen::Vector3d(M_PI, 0, 0);  // roll, pitch, yaw of the camera (optical z forward)
+  double resolution = 0.02;                       // OctoMap resolution of the built map
+  double max_range = 5.0;                         // metres; farther or zero readings are ignored
+};
+
+// Largest image side we accept (pixels), and largest file (bytes).
+constexpr int kMaxImageSide = 8192;
+constexpr std::size_t kMaxInputBytes = 256u * 1024u * 1024u;
+
+// Overhead image bytes (any format OpenCV decodes). Planar: one layer around z = 0. Arm3: boxes on the table.
+Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const ImageOptions& opt,
+                               const std::string& name = "image");
+Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int cols, const RobotModel& robot,
+                              const ImageOptions& opt, const std::string& name = "image");
+// OctoMap .bt (binary) or .ot (full) bytes, cropped to the robot's reach.
+Workspace workspace_from_octomap(const std::vector<uint8_t>& bytes, const RobotModel& robot,
+                                 const std::string& name = "octomap");
+// 16-bit millimetre depth image -> points -> OctoMap -> workspace.
+Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
+                               const std::string& name = "depth");
+
+// Reads a whole file; throws InputError if missing, empty or larger than kMaxInputBytes.
+std::vector<uint8_t> read_file_bytes(const std::string& path);
+
+// Dispatch on the file kind ("image", "depth", "octomap"); kind "" guesses from the extension.
+struct WorkspaceSpec {
+  std::string kind;  // image | depth | octomap | "" (guess from name)
+  std::string name;  // file name (for guessing and messages)
+  ImageOptions image;
+  DepthOptions depth;
+  bool has_base = false;
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // robot base override
+};
+std::string guess_workspace_kind(const std::string& name);
+Workspace load_workspace(const std::vector<uint8_t>& bytes, RobotModel& robot, const WorkspaceSpec& spec);
+
+}  // namespace c2g

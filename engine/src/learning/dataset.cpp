@@ -1,0 +1,188 @@
+#include "c2g/learning/dataset.hpp"
+
+#include <cmath>
+#include <queue>
+
+#include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/robot/arms.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+
+namespace c2g {
+
+namespace {
+
+void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double w, double h, double angle) {
+  // Rotated rectangle in metres on a 1 m picture; y up, row 0 at the top.
+  const double ca = std::cos(angle), sa = std::sin(angle);
+  const double reach = std::hypot(w, h) / 2;
+  const int c0 = std::max(0, static_cast<int>((cx - reach) * side)), c1 = std::min(side - 1, static_cast<int>((cx + reach) * side));
+  const int y0 = std::max(0, static_cast<int>((cy - reach) * side)), y1 = std::min(side - 1, static_cast<int>((cy + reach) * side));
+  for (int yi = y0; yi <= y1; ++yi) {
+    for (int c = c0; c <= c1; ++c) {
+      const double x = (c + 0.5) / side - cx, y = (yi + 0.5) / side - cy;
+      const double u = ca * x + sa * y, v = -sa * x + ca * y;
+      if (std::abs(u) <= w / 2 && std::abs(v) <= h / 2) img[static_cast<std::size_t>(side - 1 - yi) * side + c] = 0;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
+                                            std::mt19937_64& rng) {
+  std::vector<uint8_t> img(static_cast<std::size_t>(side) * side, 255);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const Eigen::Vector3d base = robot.base();
+  // Obstacles stay clear of the base (one there would block every configuration) and within reach.
+  auto place = [&](double rmin, double rmax, double* x, double* y, double* ang) {
+    const double r = rmin + (rmax - rmin) * uni(rng), a = 2 * M_PI * uni(rng);
+    *x = base.x() + r * std::cos(a);
+    *y = base.y() + r * std::sin(a);
+    *ang = a;
+  };
+  const int blobs = 1 + static_cast<int>(uni(rng) * 4);
+  for (int i = 0; i < blobs; ++i) {
+    double x, y, a;
+    place(0.12, 0.5, &x, &y, &a);
+    fill_rect(img, side, x, y, 0.02 + 0.12 * uni(rng), 0.02 + 0.12 * uni(rng), M_PI * uni(rng));
+  }
+  if (uni(rng) < narrow_share) {
+    // A wall across the reach with a gap a little wider than a link: the arm must thread through it.
+    double x, y, a;
+    place(0.15, 0.32, &x, &y, &a);
+    const double gap = 0.045 + 0.04 * uni(rng), len = 0.12 + 0.2 * uni(rng), thick = 0.015 + 0.03 * uni(rng);
+    const double tx = -std::sin(a), ty = std::cos(a);  // wall direction, tangent to the circle around the base
+    const double off = (gap + len) / 2;
+    fill_rect(img, side, x + off * tx, y + off * ty, len, thick, a + M_PI / 2);
+    fill_rect(img, side, x - off * tx, y - off * ty, len, thick, a + M_PI / 2);
+  }
+  return img;
+}
+
+Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng) {
+  const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng);
+  ImageOptions io;
+  io.mpp = 1.0 / opt.image_side;
+  std::uniform_real_distribution<double> h(opt.extrude_min, opt.extrude_max);
+  io.extrude = h(rng);
+  return workspace_from_gray(img, opt.image_side, opt.image_side, robot, io, "random");
+}
+
+CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
+  if (penalty <= 0) return dijkstra(m, goal);
+  const auto offsets = neighbour_offsets(m.dims());
+  // Cells next to a C-obstacle cost more to enter: learned paths then keep off the boundaries they would clip.
+  std::vector<float> weight(m.total(), 1.0f);
+  for (std::size_t c = 0; c < m.total(); ++c) {
+    if (m.blocked(c)) continue;
+    const auto idx = m.unflat(c);
+    for (const auto& o : offsets) {
+      std::vector<int> nb(idx);
+      bool in = true;
+      for (int j = 0; j < m.dims(); ++j) {
+        nb[j] += o[j];
+        in = in && nb[j] >= 0 && nb[j] < m.n[j];
+      }
+      if (in && m.blocked(m.flat(nb))) {
+        weight[c] = static_cast<float>(1 + penalty);
+        break;
+      }
+    }
+  }
+  CostField field;
+  field.n = m.n;
+  field.cost.assign(m.total(), kUnreachableCost);
+  if (m.blocked(goal)) return field;
+  using Item = std::pair<float, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  field.cost[goal] = 0;
+  open.push({0.0f, goal});
+  while (!open.empty()) {
+    const auto [c, u] = open.top();
+    open.pop();
+    if (c > field.cost[u]) continue;
+    const auto idx = m.unflat(u);
+    for (const auto& o : offsets) {
+      std::vector<int> nb(idx);
+      bool in = true;
+      double len2 = 0;
+      for (int j = 0; j < m.dims(); ++j) {
+        nb[j] += o[j];
+        in = in && nb[j] >= 0 && nb[j] < m.n[j];
+        len2 += (o[j] * m.step(j)) * (o[j] * m.step(j));
+      }
+      if (!in) continue;
+      const std::size_t v = m.flat(nb);
+      if (m.blocked(v)) continue;
+      const float nc = c + static_cast<float>(std::sqrt(len2)) * 0.5f * (weight[u] + weight[v]);
+      if (nc < field.cost[v]) {
+        field.cost[v] = nc;
+        open.push({nc, v});
+      }
+    }
+  }
+  return field;
+}
+
+Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(index >> 32)};
+  std::mt19937_64 rng(seq);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  Sample s;
+  std::vector<std::size_t> free;
+  for (int attempt = 0;; ++attempt) {
+    s.cmap = build_cmap_fast(robot, random_workspace(robot, opt, rng));
+    free.clear();
+    for (std::size_t c = 0; c < s.cmap.total(); ++c)
+      if (!s.cmap.blocked(c)) free.push_back(c);
+    if (free.size() >= s.cmap.total() / 10 || attempt > 20) break;  // skip nearly solid worlds
+  }
+  if (free.empty()) {
+    s.goal = s.cmap.center(0);
+    return s;
+  }
+  const std::size_t goal = free[static_cast<std::size_t>(uni(rng) * free.size()) % free.size()];
+  s.goal = s.cmap.center(goal);
+  const CostField field = clearance_dijkstra(s.cmap, goal, opt.clearance_penalty);
+  const int d = s.cmap.dims();
+  // Boundary cells: free cells with a blocked neighbour (along an axis).
+  std::vector<std::size_t> boundary;
+  for (std::size_t c : free) {
+    const auto idx = s.cmap.unflat(c);
+    bool edge = false;
+    for (int j = 0; j < d && !edge; ++j)
+      for (int o : {-1, 1}) {
+        auto nb = idx;
+        nb[j] += o;
+        if (nb[j] >= 0 && nb[j] < s.cmap.n[j] && s.cmap.blocked(s.cmap.flat(nb))) edge = true;
+      }
+    if (edge && std::isfinite(field.cost[c])) boundary.push_back(c);
+  }
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  int guard = 0;
+  while (static_cast<int>(s.label.size()) < opt.points && guard++ < opt.points * 20) {
+    const double kind = uni(rng);
+    Config q(d);
+    if (kind < 0.4 || boundary.empty()) {
+      for (int j = 0; j < d; ++j) q[j] = s.cmap.limits[j].min + uni(rng) * (s.cmap.limits[j].max - s.cmap.limits[j].min);
+    } else if (kind < 0.85) {
+      const Config c = s.cmap.center(boundary[static_cast<std::size_t>(uni(rng) * boundary.size()) % boundary.size()]);
+      for (int j = 0; j < d; ++j) q[j] = c[j] + (uni(rng) - 0.5) * s.cmap.step(j);
+    } else {
+      for (int j = 0; j < d; ++j) q[j] = s.goal[j] + 2 * s.cmap.step(j) * gauss(rng);
+    }
+    bool inside = true;
+    for (int j = 0; j < d; ++j) inside = inside && q[j] >= s.cmap.limits[j].min && q[j] <= s.cmap.limits[j].max;
+    if (!inside) continue;
+    const std::size_t cell = s.cmap.flat(s.cmap.cell_of(q));
+    if (s.cmap.blocked(cell) || !std::isfinite(field.cost[cell])) continue;
+    const float label = interpolate_cost(s.cmap, field, q);
+    if (!std::isfinite(label)) continue;
+    for (int j = 0; j < d; ++j) s.q.push_back(static_cast<float>(q[j]));
+    s.label.push_back(label);
+  }
+  return s;
+}
+
+}  // namespace c2g

@@ -1,0 +1,186 @@
+// Grid searches over the C-map: dijkstra (full cost-to-go from the goal), astar, and astar-lazy (cells checked
+// with FCL during the search, no C-map, as the paper's A* baseline). Edges are validated lazily: the path's
+// segments are verified, failing edges are removed, and the search runs again.
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "c2g/common/timer.hpp"
+#include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/planning/planners.hpp"
+#include "c2g/planning/planning_scene.hpp"
+
+namespace c2g {
+
+namespace {
+
+constexpr int kMaxLazyRounds = 200;
+
+std::uint64_t edge_key(std::size_t a, std::size_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+}
+
+// One search from `goal` backwards (edges are symmetric) until `start` is settled (A*) or everything is (Dijkstra).
+// Returns the cells from start to goal, or empty when none.
+std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t goal, bool heuristic,
+                                const std::function<bool(std::size_t)>& cell_free,
+                                const std::unordered_set<std::uint64_t>& bad_edges, bool settle_all) {
+  const auto offsets = neighbour_offsets(m.dims());
+  std::vector<float> g(m.total(), kUnreachableCost);
+  std::vector<long> parent(m.total(), -1);
+  std::vector<uint8_t> closed(m.total(), 0);
+  const Config target = m.center(start);
+  auto h = [&](std::size_t c) { return heuristic ? static_cast<float>((m.center(c) - target).norm()) : 0.0f; };
+  using Item = std::pair<float, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  g[goal] = 0;
+  open.push({h(goal), goal});
+  std::vector<int> idx(m.dims());
+  while (!open.empty()) {
+    const std::size_t u = open.top().second;
+    open.pop();
+    if (closed[u]) continue;
+    closed[u] = 1;
+    if (u == start && !settle_all) break;
+    idx = m.unflat(u);
+    for (const auto& o : offsets) {
+      bool in = true;
+      double len2 = 0;
+      std::vector<int> nb(idx);
+      for (int j = 0; j < m.dims(); ++j) {
+        nb[j] += o[j];
+        in = in && nb[j] >= 0 && nb[j] < m.n[j];
+        len2 += (o[j] * m.step(j)) * (o[j] * m.step(j));
+      }
+      if (!in) continue;
+      const std::size_t v = m.flat(nb);
+      if (closed[v] || bad_edges.count(edge_key(u, v)) || !cell_free(v)) continue;
+      const float nc = g[u] + static_cast<float>(std::sqrt(len2));
+      if (nc < g[v]) {
+        g[v] = nc;
+        parent[v] = static_cast<long>(u);
+        open.push({nc + h(v), v});
+      }
+    }
+  }
+  std::vector<std::size_t> cells;
+  if (!std::isfinite(g[start])) return cells;
+  for (long c = static_cast<long>(start); c >= 0; c = parent[static_cast<std::size_t>(c)])
+    cells.push_back(static_cast<std::size_t>(c));
+  return cells;
+}
+
+PlannerOutput lazy_search(PlanningScene& scene, const Config& from, const Config& to, GridSearch kind, bool smooth) {
+  PlannerOutput out;
+  const CMap& m = scene.cmap();
+  const CollisionChecker& checker = scene.checker();
+  const long s = scene.snap_to_free_cell(from), g = scene.snap_to_free_cell(to);
+  if (s < 0 || g < 0) {
+    out.status = Status::kNoSolution;
+    out.message = "no free C-map cell next to the start or goal";
+    return out;
+  }
+  // astar-lazy ignores the C-map and asks FCL about each cell it reaches (memoised).
+  std::vector<int8_t> memo;
+  std::function<bool(std::size_t)> cell_free;
+  if (kind == GridSearch::kAStarLazy) {
+    memo.assign(m.total(), -1);
+    cell_free = [&](std::size_t c) {
+      if (memo[c] < 0) memo[c] = checker.in_collision(m.center(c)) ? 0 : 1;
+      return memo[c] == 1;
+    };
+  } else {
+    cell_free = [&](std::size_t c) { return !m.blocked(c); };
+  }
+  std::unordered_set<std::uint64_t> bad;
+  Timer search_time;
+  double check_ms = 0;
+  for (int round = 0; round < kMaxLazyRounds; ++round) {
+    const auto cells = search(m, static_cast<std::size_t>(s), static_cast<std::size_t>(g),
+                              kind != GridSearch::kDijkstra, cell_free, bad, kind == GridSearch::kDijkstra);
+    if (cells.empty()) {
+      out.status = Status::kNoSolution;
+      out.message = "no collision-free grid path (after removing " + std::to_string(bad.size()) + " blocked edges)";
+      return out;
+    }
+    Timer t;
+    // Check the grid edges only; the snap segments were checked by snap_to_free_cell.
+    std::size_t failed = cells.size();
+    for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+      if (!checker.segment_free(m.center(cells[i]), m.center(cells[i + 1]))) {
+        failed = i;
+        break;
+      }
+    }
+    check_ms += t.ms();
+    if (failed == cells.size()) {
+      Path path{from};
+      for (std::size_t c : cells) path.push_back(m.center(c));
+      path.push_back(to);
+      out.time_ms["edge_checks"] = check_ms;
+      out.time_ms["search"] = search_time.ms() - check_ms;
+      if (smooth) {
+        Timer st;
+        path = shortcut_path(checker, path);
+        out.time_ms["smooth"] = st.ms();
+      }
+      out.path = std::move(path);
+      out.status = Status::kOk;
+      out.verified = true;  // snap segments, grid edges and shortcuts were all checked
+      return out;
+    }
+    bad.insert(edge_key(cells[failed], cells[failed + 1]));
+  }
+  out.status = Status::kNoSolution;
+  out.message = "gave up after " + std::to_string(kMaxLazyRounds) + " rounds of edge repair";
+  return out;
+}
+
+class GridPlanner : public Planner {
+ public:
+  explicit GridPlanner(GridSearch kind) : kind_(kind) {}
+  std::string name() const override {
+    switch (kind_) {
+      case GridSearch::kDijkstra:
+        return "dijkstra";
+      case GridSearch::kAStar:
+        return "astar";
+      case GridSearch::kAStarLazy:
+        return "astar-lazy";
+    }
+    return "?";
+  }
+  PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) override {
+    return lazy_search(scene, start, goal, kind_, opt.smooth);
+  }
+
+ private:
+  GridSearch kind_;
+};
+
+}  // namespace
+
+PlannerOutput lazy_grid_astar(PlanningScene& scene, const Config& from, const Config& to, bool smooth) {
+  return lazy_search(scene, from, to, GridSearch::kAStar, smooth);
+}
+
+Path shortcut_path(const CollisionChecker& checker, const Path& path) {
+  if (path.size() <= 2) return path;
+  Path out{path.front()};
+  std::size_t i = 0;
+  while (i + 1 < path.size()) {
+    std::size_t j = path.size() - 1;
+    // Longest jump first, halving on failure; a neighbour jump is an edge of the verified input.
+    while (j > i + 1 && !checker.segment_free(path[i], path[j])) j = i + (j - i) / 2;
+    out.push_back(path[j]);
+    i = j;
+  }
+  return out;
+}
+
+std::unique_ptr<Planner> make_grid_planner(GridSearch kind) { return std::make_unique<GridPlanner>(kind); }
+
+}  // namespace c2g

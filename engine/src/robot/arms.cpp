@@ -1,0 +1,123 @@
+#include "c2g/robot/arms.hpp"
+
+#include <cmath>
+
+namespace c2g {
+
+namespace {
+
+// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
+double segment_segment_dist2(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                             const Eigen::Vector3d& q2) {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-12 && e <= 1e-12) return r.squaredNorm();
+  if (a <= 1e-12) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-12) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p1 + d1 * s) - (p2 + d2 * t)).squaredNorm();
+}
+
+}  // namespace
+
+PlanarArm::PlanarArm(Eigen::Vector2d base, std::vector<Link> links, std::vector<JointLimit> limits,
+                     std::vector<int> cells)
+    : base_(base), links_(std::move(links)) {
+  limits_ = std::move(limits);
+  cells_ = std::move(cells);
+}
+
+std::vector<Capsule> PlanarArm::bodies(const Config& q) const {
+  std::vector<Capsule> out;
+  Eigen::Vector3d p(base_.x(), base_.y(), 0.0);
+  double angle = 0;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    angle += q[static_cast<int>(i)];
+    const Eigen::Vector3d next = p + links_[i].length * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    out.push_back({p, next, links_[i].radius});
+    p = next;
+  }
+  return out;
+}
+
+std::vector<int> PlanarArm::body_joint_prefix() const {
+  std::vector<int> prefix;
+  for (std::size_t i = 0; i < links_.size(); ++i) prefix.push_back(static_cast<int>(i) + 1);
+  return prefix;
+}
+
+std::vector<double> PlanarArm::lever_arms() const {
+  // Joint j moves every point beyond it by at most (distance to that joint) per radian.
+  std::vector<double> arms(links_.size(), 0.0);
+  for (std::size_t j = 0; j < links_.size(); ++j)
+    for (std::size_t i = j; i < links_.size(); ++i) arms[j] += links_[i].length;
+  return arms;
+}
+
+void PlanarArm::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  double reach = 0, rmax = 0;
+  for (const auto& l : links_) {
+    reach += l.length;
+    rmax = std::max(rmax, l.radius);
+  }
+  reach += rmax;
+  *lo = Eigen::Vector3d(base_.x() - reach, base_.y() - reach, -rmax);
+  *hi = Eigen::Vector3d(base_.x() + reach, base_.y() + reach, rmax);
+}
+
+Arm3::Arm3(Eigen::Vector3d base, Link column, std::vector<Link> links, double table_z, std::vector<JointLimit> limits,
+           std::vector<int> cells)
+    : base_(base), column_(column), links_(std::move(links)), table_z_(table_z) {
+  limits_ = std::move(limits);
+  cells_ = std::move(cells);
+}
+
+std::vector<Capsule> Arm3::bodies(const Config& q) const {
+  const Eigen::Vector3d shoulder = base_ + Eigen::Vector3d(0, 0, column_.length);
+  const double cy = std::cos(q[0]), sy = std::sin(q[0]);
+  auto dir = [&](double pitch) { return Eigen::Vector3d(cy * std::cos(pitch), sy * std::cos(pitch), std::sin(pitch)); };
+  const Eigen::Vector3d elbow = shoulder + links_[0].length * dir(q[1]);
+  const Eigen::Vector3d tip = elbow + links_[1].length * dir(q[1] + q[2]);
+  return {{base_, shoulder, column_.radius}, {shoulder, elbow, links_[0].radius}, {elbow, tip, links_[1].radius}};
+}
+
+bool Arm3::self_or_table_collision(const Config& q) const {
+  const auto b = bodies(q);
+  for (int i = 1; i <= 2; ++i) {
+    if (std::min(b[i].a.z(), b[i].b.z()) - b[i].radius < table_z_) return true;
+  }
+  const double r = b[0].radius + b[2].radius;
+  return segment_segment_dist2(b[0].a, b[0].b, b[2].a, b[2].b) < r * r;
+}
+
+std::vector<double> Arm3::lever_arms() const {
+  const double l1 = links_[0].length, l2 = links_[1].length;
+  return {l1 + l2, l1 + l2, l2};
+}
+
+void Arm3::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  const double r = std::max({column_.radius, links_[0].radius, links_[1].radius});
+  const double reach = links_[0].length + links_[1].length + r;
+  const Eigen::Vector3d shoulder = base_ + Eigen::Vector3d(0, 0, column_.length);
+  *lo = Eigen::Vector3d(base_.x() - reach, base_.y() - reach, std::min(table_z_, base_.z()) - r);
+  *hi = Eigen::Vector3d(base_.x() + reach, base_.y() + reach, shoulder.z() + reach);
+}
+
+}  // namespace c2g

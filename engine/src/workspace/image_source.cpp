@@ -1,0 +1,55 @@
+// Overhead images: pixel (r, c) is the square centred at x = (c + 0.5) mpp, y = (rows - r - 0.5) mpp.
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "c2g/common/status.hpp"
+#include "c2g/robot/arms.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+
+namespace c2g {
+
+Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int cols, const RobotModel& robot,
+                              const ImageOptions& opt, const std::string& name) {
+  if (!(opt.mpp > 0) || !std::isfinite(opt.mpp)) throw InputError(name + ": --mpp must be a positive number");
+  if (opt.threshold < 1 || opt.threshold > 255) throw InputError(name + ": threshold must be in [1, 255]");
+  if (rows <= 0 || cols <= 0) throw InputError(name + ": image has no pixels");
+  if (rows > kMaxImageSide || cols > kMaxImageSide)
+    throw InputError(name + ": image is " + std::to_string(cols) + "x" + std::to_string(rows) +
+                     " pixels, above the limit of " + std::to_string(kMaxImageSide) + " per side");
+  Workspace ws;
+  ws.description = name;
+  ws.size = Eigen::Vector3i(cols, rows, 1);
+  if (const auto* arm = dynamic_cast<const Arm3*>(&robot)) {
+    if (!(opt.extrude > 0) || !std::isfinite(opt.extrude))
+      throw InputError(name + ": an overhead image under arm3 needs --extrude HEIGHT > 0 (obstacle height in metres)");
+    ws.origin = Eigen::Vector3d(0, 0, arm->table_z());
+    ws.voxel = Eigen::Vector3d(opt.mpp, opt.mpp, opt.extrude);
+  } else {
+    // The planar arm moves in z = 0; obstacles are slabs through that plane.
+    ws.origin = Eigen::Vector3d(0, 0, -0.5);
+    ws.voxel = Eigen::Vector3d(opt.mpp, opt.mpp, 1.0);
+  }
+  ws.occupied.assign(static_cast<std::size_t>(rows) * cols, 0);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c)
+      if (gray[static_cast<std::size_t>(r) * cols + c] < opt.threshold) ws.occupied[ws.index(c, rows - 1 - r, 0)] = 1;
+  return ws;
+}
+
+Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const ImageOptions& opt,
+                               const std::string& name) {
+  if (bytes.empty()) throw InputError(name + ": empty image");
+  if (bytes.size() > kMaxInputBytes) throw InputError(name + ": image file above the size limit");
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data())),
+                       cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot decode image: " + e.what());
+  }
+  if (img.empty()) throw InputError(name + ": not an image OpenCV can decode (corrupt or unknown format)");
+  std::vector<uint8_t> gray(img.begin<uint8_t>(), img.end<uint8_t>());
+  return workspace_from_gray(gray, img.rows, img.cols, robot, opt, name);
+}
+
+}  // namespace c2g

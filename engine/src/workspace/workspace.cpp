@@ -1,0 +1,67 @@
+#include "c2g/workspace/workspace.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "c2g/common/status.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+
+namespace c2g {
+
+void Workspace::box(int x, int y, int z, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  *lo = origin + Eigen::Vector3d(x * voxel.x(), y * voxel.y(), z * voxel.z());
+  *hi = *lo + voxel;
+}
+
+std::size_t Workspace::occupied_count() const {
+  return static_cast<std::size_t>(std::count_if(occupied.begin(), occupied.end(), [](uint8_t v) { return v != 0; }));
+}
+
+std::string Workspace::fingerprint() const {
+  std::string s;
+  auto put = [&s](const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); };
+  put(origin.data(), sizeof(double) * 3);
+  put(voxel.data(), sizeof(double) * 3);
+  put(size.data(), sizeof(int) * 3);
+  put(occupied.data(), occupied.size());
+  return s;
+}
+
+std::vector<uint8_t> read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw InputError("cannot open " + path);
+  const auto size = static_cast<std::size_t>(in.tellg());
+  if (size == 0) throw InputError(path + " is empty");
+  if (size > kMaxInputBytes)
+    throw InputError(path + " is " + std::to_string(size) + " bytes, above the limit of " +
+                     std::to_string(kMaxInputBytes));
+  std::vector<uint8_t> bytes(size);
+  in.seekg(0);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));
+  if (!in) throw InputError("failed reading " + path);
+  return bytes;
+}
+
+std::string guess_workspace_kind(const std::string& name) {
+  auto ends = [&](const std::string& ext) {
+    if (name.size() < ext.size()) return false;
+    std::string tail = name.substr(name.size() - ext.size());
+    std::transform(tail.begin(), tail.end(), tail.begin(), ::tolower);
+    return tail == ext;
+  };
+  if (ends(".bt") || ends(".ot")) return "octomap";
+  if (ends(".depth.png") || ends("_depth.png")) return "depth";
+  return "image";
+}
+
+Workspace load_workspace(const std::vector<uint8_t>& bytes, RobotModel& robot, const WorkspaceSpec& spec) {
+  if (spec.has_base) robot.set_base(spec.base);
+  const std::string kind = spec.kind.empty() ? guess_workspace_kind(spec.name) : spec.kind;
+  if (kind == "image") return workspace_from_image(bytes, robot, spec.image, spec.name);
+  if (kind == "depth") return workspace_from_depth(bytes, robot, spec.depth, spec.name);
+  if (kind == "octomap") return workspace_from_octomap(bytes, robot, spec.name);
+  throw InputError("unknown workspace kind '" + kind + "' (image, depth or octomap)");
+}
+
+}  // namespace c2g

@@ -1,0 +1,36 @@
+// c2g: learned cost-to-go motion planning. `c2g --help` lists the sub-commands.
+#include <iostream>
+
+#include "commands.hpp"
+#include "c2g/common/status.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"c2g: learned cost-to-go motion planning for arms (C-maps, planners, training, DDS service)"};
+  app.require_subcommand(1);
+  c2g::tool::Registry reg;
+  c2g::tool::register_cmap(app, reg);
+  c2g::tool::register_plan(app, reg);
+  c2g::tool::register_render(app, reg);
+  c2g::tool::register_train(app, reg);
+  c2g::tool::register_eval(app, reg);
+  c2g::tool::register_bench(app, reg);
+#ifdef C2G_WITH_SERVICE
+  c2g::tool::register_serve(app, reg);
+  c2g::tool::register_load(app, reg);
+#endif
+  CLI11_PARSE(app, argc, argv);
+  for (auto& cmd : reg) {
+    if (cmd.app->parsed()) {
+      try {
+        return cmd.run();
+      } catch (const c2g::InputError& e) {
+        std::cerr << "c2g " << cmd.app->get_name() << ": " << e.what() << "\n";
+        return 2;
+      } catch (const std::exception& e) {
+        std::cerr << "c2g " << cmd.app->get_name() << ": internal error: " << e.what() << "\n";
+        return 3;
+      }
+    }
+  }
+  return 1;
+}
