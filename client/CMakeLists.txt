@@ -1,0 +1,21 @@
+# c2g::client: the C++ client library of the planning service. Depends on Fast DDS and the wire types only (no
+# engine), and is installed with CMake package files: find_package(c2g) then link c2g::client.
+add_library(c2g_client SHARED src/client.cpp src/dds.cpp src/sha256.cpp)
+add_library(c2g::client ALIAS c2g_client)
+target_include_directories(c2g_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:include>)
+target_link_libraries(c2g_client PUBLIC c2g_idl fastrtps fastcdr Threads::Threads)
+target_compile_options(c2g_client PRIVATE ${C2G_WARNINGS})
+set_target_properties(c2g_client PROPERTIES EXPORT_NAME client VERSION ${PROJECT_VERSION}
+                                            SOVERSION ${PROJECT_VERSION_MAJOR})
+
+include(CMakePackageConfigHelpers)
+install(TARGETS c2g_client EXPORT c2gTargets LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT c2gTargets NAMESPACE c2g:: DESTINATION lib/cmake/c2g)
+configure_package_config_file(c2gConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/c2gConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/c2g)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/c2gConfigVersion.cmake VERSION ${PROJECT_VERSION}
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/c2gConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/c2gConfigVersion.cmake
+        DESTINATION lib/cmake/c2g)

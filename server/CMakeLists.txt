@@ -1,0 +1,13 @@
+# c2g_server: the planning service on top of the engine (request handling, cache, workers, status topic).
+find_package(CLI11 REQUIRED)
+
+add_library(c2g_server STATIC src/server.cpp src/config.cpp src/workspace_cache.cpp)
+target_include_directories(c2g_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(c2g_server PUBLIC c2g_engine c2g_client CLI11::CLI11 yaml-cpp spdlog::spdlog)
+target_compile_definitions(c2g_server PRIVATE C2G_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_options(c2g_server PRIVATE ${C2G_WARNINGS})
+
+add_executable(c2g-server src/main.cpp)
+target_link_libraries(c2g-server PRIVATE c2g_server)
+target_compile_options(c2g-server PRIVATE ${C2G_WARNINGS})
+install(TARGETS c2g-server RUNTIME DESTINATION bin)

@@ -1,0 +1,92 @@
+#include "c2g/server/config.hpp"
+
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+namespace c2g::server {
+
+namespace {
+template <typename T>
+void get(const YAML::Node& n, const char* key, T* out, const std::string& prefix) {
+  if (!n || !n[key]) return;
+  try {
+    *out = n[key].as<T>();
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("config key " + prefix + key + ": " + e.what());
+  }
+}
+}  // namespace
+
+void load_config_file(const std::string& path, ServerConfig* cfg) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot read config " + path + ": " + e.what());
+  }
+  YAML::Node s = root["server"] ? root["server"] : root;
+  get(s, "id", &cfg->id, "server.");
+  get(s, "workers", &cfg->workers, "server.");
+  get(s, "load_workers", &cfg->load_workers, "server.");
+  double cache_mb = -1;
+  get(s, "cache_mb", &cache_mb, "server.");
+  if (cache_mb >= 0) cfg->cache_bytes = static_cast<std::size_t>(cache_mb * 1024.0 * 1024.0);
+  get(s, "robots_dir", &cfg->robots_dir, "server.");
+  get(s, "models_dir", &cfg->models_dir, "server.");
+  get(s, "allow_paths", &cfg->allow_paths, "server.");
+  get(s, "default_planner", &cfg->default_planner, "server.");
+  get(s, "default_timeout_s", &cfg->default_timeout_s, "server.");
+  get(s, "max_timeout_s", &cfg->max_timeout_s, "server.");
+  get(s, "status_period_s", &cfg->status_period_s, "server.");
+  get(s, "match_wait_s", &cfg->match_wait_s, "server.");
+  get(s, "reply_cache", &cfg->reply_cache, "server.");
+  get(s, "log_level", &cfg->log_level, "server.");
+  YAML::Node d = root["dds"];
+  get(d, "domain", &cfg->dds.domain, "dds.");
+  get(d, "localhost_only", &cfg->dds.localhost_only, "dds.");
+  get(d, "profile_file", &cfg->dds.profile_file, "dds.");
+  get(d, "shm_segment_bytes", &cfg->dds.shm_segment_bytes, "dds.");
+  get(d, "socket_buffer_bytes", &cfg->dds.socket_buffer_bytes, "dds.");
+  if (cfg->workers < 0 || cfg->load_workers < 1) throw std::runtime_error("config: workers >= 0, load_workers >= 1");
+}
+
+void ServerFlags::add_to(CLI::App& app) {
+  app_ = &app;
+  app.add_option("--config", config_path_, "YAML configuration file (flags override it)")->check(CLI::ExistingFile);
+  app.add_option("--id", v_.id, "server id on the status topic (default <hostname>-<pid>)");
+  app.add_option("--domain", v_.dds.domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
+  app.add_option("--workers", v_.workers, "planning threads (0 = max(2, cores))");
+  app.add_option("--load-workers", v_.load_workers, "workspace load threads")->check(CLI::PositiveNumber);
+  app.add_option("--cache-mb", v_.cache_bytes, "workspace cache bound in MiB")
+      ->transform([](std::string s) { return std::to_string(static_cast<std::size_t>(std::stod(s) * 1048576.0)); });
+  app.add_option("--robots-dir", v_.robots_dir, "directory of robot files <name>.yaml");
+  app.add_option("--models-dir", v_.models_dir, "directory of learned models <robot>/");
+  app.add_option("--allow-paths", v_.allow_paths, "accept loads that name a server-side file (true/false)");
+  app.add_option("--default-planner", v_.default_planner, "planner for requests that name none");
+  app.add_option("--status-period", v_.status_period_s, "seconds between status messages");
+  app.add_option("--log-level", v_.log_level, "trace, debug, info, warn, error");
+  app.add_option("--dds-profile", v_.dds.profile_file,
+                 "Fast DDS XML profile; its default participant replaces the loopback-only set-up");
+}
+
+ServerConfig ServerFlags::apply() const {
+  ServerConfig cfg;
+  if (!config_path_.empty()) load_config_file(config_path_, &cfg);
+  auto given = [&](const char* name) { return app_ && app_->count(name) > 0; };
+  if (given("--id")) cfg.id = v_.id;
+  if (given("--domain")) cfg.dds.domain = v_.dds.domain;
+  if (given("--workers")) cfg.workers = v_.workers;
+  if (given("--load-workers")) cfg.load_workers = v_.load_workers;
+  if (given("--cache-mb")) cfg.cache_bytes = v_.cache_bytes;
+  if (given("--robots-dir")) cfg.robots_dir = v_.robots_dir;
+  if (given("--models-dir")) cfg.models_dir = v_.models_dir;
+  if (given("--allow-paths")) cfg.allow_paths = v_.allow_paths;
+  if (given("--default-planner")) cfg.default_planner = v_.default_planner;
+  if (given("--status-period")) cfg.status_period_s = v_.status_period_s;
+  if (given("--log-level")) cfg.log_level = v_.log_level;
+  if (given("--dds-profile")) cfg.dds.profile_file = v_.dds.profile_file;
+  return cfg;
+}
+
+}  // namespace c2g::server
