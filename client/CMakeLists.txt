@@ -10,12 +10,13 @@ set_target_properties(c2g_client PROPERTIES EXPORT_NAME client VERSION ${PROJECT
                                             SOVERSION ${PROJECT_VERSION_MAJOR})
 
 include(CMakePackageConfigHelpers)
-install(TARGETS c2g_client EXPORT c2gTargets LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
-install(DIRECTORY include/ DESTINATION include)
-install(EXPORT c2gTargets NAMESPACE c2g:: DESTINATION lib/cmake/c2g)
+install(TARGETS c2g_client EXPORT c2gTargets LIBRARY DESTINATION lib COMPONENT c2g_client
+        ARCHIVE DESTINATION lib COMPONENT c2g_client RUNTIME DESTINATION bin COMPONENT c2g_client)
+install(DIRECTORY include/ DESTINATION include COMPONENT c2g_client)
+install(EXPORT c2gTargets NAMESPACE c2g:: DESTINATION lib/cmake/c2g COMPONENT c2g_client)
 configure_package_config_file(c2gConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/c2gConfig.cmake
                               INSTALL_DESTINATION lib/cmake/c2g)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/c2gConfigVersion.cmake VERSION ${PROJECT_VERSION}
                                  COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/c2gConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/c2gConfigVersion.cmake
-        DESTINATION lib/cmake/c2g)
+        DESTINATION lib/cmake/c2g COMPONENT c2g_client)

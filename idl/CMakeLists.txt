@@ -23,6 +23,7 @@ target_include_directories(c2g_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINA
 target_link_libraries(c2g_idl PUBLIC fastcdr fastrtps)
 set_target_properties(c2g_idl PROPERTIES EXPORT_NAME idl VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-install(TARGETS c2g_idl EXPORT c2gTargets LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
-install(FILES ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.h DESTINATION include/c2g/msg)
-install(FILES ${C2G_IDL} DESTINATION share/c2g/idl)
+install(TARGETS c2g_idl EXPORT c2gTargets LIBRARY DESTINATION lib COMPONENT c2g_client
+        ARCHIVE DESTINATION lib COMPONENT c2g_client RUNTIME DESTINATION bin COMPONENT c2g_client)
+install(FILES ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.h DESTINATION include/c2g/msg COMPONENT c2g_client)
+install(FILES ${C2G_IDL} DESTINATION share/c2g/idl COMPONENT c2g_client)

@@ -344,6 +344,17 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     return ss.str();
   }
 
+  // A robot sent as text that equals one of our robot files is that robot (and gets its learned model).
+  std::string own_robot_name(const std::string& text) {
+    for (const auto& n : robot_names()) {
+      try {
+        if (robot_text(n) == text) return n;
+      } catch (const InputError&) {
+      }
+    }
+    return "inline";
+  }
+
   std::string robot_list() {
     std::string out;
     for (const auto& n : robot_names()) out += (out.empty() ? "" : ", ") + n;
@@ -381,7 +392,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
   void handle_load(const Request& req, Reply* rep) {
     auto t0 = Clock::now();
     const auto& src = req.source();
-    std::string robot_name = req.robot_yaml().empty() ? req.robot() : "inline";
+    std::string robot_name = req.robot_yaml().empty() ? req.robot() : own_robot_name(req.robot_yaml());
     std::string text;
     std::vector<uint8_t> bytes;
     WorkspaceSpec spec;

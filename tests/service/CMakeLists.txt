@@ -1,0 +1,24 @@
+# Service tests: unit tests without DDS traffic, and integration tests with c2g-server child processes on
+# loopback (per-test random DDS domain unless C2G_DOMAIN_ID is set).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(service_unit_test service_unit_test.cpp)
+target_link_libraries(service_unit_test PRIVATE c2g_server c2g_client GTest::gtest_main)
+target_compile_options(service_unit_test PRIVATE ${C2G_WARNINGS})
+gtest_discover_tests(service_unit_test)
+
+add_executable(service_test service_test.cpp)
+target_link_libraries(service_test PRIVATE c2g_client GTest::gtest_main)
+target_compile_options(service_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(service_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                                C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(service_test c2g-server)
+# Each test starts its own servers; a generous timeout covers the restart test's lease expiry.
+gtest_discover_tests(service_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
+
+# The example project builds against the installed package (find_package(c2g)).
+add_test(NAME service_client_example_builds
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_check -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
+set_tests_properties(service_client_example_builds PROPERTIES TIMEOUT 600 LABELS service)

@@ -1,0 +1,335 @@
+// Integration tests of the planning service: servers run as child processes (c2g-server), clients here, all on
+// loopback in a per-test DDS domain.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <future>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "service_test_util.hpp"
+
+namespace c2g::test {
+namespace {
+
+using S = WireStatus;
+constexpr double kPi = 3.14159265358979;
+
+// White 256 x 256 picture with one black box (rows r0..r1, cols c0..c1) where planar2 at q = (0, 0) lies
+// (its tip is at x = 0.95 m, y = 0.5 m, i.e. column 243, row 128).
+std::vector<uint8_t> image_with_box_at_q0() {
+  auto img = pgm_image(256, 0, 0, 1);
+  std::size_t header = img.size() - 256 * 256;
+  for (int r = 118; r < 138; ++r) {
+    for (int c = 225; c < 250; ++c) img[header + r * 256 + c] = 0;
+  }
+  return img;
+}
+
+WorkspaceUpload box_upload() {
+  WorkspaceUpload up;
+  up.robot = "planar2";
+  up.kind = "image";
+  up.name = "box.pgm";
+  up.data = image_with_box_at_q0();
+  return up;
+}
+
+class Service : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    server_ = std::make_unique<ServerProcess>(std::vector<std::string>{"--status-period", "0.2"});
+    server_->start();
+    ASSERT_TRUE(server_->running());
+    client_ = std::make_unique<Client>(client_options());
+    ASSERT_TRUE(client_->connect(20.0)) << client_->last_error() << "\nserver log:\n" << server_->log();
+  }
+  std::unique_ptr<ServerProcess> server_;
+  std::unique_ptr<Client> client_;
+};
+
+TEST_F(Service, RoundTrip) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  EXPECT_EQ(ws.workspace_id.rfind("ws-", 0), 0u);
+  EXPECT_FALSE(ws.cache_hit);
+  std::vector<double> start{kPi / 2, 0}, goal{kPi, 0.3};
+  auto r = client_->plan(ws.workspace_id, start, {goal}, {});
+  ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+  ASSERT_EQ(r.results.size(), 1u);
+  const auto& g = r.results[0];
+  ASSERT_EQ(g.status, S::STATUS_OK) << g.message;
+  ASSERT_GE(g.trajectory.size(), 2u);
+  EXPECT_EQ(g.trajectory.front(), start);
+  EXPECT_EQ(g.trajectory.back(), goal);
+  EXPECT_TRUE(g.verified);
+  EXPECT_GT(g.length, 0.0);
+  EXPECT_TRUE(r.cache_hit);
+  EXPECT_EQ(r.server_id, ws.server_id);
+}
+
+TEST_F(Service, SameUploadIsOneCacheEntryAndStatusCountsIt) {
+  auto a = client_->load_workspace(box_upload());
+  auto b = client_->load_workspace(box_upload());
+  ASSERT_EQ(a.status, S::STATUS_OK) << a.message;
+  ASSERT_EQ(b.status, S::STATUS_OK) << b.message;
+  EXPECT_EQ(a.workspace_id, b.workspace_id);
+  EXPECT_FALSE(a.cache_hit);
+  EXPECT_TRUE(b.cache_hit);
+  auto other = box_upload();
+  other.data[other.data.size() - 1] = 0;  // one pixel differs
+  auto c = client_->load_workspace(other);
+  ASSERT_EQ(c.status, S::STATUS_OK) << c.message;
+  EXPECT_NE(c.workspace_id, a.workspace_id);
+  // The status topic (transient local) shows both entries; a client that joins late sees it too.
+  Client late(client_options());
+  ASSERT_TRUE(late.connect(20.0)) << late.last_error();
+  bool seen = false;
+  for (int i = 0; i < 50 && !seen; ++i) {
+    for (const auto& s : late.servers()) {
+      if (s.status.cache().size() == 2 && s.status.cache_hits() >= 1 && s.status.cache_misses() >= 2) seen = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_TRUE(seen);
+}
+
+TEST_F(Service, MultiGoal) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  std::vector<double> start{kPi / 2, 0};
+  std::vector<std::vector<double>> goals{{kPi, 0}, {-kPi / 2, 0}, {0, 0}, {2.0, -1.0}};
+  auto r = client_->plan(ws.workspace_id, start, goals, {});
+  ASSERT_EQ(r.results.size(), goals.size());
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    if (i == 2) {
+      EXPECT_EQ(r.results[i].status, S::STATUS_GOAL_IN_COLLISION) << r.results[i].message;
+      continue;
+    }
+    ASSERT_EQ(r.results[i].status, S::STATUS_OK) << i << ": " << r.results[i].message;
+    EXPECT_EQ(r.results[i].trajectory.front(), start);
+    EXPECT_EQ(r.results[i].trajectory.back(), goals[i]);
+  }
+  EXPECT_EQ(r.status, S::STATUS_GOAL_IN_COLLISION);  // the first failing goal
+  EXPECT_NE(r.message.find("1 of 4"), std::string::npos) << r.message;
+}
+
+TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
+  WorkspaceUpload up = planar_upload(7, 0);  // empty picture: every configuration is free
+  auto ws = client_->load_workspace(up);
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  constexpr int kClients = 8, kRequests = 200, kInFlight = 4;
+  std::atomic<int> ok{0}, mismatched{0}, failed{0};
+  std::vector<std::thread> threads;
+  for (int c = 0; c < kClients; ++c) {
+    threads.emplace_back([&, c] {
+      Client client(client_options());
+      if (!client.connect(30.0)) {
+        failed += kRequests;
+        return;
+      }
+      std::mt19937 rng(static_cast<unsigned>(c));
+      std::uniform_real_distribution<double> u(-3.0, 3.0);
+      for (int i = 0; i < kRequests; i += kInFlight) {
+        std::vector<std::pair<std::vector<double>, std::future<PlanReply>>> batch;
+        for (int k = 0; k < kInFlight; ++k) {
+          std::vector<double> start{u(rng), u(rng)}, goal{u(rng), u(rng)};
+          batch.emplace_back(goal, client.plan_async(ws.workspace_id, start, {goal}, {}));
+        }
+        for (auto& [goal, fut] : batch) {
+          PlanReply r = fut.get();
+          if (r.status != S::STATUS_OK || r.results.size() != 1) {
+            ++failed;
+          } else if (r.results[0].trajectory.back() != goal) {
+            ++mismatched;
+          } else {
+            ++ok;
+          }
+        }
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(mismatched.load(), 0);
+  EXPECT_EQ(failed.load(), 0);
+  EXPECT_EQ(ok.load(), kClients * kRequests);
+}
+
+TEST_F(Service, UnknownWorkspace) {
+  auto r = client_->plan("ws-0123456789abcdef0123456789abcdef", {0, 0}, {{1, 1}}, {});
+  EXPECT_EQ(r.status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_NE(r.message.find("not loaded"), std::string::npos) << r.message;
+  auto c = client_->cmap("ws-nope");
+  EXPECT_EQ(c.status, S::STATUS_UNKNOWN_WORKSPACE);
+  // The server carries on.
+  auto ws = client_->load_workspace(box_upload());
+  EXPECT_EQ(ws.status, S::STATUS_OK) << ws.message;
+}
+
+TEST_F(Service, MalformedRequests) {
+  WorkspaceUpload bad = box_upload();
+  bad.name = "garbage.png";
+  bad.data = std::vector<uint8_t>(1000, 0x42);
+  auto r = client_->load_workspace(bad);
+  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_FALSE(r.message.empty());
+
+  WorkspaceUpload octo = bad;
+  octo.kind = "octomap";
+  r = client_->load_workspace(octo);
+  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST) << r.message;
+
+  WorkspaceUpload robot = box_upload();
+  robot.robot = "../etc/passwd";
+  r = client_->load_workspace(robot);
+  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  robot.robot = "no_such_robot";
+  r = client_->load_workspace(robot);
+  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_NE(r.message.find("planar2"), std::string::npos) << r.message;  // lists the robots it has
+
+  WorkspaceUpload empty = box_upload();
+  empty.data.clear();
+  r = client_->load_workspace(empty);
+  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  auto p = client_->plan(ws.workspace_id, {0.1}, {{1, 1}}, {});  // wrong joint count
+  EXPECT_EQ(p.results.size(), 1u);
+  EXPECT_NE(p.status, S::STATUS_OK);
+  p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {}, {});  // no goal
+  EXPECT_EQ(p.status, S::STATUS_BAD_REQUEST);
+  PlanParams unknown;
+  unknown.planner = "no-such-planner";
+  p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, unknown);
+  EXPECT_EQ(p.status, S::STATUS_BAD_REQUEST) << p.message;
+  p = client_->plan(ws.workspace_id, {0, 0}, {{kPi, 0}}, {});  // start inside the box
+  EXPECT_EQ(p.status, S::STATUS_START_IN_COLLISION) << p.message;
+  p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, {});
+  EXPECT_EQ(p.status, S::STATUS_OK) << p.message;  // still serving
+}
+
+TEST_F(Service, CMapMatchesShape) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  auto c = client_->cmap(ws.workspace_id);
+  ASSERT_EQ(c.status, S::STATUS_OK) << c.message;
+  ASSERT_EQ(c.shape, (std::vector<int>{64, 64}));
+  ASSERT_EQ(c.cells.size(), 64u * 64u);
+  // q = (0, 0) lies in the box: cell (32, 32) is centred at (0.049, 0.049) rad.
+  EXPECT_EQ(c.cells[32 * 64 + 32], 1);
+  // Arm straight up (q0 = pi/2 is cell 48) is free.
+  EXPECT_EQ(c.cells[48 * 64 + 32], 0);
+}
+
+TEST(ServiceLarge, TenMegabyteUploadUnderASecond) {
+  ServerProcess server({"--status-period", "0.2"});
+  server.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  // 3240 x 3240 grey pixels = 10.5 MB, one metre across (the planar2 workspace).
+  WorkspaceUpload up;
+  up.robot = "planar2";
+  up.kind = "image";
+  up.name = "big.pgm";
+  up.data = pgm_image(3240, 3, 20, 120);
+  up.mpp = 1.0 / 3240.0;
+  ASSERT_GT(up.data.size(), 10u * 1000u * 1000u);
+  auto r = client.load_workspace(up, 180.0);
+  ASSERT_EQ(r.status, S::STATUS_OK) << r.message << "\n" << server.log();
+  double transfer_ms = r.round_trip_ms - r.server_ms;
+  std::printf("10 MB upload: round trip %.1f ms, server %.1f ms (load %.1f ms), transfer %.1f ms\n",
+              r.round_trip_ms, r.server_ms, r.load_ms, transfer_ms);
+  EXPECT_LT(transfer_ms, 1000.0);
+  // The same upload again is a cache hit.
+  auto again = client.load_workspace(up, 60.0);
+  EXPECT_TRUE(again.cache_hit);
+  std::printf("10 MB upload, cached: round trip %.1f ms\n", again.round_trip_ms);
+}
+
+TEST(ServiceRestart, ServerKilledAndRestartedWhileClientWaits) {
+  auto server = std::make_unique<ServerProcess>(std::vector<std::string>{"--status-period", "0.2"});
+  server->start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  auto ws = client.load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  server->kill(SIGKILL);
+  PlanParams p;
+  p.call_timeout_s = 40;
+  auto fut = client.plan_async(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, p);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  EXPECT_EQ(fut.wait_for(std::chrono::seconds(0)), std::future_status::timeout);  // nobody to answer yet
+  auto restarted = std::make_unique<ServerProcess>(std::vector<std::string>{"--status-period", "0.2"});
+  restarted->start();
+  auto r = fut.get();
+  ASSERT_EQ(r.status, S::STATUS_OK) << r.message << "\n" << restarted->log();
+  EXPECT_TRUE(r.reloaded);  // the new server did not know the workspace: the client re-sent it
+  EXPECT_NE(r.server_id, ws.server_id);
+  EXPECT_EQ(r.results.at(0).trajectory.back(), (std::vector<double>{kPi, 0}));
+}
+
+TEST(ServiceShutdown, SigtermStopsCleanlyAndClientsNotice) {
+  ServerProcess server({"--status-period", "0.2"});
+  server.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  ASSERT_EQ(client.servers().size(), 1u);
+  server.kill(SIGTERM);
+  EXPECT_EQ(server.wait_exit(10.0), 0) << server.log();
+  // The goodbye status (accepting = false) removes it from the routing table.
+  bool gone = false;
+  for (int i = 0; i < 40 && !gone; ++i) {
+    gone = client.servers().empty();
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_TRUE(gone);
+  auto r = client.plan("ws-x", {0, 0}, {{1, 1}}, PlanParams{"astar", 0, true, 1, 1.0});
+  EXPECT_EQ(r.status, S::STATUS_TIMEOUT);
+}
+
+TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
+  ServerProcess a({"--id", "srv-a", "--status-period", "0.2"}), b({"--id", "srv-b", "--status-period", "0.2"});
+  a.start();
+  b.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  for (int i = 0; i < 100 && client.servers().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_EQ(client.servers().size(), 2u);
+  std::map<std::string, std::string> served_by;
+  std::map<std::string, int> per_server;
+  for (int i = 0; i < 12; ++i) {
+    auto up = planar_upload(100 + i);
+    auto r = client.load_workspace(up);
+    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    EXPECT_EQ(r.server_id, client.route(upload_key(up)));
+    served_by[r.workspace_id] = r.server_id;
+    ++per_server[r.server_id];
+    auto p = client.plan(r.workspace_id, {kPi / 2, 0}, {{kPi / 2 + 0.2, 0.1}}, {});
+    EXPECT_EQ(p.server_id, r.server_id);  // the plan goes where the workspace is
+    EXPECT_FALSE(p.reloaded);
+  }
+  EXPECT_EQ(per_server.size(), 2u) << "all 12 workspaces went to one server";
+  // Another client routes the same upload to the same server without asking: a cache hit there.
+  Client other(client_options());
+  ASSERT_TRUE(other.connect(20.0)) << other.last_error();
+  for (int i = 0; i < 100 && other.servers().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  auto r = other.load_workspace(planar_upload(100));
+  EXPECT_TRUE(r.cache_hit);
+  EXPECT_EQ(r.server_id, served_by[r.workspace_id]);
+  // Each workspace is cached on exactly one server.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::set<std::string> cached_a, cached_b;
+  for (const auto& s : other.servers()) {
+    for (const auto& e : s.status.cache()) (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
+  }
+  EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
+  for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
+}
+
+}  // namespace
+}  // namespace c2g::test

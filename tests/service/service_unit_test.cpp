@@ -1,0 +1,171 @@
+// Unit tests of the service pieces that need no DDS traffic: cache, ids, routing, status names, config.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "c2g/client/client.hpp"
+#include "c2g/client/sha256.hpp"
+#include "c2g/common/status.hpp"
+#include "c2g/server/config.hpp"
+#include "c2g/server/wire_status.hpp"
+#include "c2g/server/workspace_cache.hpp"
+
+namespace c2g {
+namespace {
+
+std::shared_ptr<server::CachedWorkspace> entry(const std::string& id, std::size_t bytes) {
+  auto e = std::make_shared<server::CachedWorkspace>();
+  e->id = id;
+  e->bytes = bytes;
+  return e;
+}
+
+TEST(WorkspaceCache, EvictsLeastRecentlyUsedByBytes) {
+  server::WorkspaceCache cache(100);
+  cache.put(entry("a", 40));
+  cache.put(entry("b", 40));
+  ASSERT_TRUE(cache.get("a"));  // a is now the most recent
+  auto evicted = cache.put(entry("c", 40));
+  ASSERT_EQ(evicted, std::vector<std::string>{"b"});
+  EXPECT_TRUE(cache.peek("a"));
+  EXPECT_FALSE(cache.peek("b"));
+  EXPECT_FALSE(cache.get("b"));
+  auto s = cache.stats();
+  EXPECT_EQ(s.hits, 1u);
+  EXPECT_EQ(s.misses, 1u);
+  EXPECT_EQ(s.evictions, 1u);
+  EXPECT_EQ(s.bytes, 80u);
+  ASSERT_EQ(s.entries.size(), 2u);
+  EXPECT_EQ(s.entries[0].id, "c");
+}
+
+TEST(WorkspaceCache, OversizedEntryIsKeptAloneAndResizeEvicts) {
+  server::WorkspaceCache cache(100);
+  cache.put(entry("a", 30));
+  cache.put(entry("b", 30));
+  auto evicted = cache.put(entry("huge", 500));
+  EXPECT_EQ(evicted.size(), 2u);
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_TRUE(cache.peek("huge"));
+  cache.put(entry("small", 10));  // evicts huge (least recent), keeps the new one
+  EXPECT_FALSE(cache.peek("huge"));
+  cache.put(entry("x", 10));
+  evicted = cache.resize("small", 95);
+  EXPECT_EQ(evicted, std::vector<std::string>{"x"});
+  EXPECT_EQ(cache.stats().bytes, 95u);
+}
+
+TEST(WireStatus, NamesMatchTheEngine) {
+  for (int i = 0; i <= static_cast<int>(Status::kInternalError); ++i) {
+    auto s = static_cast<Status>(i);
+    EXPECT_STREQ(to_string(s), wire_status_name(server::to_wire(s)));
+  }
+}
+
+TEST(Sha256, KnownVectors) {
+  Sha256 a;
+  EXPECT_EQ(a.hex_digest(), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  Sha256 b;
+  b.update("abc");
+  EXPECT_EQ(b.hex_digest(), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  Sha256 c;  // 1,000,000 x 'a' in uneven pieces (crosses block boundaries)
+  std::string chunk(997, 'a');
+  std::size_t left = 1000000;
+  while (left > 0) {
+    std::size_t n = std::min(left, chunk.size());
+    c.update(chunk.data(), n);
+    left -= n;
+  }
+  EXPECT_EQ(c.hex_digest(), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Routing, RendezvousIsStableAndBalanced) {
+  std::vector<std::string> servers{"s1", "s2", "s3"};
+  std::map<std::string, int> count;
+  int moved = 0;
+  for (int k = 0; k < 3000; ++k) {
+    std::string key = "ws-" + std::to_string(k);
+    auto pick = [&](const std::vector<std::string>& ss) {
+      std::string best;
+      uint64_t bs = 0;
+      for (const auto& s : ss) {
+        uint64_t v = dds::rendezvous_score(s, key);
+        if (best.empty() || v > bs) best = s, bs = v;
+      }
+      return best;
+    };
+    std::string p3 = pick(servers);
+    ++count[p3];
+    std::string p2 = pick({"s1", "s2"});  // s3 leaves
+    if (p3 != "s3" && p2 != p3) ++moved;
+  }
+  for (const auto& s : servers) EXPECT_GT(count[s], 800) << s;
+  EXPECT_EQ(moved, 0);  // only the keys of the server that left move
+}
+
+TEST(Routing, UploadKeyDependsOnContent) {
+  WorkspaceUpload a;
+  a.robot = "planar2";
+  a.data = {1, 2, 3};
+  WorkspaceUpload b = a;
+  EXPECT_EQ(upload_key(a), upload_key(b));
+  b.mpp = 0.01;
+  EXPECT_NE(upload_key(a), upload_key(b));
+  b = a;
+  b.data[2] = 4;
+  EXPECT_NE(upload_key(a), upload_key(b));
+}
+
+TEST(ServerConfig, FileThenDefaults) {
+  std::string path = "/tmp/c2g-config-test-" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << "server:\n  id: alpha\n  workers: 3\n  cache_mb: 64\ndds:\n  domain: 17\n";
+  }
+  server::ServerConfig cfg;
+  server::load_config_file(path, &cfg);
+  EXPECT_EQ(cfg.id, "alpha");
+  EXPECT_EQ(cfg.workers, 3);
+  EXPECT_EQ(cfg.cache_bytes, 64u << 20);
+  EXPECT_EQ(cfg.dds.domain, 17);
+  EXPECT_EQ(cfg.load_workers, 1);
+  {
+    std::ofstream f(path);
+    f << "server:\n  workers: many\n";
+  }
+  EXPECT_THROW(server::load_config_file(path, &cfg), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+TEST(ServerConfig, FlagsOverrideFile) {
+  std::string path = "/tmp/c2g-config-flags-" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << "server:\n  id: alpha\n  workers: 3\n";
+  }
+  CLI::App app;
+  server::ServerFlags flags;
+  flags.add_to(app);
+  std::vector<std::string> args{"--workers", "5", "--config", path};
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  app.parse(args);
+  auto cfg = flags.apply();
+  EXPECT_EQ(cfg.id, "alpha");
+  EXPECT_EQ(cfg.workers, 5);
+  std::remove(path.c_str());
+}
+
+TEST(Domain, FlagThenEnvironment) {
+  EXPECT_EQ(dds::resolve_domain(5), 5);
+  ::setenv("C2G_DOMAIN_ID", "42", 1);
+  EXPECT_EQ(dds::resolve_domain(-1), 42);
+  ::setenv("C2G_DOMAIN_ID", "x", 1);
+  EXPECT_THROW(dds::resolve_domain(-1), std::invalid_argument);
+  ::unsetenv("C2G_DOMAIN_ID");
+  EXPECT_EQ(dds::resolve_domain(-1), 0);
+}
+
+}  // namespace
+}  // namespace c2g

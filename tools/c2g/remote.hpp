@@ -1,0 +1,89 @@
+#pragma once
+// Options and helpers of the sub-commands that talk to a running server (load, and plan/cmap without --local).
+// Header-only so that builds without the service (C2G_BUILD_SERVICE=OFF) need not exclude a source file.
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "c2g/client/client.hpp"
+#include "c2g/common/status.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+#include "scene_options.hpp"
+
+namespace c2g::tool {
+
+struct RemoteOptions {
+  int domain = -1;
+  std::string server;
+  double connect_timeout_s = 10.0;
+  double call_timeout_s = 120.0;
+  bool send_path = false;
+
+  void add(CLI::App* app) {
+    app->add_option("--domain", domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
+    app->add_option("--server", server, "server id (default: chosen by rendezvous hashing)");
+    app->add_option("--connect-timeout", connect_timeout_s, "seconds to wait for a server")->capture_default_str();
+    app->add_option("--call-timeout", call_timeout_s, "seconds to wait for a reply")->capture_default_str();
+    app->add_flag("--send-path", send_path, "send the workspace path (read by the server) instead of its bytes");
+  }
+
+  // Throws InputError when no server answers.
+  std::unique_ptr<Client> connect() const {
+    ClientOptions o;
+    o.dds.domain = domain;
+    o.server_id = server;
+    o.request_timeout_s = call_timeout_s;
+    auto c = std::make_unique<Client>(o);
+    if (!c->connect(connect_timeout_s)) throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
+    return c;
+  }
+};
+
+// The upload for SceneOptions' robot file and workspace: the robot file's text travels with it (a server
+// recognises its own robot files by their text and attaches their learned models).
+inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
+  WorkspaceUpload up;
+  std::ifstream f(so.robot);
+  if (!f) throw InputError("cannot read robot file " + so.robot);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  up.robot_yaml = ss.str();
+  WorkspaceSpec spec = so.resolved_spec();
+  up.kind = spec.kind;
+  up.name = so.workspace;
+  if (send_path) {
+    up.path = so.workspace;
+  } else {
+    up.data = read_file_bytes(so.workspace);
+  }
+  up.mpp = spec.image.mpp;
+  up.threshold = spec.image.threshold;
+  up.extrude = spec.image.extrude;
+  up.fx = spec.depth.fx;
+  up.fy = spec.depth.fy;
+  up.cx = spec.depth.cx;
+  up.cy = spec.depth.cy;
+  for (int i = 0; i < 3; ++i) {
+    up.cam_pos[i] = spec.depth.cam_pos[i];
+    up.cam_rpy[i] = spec.depth.cam_rpy[i];
+    up.base[i] = spec.base[i];
+  }
+  up.depth_resolution = spec.depth.resolution;
+  up.max_range = spec.depth.max_range;
+  up.has_base = spec.has_base;
+  return up;
+}
+
+// Loads the workspace on a server; throws InputError with the server's message on failure.
+inline std::string remote_load(Client& client, SceneOptions& so, const RemoteOptions& ro, LoadReply* out = nullptr) {
+  LoadReply r = client.load_workspace(make_upload(so, ro.send_path), ro.call_timeout_s);
+  if (out) *out = r;
+  if (r.status != WireStatus::STATUS_OK) {
+    throw InputError(std::string("load failed: ") + wire_status_name(r.status) + ": " + r.message);
+  }
+  return r.workspace_id;
+}
+
+}  // namespace c2g::tool
