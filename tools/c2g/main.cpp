@@ -5,6 +5,7 @@
 #include "c2g/common/status.hpp"
 
 int main(int argc, char** argv) {
+  c2g::tool::prepare_train_process(argc, argv);
   CLI::App app{"c2g: learned cost-to-go motion planning for arms (C-maps, planners, training, DDS service)"};
   app.require_subcommand(1);
   c2g::tool::Registry reg;
@@ -12,8 +13,8 @@ int main(int argc, char** argv) {
   c2g::tool::register_plan(app, reg);
   c2g::tool::register_render(app, reg);
   c2g::tool::register_train(app, reg);
-  c2g::tool::register_eval(app, reg);
-  c2g::tool::register_bench(app, reg);
+  //EVAL c2g::tool::register_eval(app, reg);
+  //BENCH c2g::tool::register_bench(app, reg);
 #ifdef C2G_WITH_SERVICE
   c2g::tool::register_serve(app, reg);
   c2g::tool::register_load(app, reg);

@@ -48,9 +48,22 @@ Stencil make_stencil(const CMap& m) {
   return s;
 }
 
-bool inside(const CMap& m, const std::vector<int>& idx, const std::vector<int>& move) {
+// Grid coordinates of a flat index without allocating (dims <= 3).
+struct Coord {
+  int v[3];
+};
+Coord coord_of(const CMap& m, std::size_t f) {
+  Coord c{};
+  for (int j = m.dims() - 1; j >= 0; --j) {
+    c.v[j] = static_cast<int>(f % static_cast<std::size_t>(m.n[j]));
+    f /= static_cast<std::size_t>(m.n[j]);
+  }
+  return c;
+}
+
+bool inside(const CMap& m, const Coord& c, const std::vector<int>& move) {
   for (int j = 0; j < m.dims(); ++j) {
-    const int v = idx[j] + move[j];
+    const int v = c.v[j] + move[j];
     if (v < 0 || v >= m.n[j]) return false;
   }
   return true;
@@ -58,7 +71,9 @@ bool inside(const CMap& m, const std::vector<int>& idx, const std::vector<int>& 
 
 }  // namespace
 
-CostField dijkstra(const CMap& m, std::size_t goal) {
+CostField dijkstra(const CMap& m, std::size_t goal) { return dijkstra_weighted(m, goal, nullptr); }
+
+CostField dijkstra_weighted(const CMap& m, std::size_t goal, const std::vector<float>* weight) {
   CostField field;
   field.n = m.n;
   field.cost.assign(m.total(), kUnreachableCost);
@@ -68,17 +83,16 @@ CostField dijkstra(const CMap& m, std::size_t goal) {
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   field.cost[goal] = 0;
   open.push({0.0f, goal});
-  std::vector<int> idx;
   while (!open.empty()) {
     const auto [c, u] = open.top();
     open.pop();
     if (c > field.cost[u]) continue;
-    idx = m.unflat(u);
+    const Coord idx = coord_of(m, u);
     for (std::size_t k = 0; k < st.delta.size(); ++k) {
       if (!inside(m, idx, st.move[k])) continue;
       const std::size_t v = static_cast<std::size_t>(static_cast<long>(u) + st.delta[k]);
       if (m.blocked(v)) continue;
-      const float nc = c + st.cost[k];
+      const float nc = c + st.cost[k] * (weight ? 0.5f * ((*weight)[u] + (*weight)[v]) : 1.0f);
       if (nc < field.cost[v]) {
         field.cost[v] = nc;
         open.push({nc, v});
@@ -100,7 +114,7 @@ std::vector<int> connected_components(const CMap& m) {
     while (!stack.empty()) {
       const std::size_t u = stack.back();
       stack.pop_back();
-      const auto idx = m.unflat(u);
+      const Coord idx = coord_of(m, u);
       for (std::size_t k = 0; k < st.delta.size(); ++k) {
         if (!inside(m, idx, st.move[k])) continue;
         const std::size_t v = static_cast<std::size_t>(static_cast<long>(u) + st.delta[k]);

@@ -11,7 +11,8 @@ namespace c2g {
 
 namespace {
 
-void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double w, double h, double angle) {
+void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double w, double h, double angle,
+               uint8_t value) {
   // Rotated rectangle in metres on a 1 m picture; y up, row 0 at the top.
   const double ca = std::cos(angle), sa = std::sin(angle);
   const double reach = std::hypot(w, h) / 2;
@@ -21,17 +22,21 @@ void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double
     for (int c = c0; c <= c1; ++c) {
       const double x = (c + 0.5) / side - cx, y = (yi + 0.5) / side - cy;
       const double u = ca * x + sa * y, v = -sa * x + ca * y;
-      if (std::abs(u) <= w / 2 && std::abs(v) <= h / 2) img[static_cast<std::size_t>(side - 1 - yi) * side + c] = 0;
+      if (std::abs(u) <= w / 2 && std::abs(v) <= h / 2) {
+        auto& px = img[static_cast<std::size_t>(side - 1 - yi) * side + c];
+        px = std::max(px, value);
+      }
     }
   }
 }
 
 }  // namespace
 
-std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
-                                            std::mt19937_64& rng) {
-  std::vector<uint8_t> img(static_cast<std::size_t>(side) * side, 255);
+std::vector<uint8_t> random_height_levels(const RobotModel& robot, int side, double narrow_share, int levels,
+                                          std::mt19937_64& rng) {
+  std::vector<uint8_t> img(static_cast<std::size_t>(side) * side, 0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
+  auto level = [&] { return static_cast<uint8_t>(1 + std::min(levels - 1, static_cast<int>(uni(rng) * levels))); };
   const Eigen::Vector3d base = robot.base();
   // Obstacles stay clear of the base (one there would block every configuration) and within reach.
   auto place = [&](double rmin, double rmax, double* x, double* y, double* ang) {
@@ -44,7 +49,7 @@ std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, d
   for (int i = 0; i < blobs; ++i) {
     double x, y, a;
     place(0.12, 0.5, &x, &y, &a);
-    fill_rect(img, side, x, y, 0.02 + 0.12 * uni(rng), 0.02 + 0.12 * uni(rng), M_PI * uni(rng));
+    fill_rect(img, side, x, y, 0.02 + 0.12 * uni(rng), 0.02 + 0.12 * uni(rng), M_PI * uni(rng), level());
   }
   if (uni(rng) < narrow_share) {
     // A wall across the reach with a gap a little wider than a link: the arm must thread through it.
@@ -53,19 +58,44 @@ std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, d
     const double gap = 0.045 + 0.04 * uni(rng), len = 0.12 + 0.2 * uni(rng), thick = 0.015 + 0.03 * uni(rng);
     const double tx = -std::sin(a), ty = std::cos(a);  // wall direction, tangent to the circle around the base
     const double off = (gap + len) / 2;
-    fill_rect(img, side, x + off * tx, y + off * ty, len, thick, a + M_PI / 2);
-    fill_rect(img, side, x - off * tx, y - off * ty, len, thick, a + M_PI / 2);
+    const uint8_t h = level();
+    fill_rect(img, side, x + off * tx, y + off * ty, len, thick, a + M_PI / 2, h);
+    fill_rect(img, side, x - off * tx, y - off * ty, len, thick, a + M_PI / 2, h);
   }
   return img;
 }
 
+std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
+                                            std::mt19937_64& rng) {
+  auto img = random_height_levels(robot, side, narrow_share, 1, rng);
+  for (auto& px : img) px = px ? 0 : 255;
+  return img;
+}
+
 Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng) {
-  const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng);
   ImageOptions io;
   io.mpp = 1.0 / opt.image_side;
-  std::uniform_real_distribution<double> h(opt.extrude_min, opt.extrude_max);
-  io.extrude = h(rng);
-  return workspace_from_gray(img, opt.image_side, opt.image_side, robot, io, "random");
+  const auto* arm = dynamic_cast<const Arm3*>(&robot);
+  if (!arm) {
+    const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng);
+    return workspace_from_gray(img, opt.image_side, opt.image_side, robot, io, "random");
+  }
+  // Boxes of several heights on the table: layers of kLayer metres, so all workspaces share one grid geometry
+  // (and one C-map table).
+  constexpr double kLayer = 0.05;
+  const int levels = std::max(1, static_cast<int>(std::lround(opt.extrude_max / kLayer)));
+  const auto heights = random_height_levels(robot, opt.image_side, opt.narrow_share, levels, rng);
+  Workspace ws;
+  ws.description = "random boxes";
+  ws.origin = Eigen::Vector3d(0, 0, arm->table_z());
+  ws.voxel = Eigen::Vector3d(io.mpp, io.mpp, kLayer);
+  ws.size = Eigen::Vector3i(opt.image_side, opt.image_side, levels);
+  ws.occupied.assign(static_cast<std::size_t>(opt.image_side) * opt.image_side * levels, 0);
+  for (int r = 0; r < opt.image_side; ++r)
+    for (int c = 0; c < opt.image_side; ++c)
+      for (int z = 0; z < heights[static_cast<std::size_t>(r) * opt.image_side + c]; ++z)
+        ws.occupied[ws.index(c, opt.image_side - 1 - r, z)] = 1;
+  return ws;
 }
 
 CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
@@ -89,39 +119,7 @@ CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
       }
     }
   }
-  CostField field;
-  field.n = m.n;
-  field.cost.assign(m.total(), kUnreachableCost);
-  if (m.blocked(goal)) return field;
-  using Item = std::pair<float, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  field.cost[goal] = 0;
-  open.push({0.0f, goal});
-  while (!open.empty()) {
-    const auto [c, u] = open.top();
-    open.pop();
-    if (c > field.cost[u]) continue;
-    const auto idx = m.unflat(u);
-    for (const auto& o : offsets) {
-      std::vector<int> nb(idx);
-      bool in = true;
-      double len2 = 0;
-      for (int j = 0; j < m.dims(); ++j) {
-        nb[j] += o[j];
-        in = in && nb[j] >= 0 && nb[j] < m.n[j];
-        len2 += (o[j] * m.step(j)) * (o[j] * m.step(j));
-      }
-      if (!in) continue;
-      const std::size_t v = m.flat(nb);
-      if (m.blocked(v)) continue;
-      const float nc = c + static_cast<float>(std::sqrt(len2)) * 0.5f * (weight[u] + weight[v]);
-      if (nc < field.cost[v]) {
-        field.cost[v] = nc;
-        open.push({nc, v});
-      }
-    }
-  }
-  return field;
+  return dijkstra_weighted(m, goal, &weight);
 }
 
 Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index) {

@@ -19,6 +19,8 @@ struct CostField {
 std::vector<std::vector<int>> neighbour_offsets(int dims);
 
 CostField dijkstra(const CMap& cmap, std::size_t goal_cell);
+// The same with a per-cell weight: an edge costs its length times the mean weight of its two cells.
+CostField dijkstra_weighted(const CMap& cmap, std::size_t goal_cell, const std::vector<float>* cell_weight);
 
 // Connected components of the free cells (same connectivity); blocked cells get -1.
 std::vector<int> connected_components(const CMap& cmap);

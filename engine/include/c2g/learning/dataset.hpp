@@ -18,7 +18,7 @@ struct DatasetOptions {
   int points = 512;                 // labelled configurations per sample
   double narrow_share = 0.5;        // share of workspaces built around a narrow passage
   double clearance_penalty = 1.0;   // extra edge cost factor entering a cell next to a C-obstacle
-  double extrude_min = 0.08, extrude_max = 0.3;  // arm3 obstacle heights (metres)
+  double extrude_max = 0.3;         // arm3: boxes are 1 to extrude_max / 0.05 layers of 5 cm high
 };
 
 // One training example: a workspace's C-map, a goal and labelled configurations.

@@ -1,0 +1,36 @@
+// c2g cmap: builds the C-map of a robot in a workspace and writes it as .npy (and optionally PNG).
+#include <iostream>
+
+#include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/common/npy.hpp"
+#include "c2g/common/timer.hpp"
+#include "c2g/render/scene_render.hpp"
+#include "commands.hpp"
+#include "scene_options.hpp"
+
+namespace c2g::tool {
+
+void register_cmap(CLI::App& app, Registry& reg) {
+  auto* cmd = app.add_subcommand("cmap", "build a C-map and write it as a NumPy .npy array (1 = in collision)");
+  auto so = std::make_shared<SceneOptions>();
+  auto out = std::make_shared<std::string>(), png = std::make_shared<std::string>();
+  auto reference = std::make_shared<bool>(false), local = std::make_shared<bool>(false);
+  so->add(cmd, false);
+  cmd->add_option("--out", *out, "output .npy")->required();
+  cmd->add_option("--png", *png, "also render the C-map to this PNG");
+  cmd->add_flag("--reference", *reference, "use the exact FCL reference builder instead of the fast table");
+  cmd->add_flag("--local", *local, "build in this process");
+  reg.push_back({cmd, [=] {
+                   auto scene = so->load();
+                   Timer t;
+                   const CMap m = *reference ? build_cmap_reference(scene->robot(), scene->checker()) : scene->cmap();
+                   const double ms = t.ms();
+                   write_npy_u8(*out, m.cells, m.n);
+                   if (!png->empty()) render_cmap_png(*png, m);
+                   std::cerr << "C-map " << m.total() << " cells, " << 100.0 * m.free_fraction() << "% free, built in "
+                             << ms << " ms (" << (*reference ? "reference" : "fast") << ")\n";
+                   return 0;
+                 }});
+}
+
+}  // namespace c2g::tool

@@ -1,0 +1,57 @@
+// c2g plan: plans one motion and prints the contract's JSON (or a one-line summary).
+#include <iostream>
+
+#include "c2g/render/scene_render.hpp"
+#include "commands.hpp"
+#include "json_output.hpp"
+#include "scene_options.hpp"
+
+namespace c2g::tool {
+
+void register_plan(CLI::App& app, Registry& reg) {
+  auto* cmd = app.add_subcommand("plan", "plan a verified motion from --start to --goal");
+  auto so = std::make_shared<SceneOptions>();
+  auto start = std::make_shared<std::string>(), goal = std::make_shared<std::string>();
+  auto planner = std::make_shared<std::string>("c2g");
+  auto json = std::make_shared<bool>(false), local = std::make_shared<bool>(false);
+  auto timeout = std::make_shared<double>(5.0);
+  auto png = std::make_shared<std::string>();
+  so->add(cmd, true);
+  cmd->add_option("--start", *start, "start configuration a,b[,c] (radians)")->required();
+  cmd->add_option("--goal", *goal, "goal configuration a,b[,c] (radians)")->required();
+  cmd->add_option("--planner", *planner, "c2g | c2g-raw | dijkstra | astar | astar-lazy | rrt | rrtconnect")
+      ->capture_default_str();
+  cmd->add_option("--timeout", *timeout, "seconds for sampling planners")->capture_default_str();
+  cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
+  cmd->add_flag("--json", *json, "print the result as JSON");
+  cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
+  reg.push_back({cmd, [=] {
+                   PlanResult r;
+                   std::shared_ptr<PlanningScene> scene;
+                   try {
+                     scene = so->load();
+                     PlanRequest req;
+                     req.start = parse_config(*start, "--start");
+                     req.goal = parse_config(*goal, "--goal");
+                     req.planner = *planner;
+                     req.options.timeout_s = *timeout;
+                     r = scene->plan(req);
+                   } catch (const InputError& e) {
+                     r.status = Status::kBadRequest;
+                     r.message = e.what();
+                     r.planner = *planner;
+                   }
+                   if (*json) {
+                     std::cout << to_json(r).dump() << std::endl;
+                   } else if (r.status == Status::kOk) {
+                     std::cout << "ok: " << r.planner << " " << r.trajectory.size() << " waypoints, length " << r.length
+                               << " rad, " << r.time_ms["total"] << " ms" << (r.repaired ? " (repaired)" : "") << "\n";
+                   } else {
+                     std::cerr << to_string(r.status) << ": " << r.message << "\n";
+                   }
+                   if (!png->empty() && scene) render_scene_png(*png, *scene, r.trajectory, r.trajectory.empty() ? Config() : r.trajectory.back());
+                   return r.status == Status::kOk ? 0 : 1;
+                 }});
+}
+
+}  // namespace c2g::tool

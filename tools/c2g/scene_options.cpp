@@ -1,0 +1,81 @@
+#include "scene_options.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "c2g/learning/learned_model.hpp"
+
+namespace c2g::tool {
+
+void SceneOptions::add(CLI::App* app, bool with_model) {
+  app->add_option("--robot", robot, "robot description (models/robots/*.yaml)")->required();
+  app->add_option("--workspace", workspace, "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
+      ->required();
+  app->add_option("--kind", kind, "workspace kind: image | depth | octomap (default: from the file name)");
+  app->add_option("--mpp", spec.image.mpp, "image: metres per pixel")->capture_default_str();
+  app->add_option("--threshold", spec.image.threshold, "image: grey below this is an obstacle")->capture_default_str();
+  app->add_option("--extrude", spec.image.extrude, "image under arm3: obstacle height above the table (m)");
+  app->add_option("--base", base, "robot base position in the workspace frame (x,y[,z]; default: robot file)")
+      ->delimiter(',');
+  app->add_option("--fx", spec.depth.fx, "depth: focal length x (px)");
+  app->add_option("--fy", spec.depth.fy, "depth: focal length y (px)");
+  app->add_option("--cx", spec.depth.cx, "depth: principal point x (px)");
+  app->add_option("--cy", spec.depth.cy, "depth: principal point y (px)");
+  app->add_option("--cam-pos", cam_pos, "depth: camera position x,y,z (m)")->delimiter(',');
+  app->add_option("--cam-rpy", cam_rpy, "depth: camera roll,pitch,yaw (rad; default pi,0,0 looks down)")->delimiter(',');
+  app->add_option("--depth-resolution", spec.depth.resolution, "depth: OctoMap resolution (m)")->capture_default_str();
+  if (with_model) app->add_option("--model", model, "trained model directory (models/planar2, models/arm3)");
+}
+
+WorkspaceSpec SceneOptions::resolved_spec() {
+  WorkspaceSpec s = spec;
+  s.kind = kind;
+  s.name = workspace;
+  if (!base.empty()) {
+    if (base.size() != 2 && base.size() != 3) throw InputError("--base needs 2 or 3 numbers");
+    s.has_base = true;
+    s.base = Eigen::Vector3d(base[0], base[1], base.size() == 3 ? base[2] : 0.0);
+  }
+  if (!cam_pos.empty()) {
+    if (cam_pos.size() != 3) throw InputError("--cam-pos needs 3 numbers");
+    s.depth.cam_pos = Eigen::Vector3d(cam_pos[0], cam_pos[1], cam_pos[2]);
+  }
+  if (!cam_rpy.empty()) {
+    if (cam_rpy.size() != 3) throw InputError("--cam-rpy needs 3 numbers");
+    s.depth.cam_rpy = Eigen::Vector3d(cam_rpy[0], cam_rpy[1], cam_rpy[2]);
+  }
+  return s;
+}
+
+std::shared_ptr<PlanningScene> SceneOptions::load() {
+  robot_model = load_robot(robot);
+  bytes = read_file_bytes(workspace);
+  Workspace ws = load_workspace(bytes, *robot_model, resolved_spec());
+  auto scene = std::make_shared<PlanningScene>(robot_model, std::move(ws));
+  if (!model.empty()) scene->set_model(LearnedModel::load(model, *robot_model));
+  return scene;
+}
+
+Config parse_config(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    if (tok == "nan" || tok == "NaN") {
+      v.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw InputError(option + ": '" + tok + "' is not a number (expected a comma-separated list of radians)");
+    }
+  }
+  if (v.empty()) throw InputError(option + ": no joint values");
+  return Eigen::Map<Config>(v.data(), static_cast<long>(v.size()));
+}
+
+}  // namespace c2g::tool
