@@ -11,3 +11,8 @@ add_executable(c2g-server src/main.cpp)
 target_link_libraries(c2g-server PRIVATE c2g_server)
 target_compile_options(c2g-server PRIVATE ${C2G_WARNINGS})
 install(TARGETS c2g-server RUNTIME DESTINATION bin)
+
+add_executable(c2g-discovery src/discovery_main.cpp)
+target_link_libraries(c2g-discovery PRIVATE fastrtps CLI11::CLI11)
+target_compile_options(c2g-discovery PRIVATE ${C2G_WARNINGS})
+install(TARGETS c2g-discovery RUNTIME DESTINATION bin)

@@ -18,7 +18,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -90,12 +89,11 @@ std::string upload_key(const WorkspaceUpload& up) {
   return "up-" + h.hex_digest().substr(0, 32);
 }
 
-struct Client::Impl : public fdds::DataReaderListener {
+struct Client::Impl {
   fdds::DomainParticipant* participant = nullptr;
   fdds::Topic* req_topic = nullptr;
   fdds::Topic* rep_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
-  fdds::ContentFilteredTopic* rep_filtered = nullptr;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
   fdds::DataWriter* writer = nullptr;
@@ -123,41 +121,53 @@ struct Client::Impl : public fdds::DataReaderListener {
   std::map<std::string, std::string> ws_server;                    // workspace id -> server that loaded it
   std::map<std::string, WorkspaceUpload> uploads;                  // workspace id -> upload, for re-sends
 
-  void on_subscription_matched(fdds::DataReader* r, const fdds::SubscriptionMatchedStatus& s) override {
-    if (r != reply_reader) return;
-    std::lock_guard<std::mutex> lk(mu);
-    reader_matched = s.current_count;
-    cv.notify_all();
-  }
+  // One listener per reader (not a pointer comparison): callbacks may run inside create_datareader(), before
+  // the reader pointer is assigned.
+  struct ReplyListener : public fdds::DataReaderListener {
+    Impl* impl;
+    void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+      std::lock_guard<std::mutex> lk(impl->mu);
+      impl->reader_matched = s.current_count;
+      impl->cv.notify_all();
+    }
+    void on_data_available(fdds::DataReader* r) override { impl->take_replies(r); }
+  } reply_listener;
 
-  void on_data_available(fdds::DataReader* r) override {
+  struct StatusListener : public fdds::DataReaderListener {
+    Impl* impl;
+    void on_data_available(fdds::DataReader* r) override { impl->take_status(r); }
+  } status_listener;
+
+  void take_replies(fdds::DataReader* r) {
     fdds::SampleInfo info;
-    if (r == reply_reader) {
-      Reply rep;
-      while (r->take_next_sample(&rep, &info) == ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data || rep.client_id() != client_id) continue;  // filter again: not every DDS filters
+    Reply rep;
+    while (r->take_next_sample(&rep, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && rep.client_id() == client_id) {  // every client sees every reply
         std::lock_guard<std::mutex> lk(mu);
         auto it = pending.find(rep.request_id());
         if (it != pending.end() && !it->second) {
           it->second = std::move(rep);
           cv.notify_all();
         }
-        rep = Reply();
       }
-    } else if (r == status_reader) {
-      msg::ServerStatus st;
-      while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) {
-        std::lock_guard<std::mutex> lk(mu);
-        if (info.valid_data && st.accepting()) {
-          server_by_handle[info.instance_handle] = st.server_id();
-          servers[st.server_id()] = ServerInfo{st, Clock::now()};
-        } else {
-          // Disposed, writer gone, or shutting down: stop routing to it.
-          std::string id = info.valid_data ? st.server_id() : server_by_handle[info.instance_handle];
-          servers.erase(id);
-        }
-        cv.notify_all();
+      rep = Reply();
+    }
+  }
+
+  void take_status(fdds::DataReader* r) {
+    fdds::SampleInfo info;
+    msg::ServerStatus st;
+    while (r->take_next_sample(&st, &info) == ReturnCode_t::RETCODE_OK) {
+      std::lock_guard<std::mutex> lk(mu);
+      if (info.valid_data && st.accepting()) {
+        server_by_handle[info.instance_handle] = st.server_id();
+        servers[st.server_id()] = ServerInfo{st, Clock::now()};
+      } else {
+        // Disposed, writer gone, or shutting down: stop routing to it.
+        std::string id = info.valid_data ? st.server_id() : server_by_handle[info.instance_handle];
+        servers.erase(id);
       }
+      cv.notify_all();
     }
   }
 
@@ -185,7 +195,7 @@ struct Client::Impl : public fdds::DataReaderListener {
     return best;
   }
 
-  ~Impl() override {
+  ~Impl() {
     if (participant) dds::delete_participant(participant);
   }
 };
@@ -194,6 +204,8 @@ Client::Client(ClientOptions opt) : opt_(std::move(opt)), impl_(std::make_unique
   if (opt_.client_id.empty()) opt_.client_id = random_id();
   impl_->client_id = opt_.client_id;
   impl_->writer_listener.impl = impl_.get();
+  impl_->reply_listener.impl = impl_.get();
+  impl_->status_listener.impl = impl_.get();
 }
 
 Client::~Client() = default;
@@ -225,14 +237,12 @@ bool Client::connect(double timeout_s) {
       error_ = "cannot create DDS topics";
       return false;
     }
-    // Only this client's replies: the filter is evaluated by the server's writer (Fast DDS) or locally.
-    im.rep_filtered = im.participant->create_contentfilteredtopic("c2g/reply/" + opt_.client_id, im.rep_topic,
-                                                                  "client_id = %0", {"'" + opt_.client_id + "'"});
-    fdds::TopicDescription* rep_desc = im.rep_filtered ? static_cast<fdds::TopicDescription*>(im.rep_filtered)
-                                                       : static_cast<fdds::TopicDescription*>(im.rep_topic);
+    // Every client reads every reply and keeps its own: Fast DDS's SQL content filters need type objects,
+    // which other vendors reject (DESIGN.md section 4), so no ContentFilteredTopic here.
+    fdds::TopicDescription* rep_desc = im.rep_topic;
     // Reply reader before the request writer: a server only answers once it has matched our reader.
-    im.reply_reader = im.sub->create_datareader(rep_desc, dds::rpc_reader_qos(), &im);
-    im.status_reader = im.sub->create_datareader(im.status_topic, dds::status_reader_qos(), &im);
+    im.reply_reader = im.sub->create_datareader(rep_desc, dds::rpc_reader_qos(), &im.reply_listener);
+    im.status_reader = im.sub->create_datareader(im.status_topic, dds::status_reader_qos(), &im.status_listener);
     im.writer = im.pub->create_datawriter(im.req_topic, dds::rpc_writer_qos(), &im.writer_listener);
     if (!im.reply_reader || !im.status_reader || !im.writer) {
       error_ = "cannot create DDS readers/writers";

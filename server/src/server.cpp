@@ -26,7 +26,6 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -143,7 +142,6 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
   fdds::Topic* req_topic = nullptr;
   fdds::Topic* rep_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
-  fdds::ContentFilteredTopic* req_filtered = nullptr;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
   fdds::DataReader* req_reader = nullptr;
@@ -184,8 +182,9 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
 
   // ---- DDS callbacks (Fast DDS threads: keep them short) ----
 
-  void on_publication_matched(fdds::DataWriter* w, const fdds::PublicationMatchedStatus& s) override {
-    if (w != rep_writer) return;
+  // Only the reply writer has this listener. No `w == rep_writer` test: matching with already discovered readers
+  // can happen inside create_datawriter(), before rep_writer is assigned.
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     auto guid = eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle);
     std::string key = prefix_key(guid.guidPrefix);
     {
@@ -670,13 +669,9 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     load_pool.start(cfg.load_workers);
     status_writer = pub->create_datawriter(status_topic, dds::status_writer_qos());
     rep_writer = pub->create_datawriter(rep_topic, dds::rpc_writer_qos(), this);
-    // Requests routed to another server are filtered out by the clients' writers (Fast DDS writer-side
-    // filtering), so a 10 MB upload goes to one server only. dispatch() checks again.
-    req_filtered = participant->create_contentfilteredtopic("c2g/request/" + id, req_topic,
-                                                            "server_id = %0 OR server_id = ''", {"'" + id + "'"});
-    if (!req_filtered) spdlog::warn("content filter on {} unavailable: filtering requests locally", dds::kRequestTopic);
-    fdds::TopicDescription* req_desc = req_filtered ? static_cast<fdds::TopicDescription*>(req_filtered)
-                                                    : static_cast<fdds::TopicDescription*>(req_topic);
+    // Requests routed to another server are dropped in on_data_available (no SQL content filter: it needs type
+    // objects, which other vendors reject).
+    fdds::TopicDescription* req_desc = req_topic;
     accepting = true;
     req_reader = sub->create_datareader(req_desc, dds::rpc_reader_qos(), this);
     if (!status_writer || !rep_writer || !req_reader) {

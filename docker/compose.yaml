@@ -1,0 +1,48 @@
+# c2g server + demo client. Both use host networking and IPC so that the loopback-only DDS defaults
+# (DESIGN.md section 2) work unchanged across containers: traffic stays on this machine.
+#   docker compose -f docker/compose.yaml up --build
+# Optional discovery server (for networks without multicast, or across machines):
+#   docker compose -f docker/compose.yaml --profile discovery up --build
+# then both services read docker/fastdds_discovery_client.xml (see docs/service.md).
+name: c2g
+services:
+  server:
+    build: {context: .., dockerfile: docker/Dockerfile}
+    image: c2g:latest
+    network_mode: host
+    ipc: host
+    environment:
+      C2G_DOMAIN_ID: "${C2G_DOMAIN_ID:-0}"
+    command: ["c2g", "serve", "--robots-dir", "/opt/c2g/share/c2g/models/robots",
+              "--models-dir", "/opt/c2g/share/c2g/models", "--config", "/etc/c2g/server.yaml"]
+    volumes:
+      - ./server.yaml:/etc/c2g/server.yaml:ro
+      - ./fastdds_discovery_client.xml:/etc/c2g/fastdds_discovery_client.xml:ro
+    stop_signal: SIGTERM
+    stop_grace_period: 10s
+
+  demo:
+    image: c2g:latest
+    depends_on: [server]
+    network_mode: host
+    ipc: host
+    environment:
+      C2G_DOMAIN_ID: "${C2G_DOMAIN_ID:-0}"
+    # Uploads a workspace to the server, then plans on it (waits up to 30 s for the server to announce itself).
+    entrypoint: ["/bin/sh", "-c"]
+    command:
+      - >-
+        c2g load --robot models/robots/planar2.yaml --workspace "$${C2G_DEMO_WORKSPACE:-models/demo/planar2_demo.png}"
+        --connect-timeout 30 &&
+        c2g plan --robot models/robots/planar2.yaml --workspace "$${C2G_DEMO_WORKSPACE:-models/demo/planar2_demo.png}"
+        --start 1.57,0 --goal -1.57,0.5 --planner astar --json
+
+  discovery:
+    profiles: [discovery]
+    image: c2g:latest
+    network_mode: host
+    # Fast DDS discovery server (Debian ships no `fastdds` tool: c2g-discovery is ours); server and demo then
+    # start with FASTRTPS_DEFAULT_PROFILES_FILE=/etc/c2g/fastdds_discovery_client.xml (see docs/service.md).
+    command: ["c2g-discovery", "--profile", "/etc/c2g/fastdds_discovery_server.xml"]
+    volumes:
+      - ./fastdds_discovery_server.xml:/etc/c2g/fastdds_discovery_server.xml:ro
