@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,14 +24,22 @@ extern char** environ;
 
 namespace c2g::test {
 
-// C2G_DOMAIN_ID when set (the caller keeps runs apart), otherwise a random domain per test process so that
-// parallel ctest runs never see each other's servers.
+// C2G_DOMAIN_ID when set (the caller keeps runs apart), otherwise a random domain per test process, held with
+// an flock on /tmp/c2g-domain-N.lock for the life of the process so that concurrent test processes (ctest -j,
+// other checkouts) never share one.
 inline int test_domain() {
   static int domain = [] {
     const char* env = std::getenv("C2G_DOMAIN_ID");
     if (env && *env) return std::atoi(env);
     std::random_device rd;
     std::mt19937 rng(rd() ^ static_cast<unsigned>(::getpid()));
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      int d = static_cast<int>(1 + rng() % 200);
+      std::string lock = "/tmp/c2g-domain-" + std::to_string(d) + ".lock";
+      int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0666);
+      if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd stays open: the lock is ours
+      if (fd >= 0) ::close(fd);
+    }
     return static_cast<int>(1 + rng() % 200);
   }();
   return domain;

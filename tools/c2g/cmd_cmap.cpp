@@ -7,6 +7,9 @@
 #include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
 #include "scene_options.hpp"
+#ifdef C2G_WITH_SERVICE
+#include "remote.hpp"
+#endif
 
 namespace c2g::tool {
 
@@ -20,15 +23,34 @@ void register_cmap(CLI::App& app, Registry& reg) {
   cmd->add_option("--png", *png, "also render the C-map to this PNG");
   cmd->add_flag("--reference", *reference, "use the exact FCL reference builder instead of the fast table");
   cmd->add_flag("--local", *local, "build in this process");
+#ifdef C2G_WITH_SERVICE
+  // Without --local (or --reference) a running server builds the (centre-state) C-map.
+  auto ro = std::make_shared<RemoteOptions>();
+  ro->add_for_fallback(cmd);
+#endif
   reg.push_back({cmd, [=] {
-                   auto scene = so->load();
                    Timer t;
-                   const CMap m = *reference ? build_cmap_reference(scene->robot(), scene->checker()) : scene->cmap();
+                   CMap m;
+                   bool done = false;
+#ifdef C2G_WITH_SERVICE
+                   if (!*local && !*reference) {
+                     if (auto client = ro->try_connect()) {
+                       t.reset();  // time the load and C-map request, not discovery
+                       m = remote_cmap(*client, *so, *ro);
+                       done = true;
+                     }
+                   }
+#endif
+                   if (!done) {
+                     auto scene = so->load();
+                     t.reset();
+                     m = *reference ? build_cmap_reference(scene->robot(), scene->checker()) : scene->cmap();
+                   }
                    const double ms = t.ms();
                    write_npy_u8(*out, m.cells, m.n);
                    if (!png->empty()) render_cmap_png(*png, m);
                    std::cerr << "C-map " << m.total() << " cells, " << 100.0 * m.free_fraction() << "% free, built in "
-                             << ms << " ms (" << (*reference ? "reference" : "fast") << ")\n";
+                             << ms << " ms (" << (*reference ? "reference" : done ? "server" : "fast") << ")\n";
                    return 0;
                  }});
 }

@@ -5,6 +5,9 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "scene_options.hpp"
+#ifdef C2G_WITH_SERVICE
+#include "remote.hpp"
+#endif
 
 namespace c2g::tool {
 
@@ -25,17 +28,34 @@ void register_plan(CLI::App& app, Registry& reg) {
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
+#ifdef C2G_WITH_SERVICE
+  // Without --local (and without --model, which only this process has) a running server plans.
+  auto ro = std::make_shared<RemoteOptions>();
+  ro->add_for_fallback(cmd);
+#endif
   reg.push_back({cmd, [=] {
                    PlanResult r;
                    std::shared_ptr<PlanningScene> scene;
                    try {
-                     scene = so->load();
                      PlanRequest req;
                      req.start = parse_config(*start, "--start");
                      req.goal = parse_config(*goal, "--goal");
                      req.planner = *planner;
                      req.options.timeout_s = *timeout;
-                     r = scene->plan(req);
+                     bool done = false;
+#ifdef C2G_WITH_SERVICE
+                     if (!*local && so->model.empty()) {
+                       if (auto client = ro->try_connect()) {
+                         r = remote_plan(*client, *so, *ro, req.start, req.goal, *planner, *timeout);
+                         done = true;
+                         if (!png->empty()) scene = so->load();  // rendering needs the scene here
+                       }
+                     }
+#endif
+                     if (!done) {
+                       scene = so->load();
+                       r = scene->plan(req);
+                     }
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;
                      r.message = e.what();

@@ -3,12 +3,15 @@
 // Header-only so that builds without the service (C2G_BUILD_SERVICE=OFF) need not exclude a source file.
 #include <CLI/CLI.hpp>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
 
 #include "c2g/client/client.hpp"
+#include "c2g/cmap/cmap.hpp"
 #include "c2g/common/status.hpp"
+#include "c2g/planning/planning_scene.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "scene_options.hpp"
 
@@ -20,6 +23,7 @@ struct RemoteOptions {
   double connect_timeout_s = 10.0;
   double call_timeout_s = 120.0;
   bool send_path = false;
+  bool require = false;  // --remote: no fallback to the in-process path
 
   void add(CLI::App* app) {
     app->add_option("--domain", domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
@@ -27,6 +31,26 @@ struct RemoteOptions {
     app->add_option("--connect-timeout", connect_timeout_s, "seconds to wait for a server")->capture_default_str();
     app->add_option("--call-timeout", call_timeout_s, "seconds to wait for a reply")->capture_default_str();
     app->add_flag("--send-path", send_path, "send the workspace path (read by the server) instead of its bytes");
+  }
+  // For plan/cmap: a server is used when one answers within --connect-timeout, else the command runs in-process
+  // (with a note on stderr) unless --remote is given.
+  void add_for_fallback(CLI::App* app) {
+    connect_timeout_s = 1.5;
+    add(app);
+    app->add_flag("--remote", require, "fail instead of running in-process when no server answers");
+  }
+
+  // nullptr when no server answered and the caller may fall back; throws InputError when --remote was given.
+  std::unique_ptr<Client> try_connect() const {
+    ClientOptions o;
+    o.dds.domain = domain;
+    o.server_id = server;
+    o.request_timeout_s = call_timeout_s;
+    auto c = std::make_unique<Client>(o);
+    if (c->connect(connect_timeout_s)) return c;
+    if (require) throw InputError(c->last_error());
+    std::cerr << "note: no c2g server answered within " << connect_timeout_s << " s; running in this process\n";
+    return nullptr;
   }
 
   // Throws InputError when no server answers.
@@ -84,6 +108,52 @@ inline std::string remote_load(Client& client, SceneOptions& so, const RemoteOpt
     throw InputError(std::string("load failed: ") + wire_status_name(r.status) + ": " + r.message);
   }
   return r.workspace_id;
+}
+
+// A server's answer to one plan, as the engine's result type (so that the tool prints it the same way).
+inline PlanResult to_plan_result(const PlanReply& r, const std::string& planner) {
+  PlanResult out;
+  const GoalResult* g = r.results.empty() ? nullptr : &r.results[0];
+  WireStatus ws = g ? g->status : r.status;
+  if (!status_from_string(wire_status_name(ws), &out.status)) out.status = Status::kInternalError;
+  out.message = g ? g->message : r.message;
+  if (out.message.empty() && !g) out.message = r.message;
+  out.planner = g && !g->planner.empty() ? g->planner : planner;
+  if (g) {
+    for (const auto& q : g->trajectory) out.trajectory.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
+    out.length = g->length;
+    out.verified = g->verified;
+    out.repaired = g->repaired;
+    out.time_ms = g->time_ms;
+  }
+  out.time_ms["round_trip"] = r.round_trip_ms;
+  return out;
+}
+
+inline PlanResult remote_plan(Client& client, SceneOptions& so, const RemoteOptions& ro, const Config& start,
+                              const Config& goal, const std::string& planner, double timeout_s) {
+  std::string ws = remote_load(client, so, ro);
+  PlanParams p;
+  p.planner = planner;
+  p.timeout_s = timeout_s;
+  p.call_timeout_s = ro.call_timeout_s;
+  PlanReply r = client.plan(ws, std::vector<double>(start.data(), start.data() + start.size()),
+                            {std::vector<double>(goal.data(), goal.data() + goal.size())}, p);
+  return to_plan_result(r, planner);
+}
+
+// The server's centre-state C-map; throws InputError with the server's message on failure.
+inline CMap remote_cmap(Client& client, SceneOptions& so, const RemoteOptions& ro) {
+  std::string ws = remote_load(client, so, ro);
+  CMapReply r = client.cmap(ws, ro.call_timeout_s);
+  if (r.status != WireStatus::STATUS_OK) {
+    throw InputError(std::string("cmap failed: ") + wire_status_name(r.status) + ": " + r.message);
+  }
+  CMap m;
+  m.n = r.shape;
+  m.cells = std::move(r.cells);
+  for (std::size_t j = 0; j < r.min.size() && j < r.max.size(); ++j) m.limits.push_back({r.min[j], r.max[j]});
+  return m;
 }
 
 }  // namespace c2g::tool
