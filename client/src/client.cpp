@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -115,6 +116,7 @@ struct Client::Impl {
   int writer_matched = 0;
   int reader_matched = 0;
   uint64_t next_request = 1;
+  std::atomic<uint64_t> foreign{0};
   std::map<uint64_t, std::optional<Reply>> pending;
   std::map<std::string, ServerInfo> servers;                       // by server_id
   std::map<fdds::InstanceHandle_t, std::string> server_by_handle;  // to drop servers that went away
@@ -142,7 +144,8 @@ struct Client::Impl {
     fdds::SampleInfo info;
     Reply rep;
     while (r->take_next_sample(&rep, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && rep.client_id() == client_id) {  // every client sees every reply
+      if (info.valid_data && rep.client_id() != client_id) ++foreign;
+      if (info.valid_data && rep.client_id() == client_id) {
         std::lock_guard<std::mutex> lk(mu);
         auto it = pending.find(rep.request_id());
         if (it != pending.end() && !it->second) {
@@ -237,8 +240,10 @@ bool Client::connect(double timeout_s) {
       error_ = "cannot create DDS topics";
       return false;
     }
-    // Every client reads every reply and keeps its own: Fast DDS's SQL content filters need type objects,
-    // which other vendors reject (DESIGN.md section 4), so no ContentFilteredTopic here.
+    // Every client reads every reply and keeps its own (take_replies). No content filter: Fast DDS's SQL filter
+    // needs type objects (which other vendors reject), and with a filter of our own, Fast DDS 2.9's writer-side
+    // filtering lost fragmented samples (> 64 kB) whenever another matched reader filtered them out (measured
+    // here; eProsima/Fast-DDS issue #6017).
     fdds::TopicDescription* rep_desc = im.rep_topic;
     // Reply reader before the request writer: a server only answers once it has matched our reader.
     im.reply_reader = im.sub->create_datareader(rep_desc, dds::rpc_reader_qos(), &im.reply_listener);
@@ -273,6 +278,8 @@ std::vector<ServerInfo> Client::servers() const {
   for (const auto& id : impl_->live_servers_locked()) out.push_back(impl_->servers.at(id));
   return out;
 }
+
+uint64_t Client::foreign_replies() const { return impl_->foreign.load(); }
 
 std::string Client::route(const std::string& key) const {
   std::lock_guard<std::mutex> lk(impl_->mu);

@@ -174,7 +174,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
   std::map<std::string, std::string> robot_texts;
   std::map<std::string, std::shared_ptr<const LearnedModel>> models;  // null = none or failed
 
-  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0};
+  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0};
 
   explicit Impl(ServerConfig c) : cfg(std::move(c)), cache(cfg.cache_bytes) {
     id = cfg.id.empty() ? default_server_id() : cfg.id;
@@ -204,7 +204,10 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
       auto req = std::make_shared<Request>();
       if (r->take_next_sample(req.get(), &info) != ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
-      if (!req->server_id().empty() && req->server_id() != id) continue;  // routed to another server
+      if (!req->server_id().empty() && req->server_id() != id) {  // routed to another server
+        ++n_foreign;
+        continue;
+      }
       GuidPrefix_t prefix = eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle).guidPrefix;
       dispatch(std::move(req), prefix);
     }
@@ -613,6 +616,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     st.replies_ok(n_ok);
     st.replies_error(n_error);
     st.duplicates(n_duplicates);
+    st.foreign(n_foreign);
     CacheStats cs = cache.stats();
     st.cache_hits(cs.hits);
     st.cache_misses(cs.misses);
@@ -669,8 +673,8 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     load_pool.start(cfg.load_workers);
     status_writer = pub->create_datawriter(status_topic, dds::status_writer_qos());
     rep_writer = pub->create_datawriter(rep_topic, dds::rpc_writer_qos(), this);
-    // Requests routed to another server are dropped in on_data_available (no SQL content filter: it needs type
-    // objects, which other vendors reject).
+    // Requests routed to another server are dropped in on_data_available(); no content filter (see the reply
+    // reader in client.cpp: Fast DDS 2.9 lost fragmented samples with writer-side filtering).
     fdds::TopicDescription* req_desc = req_topic;
     accepting = true;
     req_reader = sub->create_datareader(req_desc, dds::rpc_reader_qos(), this);

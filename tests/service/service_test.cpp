@@ -158,6 +158,31 @@ TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
   EXPECT_EQ(ok.load(), kClients * kRequests);
 }
 
+// A reply of a few hundred kB (fragmented) reaches its client while other clients' readers are matched too, and
+// they drop it (Fast DDS 2.9 lost such samples when its writers filtered them: no content filters).
+TEST_F(Service, LargeReplyWithOtherClientsConnected) {
+  Client other1(client_options()), other2(client_options());
+  ASSERT_TRUE(other1.connect(20.0)) << other1.last_error();
+  ASSERT_TRUE(other2.connect(20.0)) << other2.last_error();
+  auto ws = client_->load_workspace(planar_upload(9, 0));
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  std::vector<std::vector<double>> goals;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int i = 0; i < 400; ++i) goals.push_back({u(rng), u(rng)});
+  PlanParams p;
+  p.smooth = false;  // grid paths: many waypoints
+  auto r = client_->plan(ws.workspace_id, {0.1, 0.2}, goals, p);
+  ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+  ASSERT_EQ(r.results.size(), goals.size());
+  std::size_t waypoints = 0;
+  for (const auto& g : r.results) waypoints += g.trajectory.size();
+  EXPECT_GT(waypoints * 2 * sizeof(double), 100u * 1024u);  // the reply really was large
+  EXPECT_EQ(r.results.back().trajectory.back(), goals.back());
+  // The other clients saw the reply and dropped it; their own calls are unaffected.
+  EXPECT_GE(other1.foreign_replies() + other2.foreign_replies(), 1u);
+}
+
 TEST_F(Service, UnknownWorkspace) {
   auto r = client_->plan("ws-0123456789abcdef0123456789abcdef", {0, 0}, {{1, 1}}, {});
   EXPECT_EQ(r.status, S::STATUS_UNKNOWN_WORKSPACE);
@@ -328,7 +353,10 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
     for (const auto& e : s.status.cache()) (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
   }
   EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
-  for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
+  // Requests routed to one server also reach the other (no content filter), which drops them.
+  uint64_t foreign = 0;
+  for (const auto& s : other.servers()) foreign += s.status.foreign();
+  EXPECT_GT(foreign, 0u);  for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
 }
 
 }  // namespace

@@ -132,6 +132,8 @@ class Client {
 
   // Servers that announced themselves recently on the status topic (newest status of each).
   std::vector<ServerInfo> servers() const;
+  // Reply samples for other clients that reached this one (0 when the servers filter for us).
+  uint64_t foreign_replies() const;
   // The server a key (workspace id or upload key) is routed to; "" when no server is known.
   std::string route(const std::string& key) const;
   // Low level: sends `req` (client_id and request_id are filled in) and waits for its reply, re-sending it
