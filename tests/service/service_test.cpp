@@ -183,6 +183,34 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   EXPECT_GE(other1.foreign_replies() + other2.foreign_replies(), 1u);
 }
 
+// Workspace loads run on their own worker: warm queries of another client keep their latency during a slow load.
+TEST_F(Service, SlowColdLoadDoesNotStallWarmQueries) {
+  auto warm = client_->load_workspace(box_upload());
+  ASSERT_EQ(warm.status, S::STATUS_OK) << warm.message;
+  // 1620 x 1620 pixels at 1/1620 m: the engine's fast C-map builder needs seconds for it.
+  WorkspaceUpload slow;
+  slow.robot = "planar2";
+  slow.kind = "image";
+  slow.name = "fine.pgm";
+  slow.data = pgm_image(1620, 5, 4, 60);
+  slow.mpp = 1.0 / 1620.0;
+  Client loader(client_options());
+  ASSERT_TRUE(loader.connect(20.0)) << loader.last_error();
+  // A short call budget: the test only needs the load to be under way (it ends in a timeout on the client).
+  auto pending = std::async(std::launch::async, [&] { return loader.load_workspace(slow, 4.0); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));  // upload arrived, load under way
+  double worst_ms = 0;
+  for (int i = 0; i < 20; ++i) {
+    auto r = client_->plan(warm.workspace_id, {kPi / 2, 0}, {{kPi - 0.01 * i, 0.1}}, {});
+    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    worst_ms = std::max(worst_ms, r.round_trip_ms);
+  }
+  bool load_still_running = pending.wait_for(std::chrono::seconds(0)) == std::future_status::timeout;
+  std::printf("warm plans during a cold load: worst %.1f ms; load still running: %d\n", worst_ms, load_still_running);
+  EXPECT_TRUE(load_still_running) << "the load finished too early to show anything";
+  EXPECT_LT(worst_ms, 1000.0);
+}
+
 TEST_F(Service, UnknownWorkspace) {
   auto r = client_->plan("ws-0123456789abcdef0123456789abcdef", {0, 0}, {{1, 1}}, {});
   EXPECT_EQ(r.status, S::STATUS_UNKNOWN_WORKSPACE);
