@@ -35,7 +35,9 @@ struct RemoteOptions {
   // For plan/cmap: a server is used when one answers within --connect-timeout, else the command runs in-process
   // (with a note on stderr) unless --remote is given.
   void add_for_fallback(CLI::App* app) {
-    connect_timeout_s = 1.5;
+    // Discovery on loopback takes 0.1-1 s here (Fast DDS resends endpoint data once a second); a miss only means
+    // planning in this process.
+    connect_timeout_s = 2.0;
     add(app);
     app->add_flag("--remote", require, "fail instead of running in-process when no server answers");
   }
