@@ -6,7 +6,7 @@ include(GoogleTest)
 add_executable(service_unit_test service_unit_test.cpp)
 target_link_libraries(service_unit_test PRIVATE c2g_server c2g_client GTest::gtest_main)
 target_compile_options(service_unit_test PRIVATE ${C2G_WARNINGS})
-gtest_discover_tests(service_unit_test)
+gtest_discover_tests(service_unit_test PROPERTIES LABELS service)
 
 add_executable(service_test service_test.cpp)
 target_link_libraries(service_test PRIVATE c2g_client GTest::gtest_main)
