@@ -15,7 +15,8 @@ RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DC2G_BUILD_TESTS=O
     && cmake --install /build --prefix /opt/c2g --component c2g_client \
     && install -D /build/bin/c2g /opt/c2g/bin/c2g && install -D /build/bin/c2g-server /opt/c2g/bin/c2g-server \
     && install -D /build/bin/c2g-discovery /opt/c2g/bin/c2g-discovery \
-    && mkdir -p /opt/c2g/share/c2g && cp -r models /opt/c2g/share/c2g/models
+    && mkdir -p /opt/c2g/share/c2g && cp -r models /opt/c2g/share/c2g/models \
+    && install -m 755 docker/demo.sh /opt/c2g/share/c2g/demo.sh
 
 FROM debian:12-slim AS runtime
 ENV DEBIAN_FRONTEND=noninteractive

@@ -28,14 +28,8 @@ services:
     ipc: host
     environment:
       C2G_DOMAIN_ID: "${C2G_DOMAIN_ID:-0}"
-    # Uploads a workspace to the server, then plans on it (waits up to 30 s for the server to announce itself).
-    entrypoint: ["/bin/sh", "-c"]
-    command:
-      - >-
-        c2g load --robot models/robots/planar2.yaml --workspace "$${C2G_DEMO_WORKSPACE:-models/demo/planar2_demo.png}"
-        --connect-timeout 30 &&
-        c2g plan --robot models/robots/planar2.yaml --workspace "$${C2G_DEMO_WORKSPACE:-models/demo/planar2_demo.png}"
-        --start 1.57,0 --goal -1.57,0.5 --planner astar --json
+    # Makes a random workspace, uploads it to the server and plans on it there (waits up to 30 s for the server).
+    command: ["/opt/c2g/share/c2g/demo.sh"]
 
   discovery:
     profiles: [discovery]

@@ -51,6 +51,9 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
   const char* env_profile = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   bool use_profile = !opt.localhost_only || !opt.profile_file.empty() || (env_profile && *env_profile);
 
+  // Reads FASTRTPS_DEFAULT_PROFILES_FILE now: otherwise get_default_participant_qos() returns the built-in defaults
+  // (multicast discovery on every interface) and the profile is silently ignored.
+  factory->load_profiles();
   DomainParticipantQos qos;
   factory->get_default_participant_qos(qos);  // the XML default profile when one is loaded
   qos.name(opt.name);
