@@ -381,10 +381,9 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
     for (const auto& e : s.status.cache()) (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
   }
   EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
-  // Requests routed to one server also reach the other (no content filter), which drops them.
-  uint64_t foreign = 0;
-  for (const auto& s : other.servers()) foreign += s.status.foreign();
-  EXPECT_GT(foreign, 0u);  for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
+  // Requests travel in the chosen server's partition: the other one never receives them.
+  for (const auto& s : other.servers()) EXPECT_EQ(s.status.foreign(), 0u) << s.status.server_id();
+  for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
 }
 
 }  // namespace

@@ -32,6 +32,8 @@ void register_train(CLI::App& app, Registry& reg) {
   cmd->add_option("--batch", opt->batch, "workspaces per step")->capture_default_str();
   cmd->add_option("--points", opt->data.points, "labelled configurations per workspace")->capture_default_str();
   cmd->add_option("--lr", opt->lr, "Adam learning rate (cosine decay to 5%)")->capture_default_str();
+  cmd->add_option("--generator-lr-scale", opt->generator_lr_scale, "learning-rate factor of the weight generator")
+      ->capture_default_str();
   cmd->add_option("--seed", opt->seed, "seed of the training workspaces")->capture_default_str();
   cmd->add_option("--val-seed", opt->val_seed, "seed of the held-out validation workspaces")->capture_default_str();
   cmd->add_option("--val-samples", opt->val_samples, "held-out validation workspaces")->capture_default_str();

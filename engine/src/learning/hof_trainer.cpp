@@ -133,7 +133,16 @@ TrainReport train_hof(const TrainOptions& opt) {
   torch::manual_seed(opt.seed);
   const HofSpec spec = make_hof_spec(*robot, opt.arch);
   HofNet net(spec);
-  torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(opt.lr));
+  // The weight generator (fc2) fans out to every weight of the c2g MLP: at the trunk's learning rate its updates
+  // swamp the generated weights with noise, so it trains with a smaller rate (measured: validation loss stalls
+  // at the level of a goal-distance function otherwise).
+  std::vector<torch::Tensor> generator, rest;
+  for (const auto& p : net->named_parameters())
+    (p.key().rfind("fc2", 0) == 0 ? generator : rest).push_back(p.value());
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(rest, std::make_unique<torch::optim::AdamOptions>(opt.lr));
+  groups.emplace_back(generator, std::make_unique<torch::optim::AdamOptions>(opt.lr * opt.generator_lr_scale));
+  torch::optim::Adam adam(groups, torch::optim::AdamOptions(opt.lr));
   std::filesystem::create_directories(opt.out_dir);
   const std::string ckpt = opt.out_dir + "/checkpoint";
   TrainReport report;
@@ -182,7 +191,9 @@ TrainReport train_hof(const TrainOptions& opt) {
     if (opt.time_limit_min > 0) frac = std::max(frac, timer.ms() / (opt.time_limit_min * 60000.0));
     frac = std::min(frac, 1.0);
     const double lr = opt.lr * (0.05 + 0.95 * 0.5 * (1 + std::cos(M_PI * frac)));  // cosine decay to 5%
-    for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    for (std::size_t g = 0; g < adam.param_groups().size(); ++g)
+      static_cast<torch::optim::AdamOptions&>(adam.param_groups()[g].options())
+          .lr(g == 1 ? lr * opt.generator_lr_scale : lr);
     Timer phase;
     const Batch b = make_batch(spec, stream.pop(), opt.data.points);
     wait_ms += phase.ms();

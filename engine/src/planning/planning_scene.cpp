@@ -146,6 +146,18 @@ PlanResult PlanningScene::plan(const PlanRequest& req) {
   Timer total;
   PlanResult res;
   try {
+    res = plan_checked(req);
+  } catch (const std::exception& e) {
+    res = fail(Status::kInternalError, std::string("internal error: ") + e.what());
+  }
+  if (res.planner.empty()) res.planner = req.planner;
+  res.time_ms["total"] = total.ms();
+  return res;
+}
+
+PlanResult PlanningScene::plan_checked(const PlanRequest& req) {
+  PlanResult res;
+  {
     auto planner = make_planner(req.planner);
     if (!planner) {
       std::string names;
@@ -198,10 +210,7 @@ PlanResult PlanningScene::plan(const PlanRequest& req) {
     }
     res.trajectory = std::move(out.path);
     res.length = path_length(res.trajectory);
-  } catch (const std::exception& e) {
-    res = fail(Status::kInternalError, std::string("internal error: ") + e.what());
   }
-  res.time_ms["total"] = total.ms();
   return res;
 }
 

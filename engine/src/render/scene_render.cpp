@@ -92,12 +92,24 @@ cv::Mat workspace_image(PlanningScene& scene, const Path& path, bool side) {
                       px(Eigen::Vector3d(bhi.x(), side ? bhi.y() : blo.y(), side ? blo.z() : bhi.z())),
                       cv::Scalar(90, 90, 90), cv::FILLED);
       }
-  const int poses = std::min<int>(8, static_cast<int>(path.size()));
+  // Eight poses at equal joint-space arc length along the path, blue (start) to red (goal).
+  const double total = path_length(path);
+  const int poses = path.size() < 2 ? static_cast<int>(path.size()) : 8;
   for (int k = 0; k < poses; ++k) {
-    const std::size_t i = poses == 1 ? 0 : static_cast<std::size_t>(k) * (path.size() - 1) / static_cast<std::size_t>(poses - 1);
     const double t = poses == 1 ? 0 : static_cast<double>(k) / (poses - 1);
+    Config q = path.front();
+    double walked = 0, want = t * total;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const double seg = (path[i] - path[i - 1]).norm();
+      if (walked + seg >= want || i + 1 == path.size()) {
+        const double u = seg > 0 ? std::clamp((want - walked) / seg, 0.0, 1.0) : 0.0;
+        q = path[i - 1] + u * (path[i] - path[i - 1]);
+        break;
+      }
+      walked += seg;
+    }
     const cv::Scalar color(255 * (1 - t), 60, 255 * t);
-    for (const auto& c : scene.robot().bodies(path[i])) {
+    for (const auto& c : scene.robot().bodies(q)) {
       const int r = std::max(1, static_cast<int>(c.radius / span * kPanel));
       cv::line(img, px(c.a), px(c.b), color, 2 * r, cv::LINE_AA);
     }
@@ -157,7 +169,8 @@ void render_scene_png(const std::string& path, PlanningScene& scene, const Path&
     cv::Mat img = field_image(m, &field.cost);
     draw_path_cmap(img, m, trajectory, goal);
     panels.push_back(img);
-    titles.push_back(m.dims() == 3 ? "Dijkstra cost-to-go (min over q2)" : "Dijkstra cost-to-go, C-map, path");
+    titles.push_back(m.dims() == 3 ? "Dijkstra cost-to-go, min over q2 (red: near goal)"
+                                   : "Dijkstra cost-to-go (red: near goal), path");
     if (auto fn = scene.model() ? scene.c2g_function(goal) : nullptr) {
       std::vector<float> learned(m.total());
       for (std::size_t c = 0; c < m.total(); ++c) learned[c] = static_cast<float>(fn->value(m.center(c)));

@@ -23,6 +23,7 @@ struct TrainOptions {
   int steps = 20000;
   int batch = 16;
   double lr = 1e-3;
+  double generator_lr_scale = 0.05;  // learning-rate factor of the layer that generates the MLP weights
   std::uint64_t seed = 1;            // training stream
   std::uint64_t val_seed = 900001;   // held-out workspaces, never used for training
   int val_samples = 64;

@@ -66,6 +66,7 @@ class PlanningScene {
   std::size_t memory_bytes();
 
  private:
+  PlanResult plan_checked(const PlanRequest& req);  // plan() without the catch-all and total time
   std::shared_ptr<const RobotModel> robot_;
   Workspace ws_;
   std::unique_ptr<CollisionChecker> checker_;

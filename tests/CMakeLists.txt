@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared helpers for tests (temporary directories, random scenes).
+add_library(c2g_test_support STATIC support/test_support.cpp)
+target_include_directories(c2g_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(c2g_test_support PUBLIC c2g_engine GTest::gtest)
+target_compile_options(c2g_test_support PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(c2g_test_support PRIVATE C2G_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(c2g_test name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${C2G_WARNINGS})
+  target_link_libraries(${name} PRIVATE c2g_test_support c2g_engine GTest::gtest_main octomap octomath
+                                        opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
+  target_include_directories(${name} SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             C2G_BIN="$<TARGET_FILE:c2g>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+c2g_test(test_robot engine/test_robot.cpp)
+c2g_test(test_workspace engine/test_workspace.cpp)
+c2g_test(test_cmap engine/test_cmap.cpp)
+c2g_test(test_dijkstra engine/test_dijkstra.cpp)
+c2g_test(test_planners engine/test_planners.cpp)
+c2g_test(test_tool engine/test_tool.cpp)
+add_dependencies(test_tool c2g)
+
+c2g_test(test_learning learning/test_learning.cpp)
+target_include_directories(test_learning PRIVATE ${PROJECT_SOURCE_DIR}/engine/src/learning)
+target_include_directories(test_learning SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(test_learning PRIVATE ${TORCH_LIBRARIES})
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt AND TARGET c2g_server)
+  add_subdirectory(service)
+endif()

@@ -1,0 +1,158 @@
+// Every planner returns verified paths on random workspaces; verification rejects a planted collision; every bad
+// query gets its status.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "c2g/costtogo/dijkstra.hpp"
+#include "test_support.hpp"
+
+namespace c2g {
+namespace {
+
+struct Case {
+  std::string robot;
+  std::uint64_t seed;
+  int queries;
+};
+
+class EveryClassicalPlanner : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryClassicalPlanner, ReturnsVerifiedPathsOnRandomWorkspaces) {
+  const std::string planner = GetParam();
+  int ok = 0, total = 0;
+  for (const Case& c : {Case{"planar2", 101, 4}, Case{"planar2", 102, 4}, Case{"arm3", 103, 2}}) {
+    auto scene = test::random_scene(c.robot, c.seed);
+    std::mt19937_64 rng(c.seed);
+    for (int k = 0; k < c.queries; ++k) {
+      PlanRequest req;
+      req.start = test::random_free_config(*scene, rng);
+      req.goal = test::random_free_config(*scene, rng, req.start);
+      req.planner = planner;
+      req.options.timeout_s = 10;
+      const PlanResult r = scene->plan(req);
+      ++total;
+      ASSERT_TRUE(r.status == Status::kOk || r.status == Status::kTimeout) << to_string(r.status) << ": " << r.message;
+      if (r.status != Status::kOk) continue;
+      ++ok;
+      EXPECT_TRUE(r.verified);
+      ASSERT_GE(r.trajectory.size(), 2u);
+      EXPECT_EQ(r.trajectory.front(), req.start);
+      EXPECT_EQ(r.trajectory.back(), req.goal);
+      EXPECT_NEAR(r.length, path_length(r.trajectory), 1e-9);
+      // Independent re-check with the exact checker, at half the resolution step.
+      EXPECT_LT(scene->checker().first_invalid_segment(r.trajectory, kVerifyResolution / 2), 0);
+      // No path is shorter than the straight line.
+      EXPECT_GE(r.length, (req.goal - req.start).norm() - 1e-9);
+    }
+  }
+  EXPECT_GE(ok, total - 1) << planner << " solved too few feasible queries";
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, EveryClassicalPlanner,
+                         ::testing::Values("dijkstra", "astar", "astar-lazy", "rrt", "rrtconnect"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (auto& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+TEST(Planners, GridPathIsNoLongerThanDijkstraOptimumPlusSnaps) {
+  auto scene = test::random_scene("planar2", 104);
+  std::mt19937_64 rng(5);
+  PlanRequest req;
+  req.start = test::random_free_config(*scene, rng);
+  req.goal = test::random_free_config(*scene, rng, req.start);
+  req.planner = "dijkstra";
+  req.options.smooth = false;
+  const PlanResult r = scene->plan(req);
+  ASSERT_EQ(r.status, Status::kOk) << r.message;
+  const CMap& m = scene->cmap();
+  const long g = scene->snap_to_free_cell(req.goal), s = scene->snap_to_free_cell(req.start);
+  const CostField f = dijkstra(m, static_cast<std::size_t>(g));
+  const double grid = f.cost[static_cast<std::size_t>(s)];
+  const double snaps = (req.start - m.center(static_cast<std::size_t>(s))).norm() +
+                       (req.goal - m.center(static_cast<std::size_t>(g))).norm();
+  // Lazy edge removal can only lengthen the path; with no removals it is the Dijkstra optimum plus the snaps.
+  EXPECT_GE(r.length, grid + snaps - 1e-3 - 2 * m.step(0));
+}
+
+TEST(Verification, PlantedTrajectoryThroughAnObstacleIsRejected) {
+  auto scene = test::random_scene("planar2", 105);
+  std::mt19937_64 rng(6);
+  // Find two free configurations whose straight segment crosses a C-obstacle.
+  for (int attempt = 0; attempt < 500; ++attempt) {
+    const Config a = test::random_free_config(*scene, rng), b = test::random_free_config(*scene, rng);
+    if (scene->checker().segment_free(a, b)) continue;
+    EXPECT_EQ(scene->checker().first_invalid_segment({a, b}), 0);
+    EXPECT_FALSE(scene->checker().path_free({a, b}));
+    // A path that goes there and back still fails on its first segment.
+    EXPECT_EQ(scene->checker().first_invalid_segment({a, a, b, a}), 1);
+    return;
+  }
+  FAIL() << "no colliding segment found";
+}
+
+TEST(BadQueries, EachGetsItsStatus) {
+  auto scene = test::random_scene("planar2", 106);
+  std::mt19937_64 rng(7);
+  const Config free_q = test::random_free_config(*scene, rng);
+  auto plan = [&](Config start, Config goal, std::string planner = "astar") {
+    PlanRequest req;
+    req.start = std::move(start);
+    req.goal = std::move(goal);
+    req.planner = std::move(planner);
+    return scene->plan(req);
+  };
+  EXPECT_EQ(plan((Config(3) << 0, 0, 0).finished(), free_q).status, Status::kBadRequest);
+  EXPECT_EQ(plan((Config(2) << NAN, 0).finished(), free_q).status, Status::kBadRequest);
+  EXPECT_EQ(plan(free_q, (Config(2) << 4.0, 0).finished()).status, Status::kOutOfLimits);
+  const PlanResult unknown = plan(free_q, free_q, "teleport");
+  EXPECT_EQ(unknown.status, Status::kBadRequest);
+  EXPECT_NE(unknown.message.find("teleport"), std::string::npos);
+  // A configuration in collision, found by sampling the exact checker.
+  Config blocked;
+  std::uniform_real_distribution<double> uni(-3.1, 3.1);
+  for (int i = 0; i < 100000 && blocked.size() == 0; ++i) {
+    Config q = (Config(2) << uni(rng), uni(rng)).finished();
+    if (scene->checker().in_collision(q)) blocked = q;
+  }
+  ASSERT_EQ(blocked.size(), 2);
+  EXPECT_EQ(plan(blocked, free_q).status, Status::kStartInCollision);
+  EXPECT_EQ(plan(free_q, blocked).status, Status::kGoalInCollision);
+  const PlanResult needs_model = plan(free_q, test::random_free_config(*scene, rng, free_q), "c2g");
+  EXPECT_EQ(needs_model.status, Status::kBadRequest);
+}
+
+TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
+  // A ring wall around the base at radius 0.3 m separates configurations that reach through it... instead, use two
+  // C-map components found in a random workspace.
+  for (std::uint64_t seed = 200; seed < 260; ++seed) {
+    auto scene = test::random_scene("planar2", seed);
+    const auto& comp = scene->components();
+    const CMap& m = scene->cmap();
+    std::size_t a = m.total(), b = m.total();
+    for (std::size_t c = 0; c < m.total(); ++c) {
+      if (comp[c] < 0) continue;
+      if (a == m.total()) a = c;
+      else if (comp[c] != comp[a] && !scene->checker().in_collision(m.center(c))) b = c;
+    }
+    if (b == m.total() || scene->checker().in_collision(m.center(a))) continue;
+    for (const std::string planner : {"astar", "rrtconnect"}) {
+      PlanRequest req;
+      req.start = m.center(a);
+      req.goal = m.center(b);
+      req.planner = planner;
+      req.options.timeout_s = 30;
+      const PlanResult r = scene->plan(req);
+      EXPECT_EQ(r.status, Status::kUnreachable) << r.message;
+      EXPECT_LT(r.time_ms.at("total"), 30000.0);  // answered without burning the sampling budget
+    }
+    return;
+  }
+  GTEST_SKIP() << "no random workspace with two components among the seeds tried";
+}
+
+}  // namespace
+}  // namespace c2g

@@ -1,0 +1,63 @@
+#include "test_support.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "c2g/learning/dataset.hpp"
+
+namespace c2g::test {
+
+std::string source_path(const std::string& relative) { return std::string(C2G_TEST_SOURCE_DIR) + "/" + relative; }
+
+std::shared_ptr<RobotModel> shipped_robot(const std::string& name) {
+  return load_robot(source_path("models/robots/" + name + ".yaml"));
+}
+
+std::string temp_dir() {
+  char tmpl[] = "/tmp/c2g-test-XXXXXX";
+  const char* dir = mkdtemp(tmpl);
+  if (!dir) throw std::runtime_error("mkdtemp failed");
+  static std::vector<std::string> dirs;
+  static bool registered = false;
+  dirs.push_back(dir);
+  if (!registered) {
+    registered = true;
+    std::atexit([] {
+      for (const auto& d : dirs) std::filesystem::remove_all(d);
+    });
+  }
+  return dir;
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+}
+
+std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint64_t seed) {
+  auto r = shipped_robot(robot);
+  std::mt19937_64 rng(seed);
+  DatasetOptions opt;
+  opt.image_side = 128;
+  return std::make_shared<PlanningScene>(r, random_workspace(*r, opt, rng));
+}
+
+Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other) {
+  const auto& lim = scene.robot().limits();
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  long want = -1;
+  if (other.size()) want = scene.components()[static_cast<std::size_t>(scene.snap_to_free_cell(other))];
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    Config q(scene.robot().dof());
+    for (int j = 0; j < q.size(); ++j) q[j] = lim[j].min + uni(rng) * (lim[j].max - lim[j].min);
+    if (scene.checker().in_collision(q)) continue;
+    const long cell = scene.snap_to_free_cell(q);
+    if (cell < 0) continue;
+    if (want >= 0 && scene.components()[static_cast<std::size_t>(cell)] != want) continue;
+    return q;
+  }
+  throw std::runtime_error("no free configuration found");
+}
+
+}  // namespace c2g::test

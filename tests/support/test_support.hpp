@@ -1,0 +1,21 @@
+#pragma once
+// Helpers shared by the tests: the shipped robots, temporary directories, random scenes and free queries.
+#include <memory>
+#include <random>
+#include <string>
+
+#include "c2g/planning/planning_scene.hpp"
+#include "c2g/robot/robot_model.hpp"
+
+namespace c2g::test {
+
+std::string source_path(const std::string& relative);  // path inside the repository
+std::shared_ptr<RobotModel> shipped_robot(const std::string& name);  // "planar2" or "arm3"
+std::string temp_dir();                                              // fresh, removed at exit
+void write_file(const std::string& path, const std::string& bytes);
+// A random workspace (as the trainer makes them) from a seed.
+std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint64_t seed);
+// A random free configuration in the component of `other` (or anywhere when other is empty).
+Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other = Config());
+
+}  // namespace c2g::test
