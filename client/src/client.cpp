@@ -15,6 +15,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -111,6 +112,20 @@ struct Client::Impl {
     }
   } writer_listener;
 
+  // A request writer in one server's partition (created on first use, kept while the client lives).
+  struct RoutedWriter : public fdds::DataWriterListener {
+    Impl* impl = nullptr;
+    fdds::Publisher* pub = nullptr;
+    fdds::DataWriter* writer = nullptr;
+    int matched = 0;  // guarded by impl->mu
+    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+      std::lock_guard<std::mutex> lk(impl->mu);
+      matched = s.current_count;
+      impl->cv.notify_all();
+    }
+  };
+  std::map<std::string, std::unique_ptr<RoutedWriter>> routed;  // by server id
+
   mutable std::mutex mu;
   std::condition_variable cv;
   int writer_matched = 0;
@@ -174,6 +189,30 @@ struct Client::Impl {
     }
   }
 
+  // The writer for requests to `server_id` ("" = the default partition, read by every server), waiting (until
+  // `until`) for it to match the server's partitioned reader. Called with lk held; releases it while creating.
+  fdds::DataWriter* writer_for_locked(const std::string& server_id, std::unique_lock<std::mutex>& lk,
+                                      Clock::time_point until) {
+    if (server_id.empty()) return writer;
+    auto it = routed.find(server_id);
+    if (it == routed.end()) {
+      auto rw = std::make_unique<RoutedWriter>();
+      rw->impl = this;
+      RoutedWriter* raw = rw.get();
+      it = routed.emplace(server_id, std::move(rw)).first;
+      lk.unlock();  // match callbacks may run inside create_datawriter() and take mu
+      fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
+      pq.partition().push_back(dds::server_partition(server_id).c_str());
+      raw->pub = participant->create_publisher(pq);
+      if (raw->pub) raw->writer = raw->pub->create_datawriter(req_topic, dds::rpc_writer_qos(), raw);
+      lk.lock();
+    }
+    RoutedWriter* rw = it->second.get();
+    if (rw->writer == nullptr) return writer;  // could not create: the default partition still reaches it
+    cv.wait_until(lk, until, [&] { return rw->matched > 0; });
+    return rw->writer;
+  }
+
   // Caller holds mu.
   std::vector<std::string> live_servers_locked() const {
     std::vector<std::string> ids;
@@ -199,7 +238,7 @@ struct Client::Impl {
   }
 
   ~Impl() {
-    if (participant) dds::delete_participant(participant);
+    if (participant) dds::delete_participant(participant);  // before `routed`: its listeners must outlive writers
   }
 };
 
@@ -311,12 +350,13 @@ msg::Reply Client::call(msg::Request req, double timeout_s, const std::string& r
   std::unique_lock<std::mutex> lk(im.mu);
   while (true) {
     req.server_id(opt_.server_id.empty() ? im.route_locked(route_key) : opt_.server_id);
+    auto until = std::min(deadline, Clock::now() + resend);
+    fdds::DataWriter* w = im.writer_for_locked(req.server_id(), lk, until);
     lk.unlock();
     // write() copies the sample into the writer's history; it may block while the history is full.
-    bool wrote = im.writer->write(&req);
+    bool wrote = w->write(&req);
     ++sends;
     lk.lock();
-    auto until = std::min(deadline, Clock::now() + resend);
     bool got = im.cv.wait_until(lk, until, [&] { return im.pending[rid].has_value(); });
     if (got) {
       Reply r = std::move(*im.pending[rid]);

@@ -26,6 +26,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -144,7 +145,9 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
   fdds::Topic* status_topic = nullptr;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
-  fdds::DataReader* req_reader = nullptr;
+  fdds::DataReader* req_reader = nullptr;     // default partition
+  fdds::Subscriber* routed_sub = nullptr;
+  fdds::DataReader* routed_reader = nullptr;  // partition c2g.server.<id>
   fdds::DataWriter* rep_writer = nullptr;
   fdds::DataWriter* status_writer = nullptr;
 
@@ -677,8 +680,14 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     // reader in client.cpp: Fast DDS 2.9 lost fragmented samples with writer-side filtering).
     fdds::TopicDescription* req_desc = req_topic;
     accepting = true;
+    // Two request readers: our partition (requests routed here by c2g clients) and the default partition
+    // (requests for any server, and clients that route by the server_id field only).
+    fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+    sq.partition().push_back(dds::server_partition(id).c_str());
+    routed_sub = participant->create_subscriber(sq);
+    if (routed_sub) routed_reader = routed_sub->create_datareader(req_desc, dds::rpc_reader_qos(), this);
     req_reader = sub->create_datareader(req_desc, dds::rpc_reader_qos(), this);
-    if (!status_writer || !rep_writer || !req_reader) {
+    if (!status_writer || !rep_writer || !req_reader || !routed_reader) {
       *error = "cannot create DDS readers/writers";
       return false;
     }
@@ -692,6 +701,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     if (stopped.exchange(true)) return;
     accepting = false;
     if (req_reader) req_reader->set_listener(nullptr);  // no new requests
+    if (routed_reader) routed_reader->set_listener(nullptr);
     match_cv.notify_all();
     {
       std::lock_guard<std::mutex> lk(status_mu);

@@ -15,6 +15,10 @@ constexpr const char* kRequestTopic = "c2g/request";  // c2g::msg::Request, clie
 constexpr const char* kReplyTopic = "c2g/reply";      // c2g::msg::Reply, servers -> clients
 constexpr const char* kStatusTopic = "c2g/status";    // c2g::msg::ServerStatus, keyed by server_id
 
+// Requests routed to one server travel in that server's partition, so that only it receives them (a 10 MB upload
+// is not delivered to every server). Partition names may hold wildcards: server ids must not contain * ? [ ].
+inline std::string server_partition(const std::string& server_id) { return "c2g.server." + server_id; }
+
 struct ParticipantOptions {
   int domain = -1;                // < 0: C2G_DOMAIN_ID or 0
   std::string name = "c2g";
