@@ -82,17 +82,6 @@ int main(int argc, char** argv) {
     std::random_device rd;
     domain = static_cast<int>(1 + rd() % 200);
   }
-  std::vector<std::string> args{server_bin, "--domain", std::to_string(domain), "--robots-dir", robots,
-                                "--log-level", "warn"};
-  std::vector<char*> cargs;
-  for (auto& a : args) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, cargs[0], nullptr, nullptr, cargs.data(), environ) != 0) {
-    std::fprintf(stderr, "cannot start %s\n", server_bin.c_str());
-    return 1;
-  }
-
   // Queries: random configurations, the same for both paths.
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-3.1, 3.1);
@@ -151,7 +140,18 @@ int main(int argc, char** argv) {
   }
   row("in-process, cold (load + C-map + plan)", stats(cold_lat), 1000.0 / stats(cold_lat).mean);
 
-  // ---- service ----
+  // ---- service ---- (started only now: its start-up would steal CPU from the in-process runs)
+  std::vector<std::string> args{server_bin,    "--domain", std::to_string(domain), "--robots-dir", robots,
+                                "--log-level", "warn"};
+  std::vector<char*> cargs;
+  for (auto& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, cargs[0], nullptr, nullptr, cargs.data(), environ) != 0) {
+    std::fprintf(stderr, "cannot start %s\n", server_bin.c_str());
+    return 1;
+  }
+
   c2g::ClientOptions co;
   co.dds.domain = domain;
   c2g::Client client(co);

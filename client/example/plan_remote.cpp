@@ -1,12 +1,11 @@
 // Loads a workspace file into a running c2g server and plans one motion on it.
 //   plan_remote ROBOT WORKSPACE_FILE START(a,b[,c]) GOAL(a,b[,c]) [PLANNER]
 // The DDS domain comes from C2G_DOMAIN_ID (default 0); traffic stays on this machine.
+#include <c2g/client/client.hpp>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <sstream>
-
-#include <c2g/client/client.hpp>
 
 static std::vector<double> parse(const std::string& s) {
   std::vector<double> v;
@@ -44,8 +43,8 @@ int main(int argc, char** argv) {
   if (argc > 5) params.planner = argv[5];
   auto r = client.plan(ws.workspace_id, parse(argv[3]), {parse(argv[4])}, params);
   std::cout << c2g::wire_status_name(r.status) << " (" << r.round_trip_ms << " ms)";
-  if (!r.results.empty()) std::cout << ": " << r.results[0].trajectory.size() << " waypoints, length "
-                                    << r.results[0].length;
+  if (!r.results.empty())
+    std::cout << ": " << r.results[0].trajectory.size() << " waypoints, length " << r.results[0].length;
   std::cout << "\n";
   return r.status == c2g::WireStatus::STATUS_OK ? 0 : 1;
 }

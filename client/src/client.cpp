@@ -5,12 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <mutex>
-#include <optional>
-#include <random>
-#include <sstream>
-#include <thread>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -22,6 +16,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <thread>
 
 #include "c2g/client/sha256.hpp"
 #include "c2g/msg/c2gPubSubTypes.h"
@@ -35,16 +34,26 @@ using msg::Request;
 
 const char* wire_status_name(WireStatus s) {
   switch (s) {
-    case WireStatus::STATUS_OK: return "ok";
-    case WireStatus::STATUS_START_IN_COLLISION: return "start_in_collision";
-    case WireStatus::STATUS_GOAL_IN_COLLISION: return "goal_in_collision";
-    case WireStatus::STATUS_OUT_OF_LIMITS: return "out_of_limits";
-    case WireStatus::STATUS_UNREACHABLE: return "unreachable";
-    case WireStatus::STATUS_NO_SOLUTION: return "no_solution";
-    case WireStatus::STATUS_BAD_REQUEST: return "bad_request";
-    case WireStatus::STATUS_UNKNOWN_WORKSPACE: return "unknown_workspace";
-    case WireStatus::STATUS_TIMEOUT: return "timeout";
-    case WireStatus::STATUS_INTERNAL_ERROR: return "internal_error";
+    case WireStatus::STATUS_OK:
+      return "ok";
+    case WireStatus::STATUS_START_IN_COLLISION:
+      return "start_in_collision";
+    case WireStatus::STATUS_GOAL_IN_COLLISION:
+      return "goal_in_collision";
+    case WireStatus::STATUS_OUT_OF_LIMITS:
+      return "out_of_limits";
+    case WireStatus::STATUS_UNREACHABLE:
+      return "unreachable";
+    case WireStatus::STATUS_NO_SOLUTION:
+      return "no_solution";
+    case WireStatus::STATUS_BAD_REQUEST:
+      return "bad_request";
+    case WireStatus::STATUS_UNKNOWN_WORKSPACE:
+      return "unknown_workspace";
+    case WireStatus::STATUS_TIMEOUT:
+      return "timeout";
+    case WireStatus::STATUS_INTERNAL_ERROR:
+      return "internal_error";
   }
   return "internal_error";
 }
@@ -62,9 +71,7 @@ std::string random_id() {
   return os.str().substr(0, 24);
 }
 
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 void hash_double(Sha256& h, double v) { h.update(&v, sizeof v); }
 

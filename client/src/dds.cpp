@@ -1,15 +1,15 @@
 #include "c2g/client/dds.hpp"
 
-#include <cstdlib>
-#include <memory>
-#include <stdexcept>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <memory>
+#include <stdexcept>
 
 namespace c2g {
 namespace dds {

@@ -1,8 +1,8 @@
 #include "c2g/server/config.hpp"
 
-#include <stdexcept>
-
 #include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
 
 namespace c2g::server {
 
@@ -58,8 +58,9 @@ void ServerFlags::add_to(CLI::App& app) {
   app.add_option("--domain", v_.dds.domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
   app.add_option("--workers", v_.workers, "planning threads (0 = max(2, cores))");
   app.add_option("--load-workers", v_.load_workers, "workspace load threads")->check(CLI::PositiveNumber);
-  app.add_option("--cache-mb", v_.cache_bytes, "workspace cache bound in MiB")
-      ->transform([](std::string s) { return std::to_string(static_cast<std::size_t>(std::stod(s) * 1048576.0)); });
+  app.add_option("--cache-mb", v_.cache_bytes, "workspace cache bound in MiB")->transform([](std::string s) {
+    return std::to_string(static_cast<std::size_t>(std::stod(s) * 1048576.0));
+  });
   app.add_option("--robots-dir", v_.robots_dir, "directory of robot files <name>.yaml");
   app.add_option("--models-dir", v_.models_dir, "directory of learned models <robot>/");
   app.add_option("--allow-paths", v_.allow_paths, "accept loads that name a server-side file (true/false)");

@@ -1,13 +1,12 @@
 // c2g-discovery: a Fast DDS discovery server (Debian ships no `fastdds` tool). It only brokers discovery:
 // participants configured as its clients (docker/fastdds_discovery_client.xml) then exchange data directly.
 //   c2g-discovery [--profile FILE] [--profile-name NAME]
-#include <csignal>
-#include <iostream>
-#include <thread>
-
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <iostream>
+#include <thread>
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;

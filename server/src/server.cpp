@@ -1,23 +1,14 @@
 #include "c2g/server/server.hpp"
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <csignal>
-#include <cmath>
 #include <deque>
-#include <filesystem>
-#include <fstream>
-#include <functional>
-#include <future>
-#include <map>
-#include <mutex>
-#include <set>
-#include <sstream>
-#include <thread>
-#include <unordered_map>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -29,8 +20,16 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/common/InstanceHandle.h>
-#include <spdlog/spdlog.h>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <future>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
 
 #include "c2g/client/sha256.hpp"
 #include "c2g/common/status.hpp"
@@ -145,7 +144,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
   fdds::Topic* status_topic = nullptr;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
-  fdds::DataReader* req_reader = nullptr;     // default partition
+  fdds::DataReader* req_reader = nullptr;  // default partition
   fdds::Subscriber* routed_sub = nullptr;
   fdds::DataReader* routed_reader = nullptr;  // partition c2g.server.<id>
   fdds::DataWriter* rep_writer = nullptr;
@@ -311,10 +310,14 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
 
   static const char* kind_name(RequestKind k) {
     switch (k) {
-      case RequestKind::KIND_LOAD_WORKSPACE: return "load";
-      case RequestKind::KIND_PLAN: return "plan";
-      case RequestKind::KIND_CMAP: return "cmap";
-      case RequestKind::KIND_DROP_WORKSPACE: return "drop";
+      case RequestKind::KIND_LOAD_WORKSPACE:
+        return "load";
+      case RequestKind::KIND_PLAN:
+        return "plan";
+      case RequestKind::KIND_CMAP:
+        return "cmap";
+      case RequestKind::KIND_DROP_WORKSPACE:
+        return "drop";
     }
     return "?";
   }
@@ -323,9 +326,12 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
 
   void handle(const Request& req, Reply* rep) {
     switch (req.kind()) {
-      case RequestKind::KIND_LOAD_WORKSPACE: return handle_load(req, rep);
-      case RequestKind::KIND_PLAN: return handle_plan(req, rep);
-      case RequestKind::KIND_CMAP: return handle_cmap(req, rep);
+      case RequestKind::KIND_LOAD_WORKSPACE:
+        return handle_load(req, rep);
+      case RequestKind::KIND_PLAN:
+        return handle_plan(req, rep);
+      case RequestKind::KIND_CMAP:
+        return handle_cmap(req, rep);
       case RequestKind::KIND_DROP_WORKSPACE:
         rep->status(cache.erase(req.workspace_id()) ? WS::STATUS_OK : WS::STATUS_UNKNOWN_WORKSPACE);
         return;
@@ -439,9 +445,9 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
       h.update(&n, sizeof n);
       h.update(*s);
     }
-    for (double v : {spec.image.mpp, double(spec.image.threshold), spec.image.extrude, spec.depth.fx, spec.depth.fy,
-                     spec.depth.cx, spec.depth.cy, spec.depth.resolution, spec.depth.max_range,
-                     double(spec.has_base)}) {
+    for (double v :
+         {spec.image.mpp, double(spec.image.threshold), spec.image.extrude, spec.depth.fx, spec.depth.fy, spec.depth.cx,
+          spec.depth.cy, spec.depth.resolution, spec.depth.max_range, double(spec.has_base)}) {
       hash_double(h, v);
     }
     for (int i = 0; i < 3; ++i) {
@@ -703,9 +709,7 @@ struct Server::Impl : public fdds::DataReaderListener, public fdds::DataWriterLi
     if (req_reader) req_reader->set_listener(nullptr);  // no new requests
     if (routed_reader) routed_reader->set_listener(nullptr);
     match_cv.notify_all();
-    {
-      std::lock_guard<std::mutex> lk(status_mu);
-    }
+    { std::lock_guard<std::mutex> lk(status_mu); }
     status_cv.notify_all();
     if (status_thread.joinable()) status_thread.join();
     load_pool.stop();

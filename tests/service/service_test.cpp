@@ -295,8 +295,8 @@ TEST(ServiceLarge, TenMegabyteUploadUnderASecond) {
   auto r = client.load_workspace(up, 180.0);
   ASSERT_EQ(r.status, S::STATUS_OK) << r.message << "\n" << server.log();
   double transfer_ms = r.round_trip_ms - r.server_ms;
-  std::printf("10 MB upload: round trip %.1f ms, server %.1f ms (load %.1f ms), transfer %.1f ms\n",
-              r.round_trip_ms, r.server_ms, r.load_ms, transfer_ms);
+  std::printf("10 MB upload: round trip %.1f ms, server %.1f ms (load %.1f ms), transfer %.1f ms\n", r.round_trip_ms,
+              r.server_ms, r.load_ms, transfer_ms);
   EXPECT_LT(transfer_ms, 1000.0);
   // The same upload again is a cache hit.
   auto again = client.load_workspace(up, 60.0);
@@ -351,7 +351,8 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   b.start();
   Client client(client_options());
   ASSERT_TRUE(client.connect(20.0)) << client.last_error();
-  for (int i = 0; i < 100 && client.servers().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 100 && client.servers().size() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_EQ(client.servers().size(), 2u);
   std::map<std::string, std::string> served_by;
   std::map<std::string, int> per_server;
@@ -370,7 +371,8 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   // Another client routes the same upload to the same server without asking: a cache hit there.
   Client other(client_options());
   ASSERT_TRUE(other.connect(20.0)) << other.last_error();
-  for (int i = 0; i < 100 && other.servers().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  for (int i = 0; i < 100 && other.servers().size() < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   auto r = other.load_workspace(planar_upload(100));
   EXPECT_TRUE(r.cache_hit);
   EXPECT_EQ(r.server_id, served_by[r.workspace_id]);
@@ -378,7 +380,8 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::set<std::string> cached_a, cached_b;
   for (const auto& s : other.servers()) {
-    for (const auto& e : s.status.cache()) (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
+    for (const auto& e : s.status.cache())
+      (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
   }
   EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
   // Requests travel in the chosen server's partition: the other one never receives them.

@@ -52,9 +52,15 @@ class ServerProcess {
   ~ServerProcess() { kill(SIGKILL); }
 
   void start() {
-    std::vector<std::string> args = {C2G_SERVER_BIN, "--domain", std::to_string(test_domain()), "--robots-dir",
-                                     C2G_SOURCE_DIR "/models/robots", "--models-dir", C2G_SOURCE_DIR "/models",
-                                     "--log-level", "warn"};
+    std::vector<std::string> args = {C2G_SERVER_BIN,
+                                     "--domain",
+                                     std::to_string(test_domain()),
+                                     "--robots-dir",
+                                     C2G_SOURCE_DIR "/models/robots",
+                                     "--models-dir",
+                                     C2G_SOURCE_DIR "/models",
+                                     "--log-level",
+                                     "warn"};
     args.insert(args.end(), extra_.begin(), extra_.end());
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

@@ -1,7 +1,6 @@
 // c2g load: uploads a workspace to a running server and prints its workspace id (content-derived: the same
 // files and options always give the same id, and a second upload is a cache hit).
 #include <iostream>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -26,9 +25,12 @@ void register_load(CLI::App& app, Registry& reg) {
                      if (r.status == WireStatus::STATUS_INTERNAL_ERROR && r.message.empty()) throw;
                    }
                    if (*json) {
-                     nlohmann::json j{{"status", wire_status_name(r.status)}, {"workspace_id", r.workspace_id},
-                                      {"server_id", r.server_id}, {"cache_hit", r.cache_hit},
-                                      {"load_ms", r.load_ms}, {"round_trip_ms", r.round_trip_ms}};
+                     nlohmann::json j{{"status", wire_status_name(r.status)},
+                                      {"workspace_id", r.workspace_id},
+                                      {"server_id", r.server_id},
+                                      {"cache_hit", r.cache_hit},
+                                      {"load_ms", r.load_ms},
+                                      {"round_trip_ms", r.round_trip_ms}};
                      if (!r.message.empty()) j["message"] = r.message;
                      std::cout << j.dump() << std::endl;
                    } else if (r.status == WireStatus::STATUS_OK) {

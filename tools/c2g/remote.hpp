@@ -62,7 +62,8 @@ struct RemoteOptions {
     o.server_id = server;
     o.request_timeout_s = call_timeout_s;
     auto c = std::make_unique<Client>(o);
-    if (!c->connect(connect_timeout_s)) throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
+    if (!c->connect(connect_timeout_s))
+      throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
     return c;
   }
 };
@@ -122,7 +123,8 @@ inline PlanResult to_plan_result(const PlanReply& r, const std::string& planner)
   if (out.message.empty() && !g) out.message = r.message;
   out.planner = g && !g->planner.empty() ? g->planner : planner;
   if (g) {
-    for (const auto& q : g->trajectory) out.trajectory.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
+    for (const auto& q : g->trajectory)
+      out.trajectory.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
     out.length = g->length;
     out.verified = g->verified;
     out.repaired = g->repaired;

@@ -2,11 +2,10 @@
 // DDS plumbing shared by the client and the server: topic names, the participant factory that keeps traffic on
 // this machine, and the QoS of every endpoint (docs/service.md documents them for other implementations).
 #include <cstdint>
-#include <string>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <string>
 
 namespace c2g {
 namespace dds {
@@ -20,13 +19,13 @@ constexpr const char* kStatusTopic = "c2g/status";    // c2g::msg::ServerStatus,
 inline std::string server_partition(const std::string& server_id) { return "c2g.server." + server_id; }
 
 struct ParticipantOptions {
-  int domain = -1;                // < 0: C2G_DOMAIN_ID or 0
+  int domain = -1;  // < 0: C2G_DOMAIN_ID or 0
   std::string name = "c2g";
   // Loopback only (DESIGN.md section 2). Off when an XML profile is given here or in
   // FASTRTPS_DEFAULT_PROFILES_FILE: the profile's default participant then applies unchanged.
   bool localhost_only = true;
   std::string profile_file;
-  uint32_t shm_segment_bytes = 32u << 20;  // the default 512 kB made a 2 MB sample take 54 ms
+  uint32_t shm_segment_bytes = 32u << 20;   // the default 512 kB made a 2 MB sample take 54 ms
   uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
   bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
 };

@@ -1,29 +1,28 @@
 #pragma once
 // Server configuration: a YAML file (docs/service.md lists the keys) and command-line flags; flags win.
+#include <CLI/CLI.hpp>
 #include <cstddef>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "c2g/client/dds.hpp"
 
 namespace c2g::server {
 
 struct ServerConfig {
-  std::string id;                           // "" = <hostname>-<pid>
-  dds::ParticipantOptions dds;              // domain, loopback-only switch, Fast DDS profile, buffers
-  int workers = 0;                          // plan/cmap threads; 0 = max(2, hardware threads)
-  int load_workers = 1;                     // workspace loads run apart so they never stall warm queries
-  std::size_t cache_bytes = 512u << 20;     // bound of the workspace cache (C-maps, encodings, geometry)
-  std::string robots_dir = "models/robots"; // robots a load may name: <robots_dir>/<name>.yaml
-  std::string models_dir = "models";        // learned models: <models_dir>/<robot name>/, attached when present
-  bool allow_paths = true;                  // loads may name a file on the server instead of sending bytes
-  std::string default_planner = "astar";    // for requests that name none
-  double default_timeout_s = 5.0;           // planner budget when the request gives none
+  std::string id;                            // "" = <hostname>-<pid>
+  dds::ParticipantOptions dds;               // domain, loopback-only switch, Fast DDS profile, buffers
+  int workers = 0;                           // plan/cmap threads; 0 = max(2, hardware threads)
+  int load_workers = 1;                      // workspace loads run apart so they never stall warm queries
+  std::size_t cache_bytes = 512u << 20;      // bound of the workspace cache (C-maps, encodings, geometry)
+  std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
+  std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
+  bool allow_paths = true;                   // loads may name a file on the server instead of sending bytes
+  std::string default_planner = "astar";     // for requests that name none
+  double default_timeout_s = 5.0;            // planner budget when the request gives none
   double max_timeout_s = 60.0;
   double status_period_s = 1.0;
-  double match_wait_s = 5.0;                // how long a reply waits for the client's reply reader to match
-  std::size_t reply_cache = 1024;           // replies kept to answer re-sent requests idempotently
+  double match_wait_s = 5.0;       // how long a reply waits for the client's reply reader to match
+  std::size_t reply_cache = 1024;  // replies kept to answer re-sent requests idempotently
   std::string log_level = "info";
 };
 

@@ -18,7 +18,7 @@ namespace c2g::server {
 
 struct CachedWorkspace {
   std::string id;
-  std::string robot;        // robot name (or "inline")
+  std::string robot;  // robot name (or "inline")
   std::string description;
   std::shared_ptr<PlanningScene> scene;
   std::size_t bytes = 0;
