@@ -22,3 +22,14 @@ add_test(NAME service_client_example_builds
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_check -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
 set_tests_properties(service_client_example_builds PROPERTIES TIMEOUT 600 LABELS service)
+
+# The tool's remote path (c2g load, c2g plan/cmap without --local) against a server.
+if(TARGET c2g)
+  add_executable(service_cli_test service_cli_test.cpp)
+  target_link_libraries(service_cli_test PRIVATE c2g_client GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_options(service_cli_test PRIVATE ${C2G_WARNINGS})
+  target_compile_definitions(service_cli_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                                      C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}" C2G_BIN="$<TARGET_FILE:c2g>")
+  add_dependencies(service_cli_test c2g-server c2g)
+  gtest_discover_tests(service_cli_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
+endif()
