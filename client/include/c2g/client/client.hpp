@@ -125,6 +125,7 @@ class Client {
   LoadReply load_workspace(const WorkspaceUpload& up, double call_timeout_s = 0);
   PlanReply plan(const std::string& workspace_id, const std::vector<double>& start,
                  const std::vector<std::vector<double>>& goals, const PlanParams& params = {});
+  // Runs plan() on its own thread; the Client must outlive the future.
   std::future<PlanReply> plan_async(const std::string& workspace_id, const std::vector<double>& start,
                                     const std::vector<std::vector<double>>& goals, const PlanParams& params = {});
   CMapReply cmap(const std::string& workspace_id, double call_timeout_s = 0);
