@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Fast DDS profile for deployments with a discovery server (docker compose profile "discovery").
-     Use it with FASTRTPS_DEFAULT_PROFILES_FILE=/path/to/this.xml or `c2g serve --dds-profile FILE`;
+     Use it with FASTRTPS_DEFAULT_PROFILES_FILE=/path/to/this.xml or the `dds-profile` flag of c2g serve;
      it replaces the loopback-only default participant. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
