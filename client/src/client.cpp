@@ -452,7 +452,10 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   req.timeout_s(params.timeout_s);
   req.smooth(params.smooth);
   req.seed(params.seed);
-  double budget = params.call_timeout_s > 0 ? params.call_timeout_s : opt_.request_timeout_s;
+  // Without an explicit budget, leave room for every goal's planner budget (the server default is 5 s).
+  double per_goal = params.timeout_s > 0 ? params.timeout_s : 5.0;
+  double budget = params.call_timeout_s > 0 ? params.call_timeout_s
+                                            : std::max(opt_.request_timeout_s, goals.size() * per_goal + 10.0);
   Reply r = call(req, budget, workspace_id);
   bool reloaded = false;
   if (r.status() == WireStatus::STATUS_UNKNOWN_WORKSPACE) {
