@@ -5,9 +5,11 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <future>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "service_test_util.hpp"
@@ -387,6 +389,37 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   // Requests travel in the chosen server's partition: the other one never receives them.
   for (const auto& s : other.servers()) EXPECT_EQ(s.status.foreign(), 0u) << s.status.server_id();
   for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
+}
+
+// DESIGN.md section 2: by default every UDP socket is bound to 127.0.0.1 (no 0.0.0.0, no multicast group port).
+TEST(ServiceLoopback, ServerSocketsAreBoundToLoopbackOnly) {
+  ServerProcess server({"--status-period", "0.2"});
+  server.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  // inode -> local address from /proc/net/udp (hex "0100007F:port" is 127.0.0.1).
+  std::map<std::string, std::string> local_by_inode;
+  std::ifstream udp("/proc/net/udp");
+  std::string line;
+  std::getline(udp, line);  // header
+  while (std::getline(udp, line)) {
+    std::istringstream is(line);
+    std::string sl, local, remote, st, queues, tr, retr, uid, timeout, inode;
+    is >> sl >> local >> remote >> st >> queues >> tr >> retr >> uid >> timeout >> inode;
+    local_by_inode[inode] = local;
+  }
+  int sockets = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(server.pid()) + "/fd")) {
+    std::error_code ec;
+    std::string target = std::filesystem::read_symlink(e.path(), ec).string();
+    if (ec || target.rfind("socket:[", 0) != 0) continue;
+    std::string inode = target.substr(8, target.size() - 9);
+    auto it = local_by_inode.find(inode);
+    if (it == local_by_inode.end()) continue;  // not UDP
+    ++sockets;
+    EXPECT_EQ(it->second.substr(0, 9), "0100007F:") << "UDP socket bound to " << it->second;
+  }
+  EXPECT_GT(sockets, 0);
 }
 
 }  // namespace
