@@ -44,20 +44,9 @@ std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint6
 }
 
 Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other) {
-  const auto& lim = scene.robot().limits();
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
   long want = -1;
   if (other.size()) want = scene.components()[static_cast<std::size_t>(scene.snap_to_free_cell(other))];
-  for (int attempt = 0; attempt < 100000; ++attempt) {
-    Config q(scene.robot().dof());
-    for (int j = 0; j < q.size(); ++j) q[j] = lim[j].min + uni(rng) * (lim[j].max - lim[j].min);
-    if (scene.checker().in_collision(q)) continue;
-    const long cell = scene.snap_to_free_cell(q);
-    if (cell < 0) continue;
-    if (want >= 0 && scene.components()[static_cast<std::size_t>(cell)] != want) continue;
-    return q;
-  }
-  throw std::runtime_error("no free configuration found");
+  return c2g::random_free_config(scene, rng, want);
 }
 
 }  // namespace c2g::test

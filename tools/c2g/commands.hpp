@@ -18,7 +18,6 @@ void register_cmap(CLI::App& app, Registry& reg);
 void register_plan(CLI::App& app, Registry& reg);
 void register_render(CLI::App& app, Registry& reg);
 void register_train(CLI::App& app, Registry& reg);
-void register_eval(CLI::App& app, Registry& reg);
 void register_bench(CLI::App& app, Registry& reg);
 void register_serve(CLI::App& app, Registry& reg);
 void register_load(CLI::App& app, Registry& reg);

@@ -14,8 +14,7 @@ int main(int argc, char** argv) {
   c2g::tool::register_render(app, reg);
   c2g::tool::register_train(app, reg);
   c2g::tool::register_dataset(app, reg);
-  //EVAL c2g::tool::register_eval(app, reg);
-  //BENCH c2g::tool::register_bench(app, reg);
+  c2g::tool::register_bench(app, reg);
 #ifdef C2G_WITH_SERVICE
   c2g::tool::register_serve(app, reg);
   c2g::tool::register_load(app, reg);

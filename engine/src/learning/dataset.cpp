@@ -4,6 +4,8 @@
 #include <queue>
 
 #include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/common/status.hpp"
+#include "c2g/planning/planning_scene.hpp"
 #include "c2g/robot/arms.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
@@ -120,6 +122,21 @@ CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
     }
   }
   return dijkstra_weighted(m, goal, &weight);
+}
+
+Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long component) {
+  const auto& lim = scene.robot().limits();
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  for (int attempt = 0; attempt < 200000; ++attempt) {
+    Config q(scene.robot().dof());
+    for (int j = 0; j < q.size(); ++j) q[j] = lim[j].min + uni(rng) * (lim[j].max - lim[j].min);
+    if (scene.checker().in_collision(q)) continue;
+    const long cell = scene.snap_to_free_cell(q);
+    if (cell < 0) continue;
+    if (component >= 0 && scene.components()[static_cast<std::size_t>(cell)] != component) continue;
+    return q;
+  }
+  throw InputError("no free configuration found in this workspace");
 }
 
 Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index) {

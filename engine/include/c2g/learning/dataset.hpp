@@ -36,6 +36,11 @@ Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, s
 // Dijkstra with the clearance penalty used for training labels (penalty 0 gives the plain grid cost-to-go).
 CostField clearance_dijkstra(const CMap& cmap, std::size_t goal, double penalty);
 
+// A random collision-free configuration whose C-map cell lies in component `component` (-1: any); throws if none
+// is found. Used for benchmark and test queries.
+class PlanningScene;
+Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long component = -1);
+
 // Sample number `index` of the stream seeded by `seed`: the same (seed, index) always gives the same sample.
 Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index);
 

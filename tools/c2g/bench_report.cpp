@@ -1,0 +1,136 @@
+#include "bench_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include "c2g/render/plot.hpp"
+
+namespace c2g::tool {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double mean(const std::vector<double>& v) {
+  return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+std::string f(double v, int prec = 3) {
+  if (std::isnan(v)) return "n/a";
+  std::ostringstream o;
+  o.precision(prec);
+  o << v;
+  return o.str();
+}
+
+const std::vector<std::string> kOrder = {"c2g", "c2g-raw", "dijkstra", "astar", "astar-lazy", "rrt", "rrtconnect"};
+
+}  // namespace
+
+void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+  std::ofstream out(path);
+  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum\n";
+  out.precision(10);
+  for (const auto& r : rows)
+    out << r.workspace << ',' << r.query << ',' << r.planner << ',' << r.regime << ',' << r.status << ',' << r.time_ms
+        << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << '\n';
+}
+
+std::string machine_description() {
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpu, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+std::string write_summary(const std::string& dir, const std::vector<BenchRow>& rows, const BenchInfo& info) {
+  std::vector<std::string> planners;
+  for (const auto& p : kOrder)
+    if (std::any_of(rows.begin(), rows.end(), [&](const BenchRow& r) { return r.planner == p; })) planners.push_back(p);
+  // Per query key (workspace, query) -> planner -> row.
+  std::map<std::pair<int, int>, std::map<std::string, const BenchRow*>> by_query;
+  for (const auto& r : rows) by_query[{r.workspace, r.query}][r.planner] = &r;
+
+  std::ostringstream md;
+  md << "# c2g benchmark: " << info.robot << "\n\n";
+  md << "- command: `" << info.command << "`\n- machine: " << info.machine << "\n- versions: " << info.versions
+     << "\n- model: " << info.model << "\n- seed: " << info.seed << " (workspaces never used in training)\n- "
+     << info.workspaces << " workspaces x " << info.queries << " queries; wall time " << f(info.seconds, 4) << " s\n\n";
+  md << "Cold = first query on a new workspace (C-map, and for c2g the network encoding, counted in it); warm = the "
+        "other queries on the cached workspace. Success = status ok and every segment verified by the FCL checker. "
+        "Lengths in radians of joint space, normalised by `astar` on the same query (and by the Dijkstra grid "
+        "optimum).\n\n";
+  md << "| planner | success | warm median ms | warm mean ms | warm sd ms | cold median ms | length / astar (mean +- sd) | "
+        "length / Dijkstra (mean, median) |\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<double> bar_time_mean, bar_time_sd, bar_len_mean, bar_len_sd;
+  std::vector<Series> hist;
+  for (const auto& p : planners) {
+    std::vector<double> warm, cold, norm_astar, norm_opt;
+    int ok = 0, n = 0;
+    for (const auto& r : rows) {
+      if (r.planner != p) continue;
+      ++n;
+      const bool success = r.status == "ok" && r.verified;
+      ok += success;
+      if (!success) continue;
+      (r.regime == "cold" ? cold : warm).push_back(r.time_ms);
+      const auto& q = by_query[{r.workspace, r.query}];
+      const auto a = q.find("astar");
+      if (a != q.end() && a->second->status == "ok" && a->second->length > 0) norm_astar.push_back(r.length / a->second->length);
+      if (r.optimum > 0) norm_opt.push_back(r.length / r.optimum);
+    }
+    md << "| " << p << " | " << f(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | " << f(median(warm))
+       << " | " << f(mean(warm)) << " | " << f(stddev(warm)) << " | " << f(median(cold)) << " | " << f(mean(norm_astar))
+       << " +- " << f(stddev(norm_astar)) << " | " << f(mean(norm_opt)) << ", " << f(median(norm_opt)) << " |\n";
+    bar_time_mean.push_back(mean(warm));
+    bar_time_sd.push_back(stddev(warm));
+    bar_len_mean.push_back(mean(norm_astar));
+    bar_len_sd.push_back(stddev(norm_astar));
+    hist.push_back({p, {}, warm});
+  }
+  md << "\n## Speed-up of c2g\n\nMedian over queries that both planners solved of (other planner's time / c2g's time), "
+        "warm and cold separately; above 1 means c2g is faster.\n\n| against | warm | cold | queries (warm) |\n|---|---|---|---|\n";
+  for (const auto& p : planners) {
+    if (p == "c2g") continue;
+    std::vector<double> warm, cold;
+    for (const auto& [key, q] : by_query) {
+      const auto a = q.find("c2g"), b = q.find(p);
+      if (a == q.end() || b == q.end()) continue;
+      if (a->second->status != "ok" || b->second->status != "ok" || !a->second->verified || !b->second->verified) continue;
+      (a->second->regime == "cold" ? cold : warm).push_back(b->second->time_ms / std::max(1e-6, a->second->time_ms));
+    }
+    md << "| " << p << " | " << f(median(warm)) << "x | " << f(median(cold)) << "x | " << warm.size() << " |\n";
+  }
+  md << "\n## The paper's figures (extended abstract, same protocol: 200 workspaces x 50 queries)\n\n"
+        "| | paper 2D | paper 3D |\n|---|---|---|\n| c2g-HOF vs RRT | 14x faster | n/a |\n| c2g-HOF vs A* | 5x faster | "
+        "4x faster |\n| length vs A* | +5% | +17% |\n| success | 99% | n/a |\n\n"
+        "The paper did not check its trajectories between waypoints; every success counted here is verified.\n\n"
+        "![times](times_histogram.png) ![time](time_mean_sd.png) ![length](length_mean_sd.png)\n";
+  write_histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30, true);
+  write_bar_chart(dir + "/time_mean_sd.png", info.robot + ": warm planning time, mean and sd (ms)", planners,
+                  bar_time_mean, bar_time_sd, true);
+  write_bar_chart(dir + "/length_mean_sd.png", info.robot + ": path length / astar, mean and sd", planners,
+                  bar_len_mean, bar_len_sd, false);
+  std::ofstream(dir + "/summary.md") << md.str();
+  return md.str();
+}
+
+}  // namespace c2g::tool

@@ -1,0 +1,29 @@
+#pragma once
+// The benchmark's outputs: results.csv rows, summary.md, and the paper's Figure 3 plots.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace c2g::tool {
+
+struct BenchRow {
+  int workspace, query;
+  std::string planner, regime, status;
+  double time_ms, length;
+  bool verified;
+  double optimum;  // Dijkstra grid optimum (plus snap segments) of the same query, radians
+};
+
+struct BenchInfo {
+  std::string robot, command, machine, versions, model;
+  std::uint64_t seed;
+  int workspaces, queries;
+  double seconds;
+};
+
+void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows);
+// Writes summary.md and the PNGs into `dir`; returns the summary text.
+std::string write_summary(const std::string& dir, const std::vector<BenchRow>& rows, const BenchInfo& info);
+std::string machine_description();
+
+}  // namespace c2g::tool
