@@ -1,0 +1,107 @@
+// Google Benchmark of the engine: C-map builders (fast table sweep vs FCL reference) and planner times on the
+// same queries. Run: build/bin/bench_engine [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+#include <octomap/octomap.h>
+
+#include <sstream>
+
+#include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/learning/dataset.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+
+namespace c2g {
+namespace {
+
+std::shared_ptr<RobotModel> robot(const std::string& name) {
+  return load_robot(std::string(C2G_SOURCE_DIR) + "/models/robots/" + name + ".yaml");
+}
+
+// planar2: a 256 x 256 overhead image (1 m, as the contract's example).
+Workspace planar_image(const RobotModel& r) {
+  std::mt19937_64 rng(42);
+  const auto img = random_workspace_image(r, 256, 0.5, rng);
+  ImageOptions opt;
+  opt.mpp = 1.0 / 256;
+  return workspace_from_gray(img, 256, 256, r, opt, "bench");
+}
+
+// arm3: boxes on the table stored as an OctoMap at 2 cm, read back through the OctoMap source.
+Workspace arm3_octomap(const RobotModel& r) {
+  std::mt19937_64 rng(43);
+  DatasetOptions opt;
+  const Workspace boxes = random_workspace(r, opt, rng);
+  octomap::OcTree tree(0.02);
+  for (int z = 0; z < boxes.size.z(); ++z)
+    for (int y = 0; y < boxes.size.y(); ++y)
+      for (int x = 0; x < boxes.size.x(); ++x)
+        if (boxes.occ(x, y, z)) {
+          Eigen::Vector3d lo, hi;
+          boxes.box(x, y, z, &lo, &hi);
+          const Eigen::Vector3d c = (lo + hi) / 2;
+          tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true);
+        }
+  std::ostringstream out;
+  tree.writeBinaryConst(out);
+  const std::string s = out.str();
+  return workspace_from_octomap({s.begin(), s.end()}, r, "bench");
+}
+
+void BM_CMapFast(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  build_cmap_fast(*r, ws);  // the per-robot table is built once, outside the timing
+  for (auto _ : state) benchmark::DoNotOptimize(build_cmap_fast(*r, ws));
+  state.counters["cells"] = static_cast<double>(empty_cmap(*r).total());
+}
+
+void BM_CMapReference(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  const CollisionChecker checker(r, ws);
+  for (auto _ : state) benchmark::DoNotOptimize(build_cmap_reference(*r, checker));
+}
+
+void BM_CMapTableBuild(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  for (auto _ : state) benchmark::DoNotOptimize(CMapTable(*r, ws).memory_bytes());
+  state.counters["table_MB"] = static_cast<double>(CMapTable(*r, ws).memory_bytes()) / 1e6;
+}
+
+// Warm planner times on fixed random queries of one planar workspace (C-map cached in the scene).
+void BM_Planner(benchmark::State& state, const std::string& planner) {
+  auto r = robot("planar2");
+  auto scene = std::make_shared<PlanningScene>(r, planar_image(*r));
+  std::mt19937_64 rng(7);
+  std::vector<PlanRequest> reqs;
+  for (int k = 0; k < 16; ++k) {
+    PlanRequest q;
+    q.start = random_free_config(*scene, rng);
+    q.goal = random_free_config(*scene, rng, scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(q.start))]);
+    q.planner = planner;
+    reqs.push_back(q);
+  }
+  std::size_t i = 0, ok = 0, n = 0;
+  for (auto _ : state) {
+    ok += scene->plan(reqs[i++ % reqs.size()]).status == Status::kOk;
+    ++n;
+  }
+  state.counters["success"] = static_cast<double>(ok) / static_cast<double>(n);
+}
+
+BENCHMARK_CAPTURE(BM_CMapFast, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CMapReference, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_CMapFast, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CMapReference, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_CMapTableBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Planner, astar, std::string("astar"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Planner, astar_lazy, std::string("astar-lazy"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Planner, dijkstra, std::string("dijkstra"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Planner, rrtconnect, std::string("rrtconnect"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Planner, rrt, std::string("rrt"))->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace c2g
+
+BENCHMARK_MAIN();

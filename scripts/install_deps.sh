@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs what c2g needs on Debian 12 (as root): build dependencies by default, runtime libraries with --runtime.
+# Used by the README's two commands, by CI and by docker/Dockerfile, so the images exercise the same steps.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+
+BUILD_PACKAGES=(
+  cmake g++ ninja-build pkg-config git default-jre-headless
+  libfastrtps-dev libfastcdr-dev fastddsgen libtorch-dev libfcl-dev liboctomap-dev libopencv-dev libompl-dev
+  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
+  libspdlog-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libopenblas0-pthread
+)
+RUNTIME_PACKAGES=(
+  libfastrtps2.9 libfastcdr1 libtorch1.13 libfcl0.7 libccd2 liboctomap1.9 libopencv-core406 libopencv-imgproc406
+  libopencv-imgcodecs406 libompl16 libyaml-cpp0.7 libspdlog1.10 libfmt9 libboost-serialization1.74.0
+  libboost-filesystem1.74.0 libboost-system1.74.0 libopenblas0-pthread
+)
+
+if [[ "${1:-}" == "--runtime" ]]; then
+  wanted=("${RUNTIME_PACKAGES[@]}")
+else
+  wanted=("${BUILD_PACKAGES[@]}")
+fi
+
+missing=()
+for p in "${wanted[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "c2g: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "c2g: all ${#wanted[@]} Debian packages already installed"
+fi
