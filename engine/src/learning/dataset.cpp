@@ -139,7 +139,8 @@ Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long compo
   throw InputError("no free configuration found in this workspace");
 }
 
-Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index) {
+Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index,
+                   Workspace* workspace) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(index >> 32)};
   std::mt19937_64 rng(seq);
@@ -147,7 +148,9 @@ Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint
   Sample s;
   std::vector<std::size_t> free;
   for (int attempt = 0;; ++attempt) {
-    s.cmap = build_cmap_fast(robot, random_workspace(robot, opt, rng));
+    Workspace ws = random_workspace(robot, opt, rng);
+    s.cmap = build_cmap_fast(robot, ws);
+    if (workspace) *workspace = std::move(ws);
     free.clear();
     for (std::size_t c = 0; c < s.cmap.total(); ++c)
       if (!s.cmap.blocked(c)) free.push_back(c);

@@ -42,6 +42,8 @@ class PlanningScene;
 Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long component = -1);
 
 // Sample number `index` of the stream seeded by `seed`: the same (seed, index) always gives the same sample.
-Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index);
+// `workspace`, when given, receives the workspace the sample was drawn from.
+Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index,
+                   Workspace* workspace = nullptr);
 
 }  // namespace c2g
