@@ -7,6 +7,7 @@
 
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "c2g/planning/planning_scene.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {

@@ -49,8 +49,16 @@ TEST(Arm3, TableAndSelfCollision) {
   EXPECT_FALSE(robot->self_or_table_collision(Config::Zero(3)));
   // Link 1 pitched down 0.35 rad: the elbow is 0.1 - 0.25 sin(0.35) = 0.014 m up, less than the 0.02 m radius.
   EXPECT_TRUE(robot->self_or_table_collision((Config(3) << 0, -0.35, 0).finished()));
-  // Link 1 up, link 2 folded straight down along the column: self-collision with the column.
-  EXPECT_TRUE(robot->self_or_table_collision((Config(3) << 0, 1.5707963, 2.6).finished()));
+  // With the shipped sizes link 2 (0.2 m + radii 0.05 m) cannot reach back to the column from an elbow 0.25 m
+  // from the shoulder; an arm with a 0.3 m link 2 folded straight down (q1 = pi/2, q2 = pi) ends 0.05 m above the
+  // table, inside the column's top: self-collision, not table collision.
+  const Arm3 longer({0.5, 0.5, 0.0}, {0.1, 0.03}, {{0.25, 0.02}, {0.3, 0.02}}, 0.0,
+                    {{-M_PI, M_PI}, {-M_PI, M_PI}, {-M_PI, M_PI}}, {32, 32, 32});
+  const Config folded = (Config(3) << 0, M_PI / 2, M_PI).finished();
+  const auto b = longer.bodies(folded);
+  EXPECT_NEAR(b[2].b.z(), 0.05, 1e-9);
+  EXPECT_TRUE(longer.self_or_table_collision(folded));
+  EXPECT_FALSE(longer.self_or_table_collision((Config(3) << 0, M_PI / 2, 0).finished()));
 }
 
 TEST(RobotModel, WithinLimitsRejectsNanWrongCountAndOutside) {

@@ -12,15 +12,15 @@
 namespace c2g {
 namespace {
 
-struct Run {
+struct ToolRun {
   int status;
   std::string out;
 };
 
-Run run(const std::string& args) {
+ToolRun run(const std::string& args) {
   const std::string cmd = std::string(C2G_BIN) + " " + args + " 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
-  Run r{-1, ""};
+  ToolRun r{-1, ""};
   std::array<char, 4096> buf;
   while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
   r.status = WEXITSTATUS(pclose(p));
@@ -42,7 +42,7 @@ class Tool : public ::testing::Test {
 };
 
 TEST_F(Tool, PlanPrintsTheContractJson) {
-  const Run r = run("plan --robot " + robot_ + " --workspace " + image_ +
+  const ToolRun r = run("plan --local --robot " + robot_ + " --workspace " + image_ +
                     " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -60,9 +60,9 @@ TEST_F(Tool, PlanPrintsTheContractJson) {
 }
 
 TEST_F(Tool, BadInputGivesStatusMessageAndNonZeroExit) {
-  const std::string base = "plan --robot " + robot_ + " --workspace " + image_ + " --json --planner astar ";
+  const std::string base = "plan --local --robot " + robot_ + " --workspace " + image_ + " --json --planner astar ";
   const auto status_of = [&](const std::string& args) {
-    const Run r = run(base + args);
+    const ToolRun r = run(base + args);
     EXPECT_NE(r.status, 0) << args;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_FALSE(j["message"].get<std::string>().empty());
@@ -74,14 +74,14 @@ TEST_F(Tool, BadInputGivesStatusMessageAndNonZeroExit) {
   EXPECT_EQ(status_of("--start abc,0 --goal 1,1"), "bad_request");
   // Link 1 pointing into the block at x = 0.78..0.9 m, y = 0.45..0.61 m: start in collision.
   EXPECT_EQ(status_of("--start 0.0,0.0 --goal 1,1"), "start_in_collision");
-  const Run missing = run("plan --robot " + robot_ + " --workspace /nonexistent.png --start 0,0 --goal 1,1 --json");
+  const ToolRun missing = run("plan --local --robot " + robot_ + " --workspace /nonexistent.png --start 0,0 --goal 1,1 --json");
   EXPECT_NE(missing.status, 0);
   EXPECT_EQ(nlohmann::json::parse(missing.out)["status"], "bad_request");
 }
 
 TEST_F(Tool, CmapWritesTheNpyContract) {
   const std::string out = dir_ + "/c.npy", png = dir_ + "/c.png";
-  const Run r = run("cmap --robot " + robot_ + " --workspace " + image_ + " --out " + out + " --png " + png);
+  const ToolRun r = run("cmap --local --robot " + robot_ + " --workspace " + image_ + " --out " + out + " --png " + png);
   ASSERT_EQ(r.status, 0);
   std::vector<int> shape;
   const auto cells = read_npy_u8(out, &shape);
@@ -94,7 +94,7 @@ TEST_F(Tool, CmapWritesTheNpyContract) {
 }
 
 TEST_F(Tool, HelpListsTheSubcommands) {
-  const Run r = run("--help");
+  const ToolRun r = run("--help");
   for (const char* sub : {"cmap", "plan", "render", "train", "dataset"}) EXPECT_NE(r.out.find(sub), std::string::npos);
 }
 

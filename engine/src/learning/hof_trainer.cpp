@@ -149,7 +149,13 @@ TrainReport train_hof(const TrainOptions& opt) {
   int start = 0;
   if (opt.resume && std::filesystem::exists(ckpt + "/state.txt")) {
     torch::load(net, ckpt + "/net.pt");
-    torch::load(adam, ckpt + "/adam.pt");
+    try {
+      torch::load(adam, ckpt + "/adam.pt");
+    } catch (const c10::Error&) {
+      // A checkpoint from a run with other optimiser groups: keep the weights, start the moments afresh.
+      std::fprintf(stderr, "train: optimiser state in %s does not fit; continuing with fresh Adam moments\n",
+                   ckpt.c_str());
+    }
     std::ifstream st(ckpt + "/state.txt");
     st >> start;
     int s;

@@ -17,7 +17,11 @@ PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace 
 const CMap& PlanningScene::cmap() {
   std::lock_guard<std::mutex> lock(mu_);
   if (!have_cmap_) {
-    cmap_ = build_cmap_fast(*robot_, ws_);
+    // The fast builder's table grows with the grid (a 3240^2 image took 60 s to tabulate); past a million voxels
+    // one exact check per C-map cell is cheaper.
+    constexpr std::size_t kFastTableMaxVoxels = 1u << 20;
+    cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_)
+                                                       : build_cmap_reference(*robot_, *checker_);
     components_ = connected_components(cmap_);
     have_cmap_ = true;
   }

@@ -1,7 +1,8 @@
 #pragma once
 // A robot in one workspace, with everything derived from it that planners share: the exact collision checker,
 // the C-map and its connected components, and (when a model is attached) the learned cost-to-go encoding.
-// PlanningScene::plan() is the one entry point of the tool, the service and the benchmarks.
+// PlanningScene::plan() is the one entry point of the tool, the service and the benchmarks. All methods are safe to
+// call from several threads at once (the lazily built parts are guarded; the checker and the model are read-only).
 #include <map>
 #include <memory>
 #include <mutex>

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The README's main command: installs dependencies, builds, starts a c2g server on this machine (loopback only),
+# and plans through it for both robots with the learned planner and the baselines; renders the results to demo/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh
+bash scripts/build.sh
+C2G=build/bin/c2g
+OUT=${C2G_DEMO_OUT:-demo}
+mkdir -p "$OUT"
+export C2G_DOMAIN_ID="${C2G_DOMAIN_ID:-$((RANDOM % 100 + 100))}"
+
+echo "== workspaces (random, seed 424242: never used in training)"
+$C2G dataset --robot models/robots/planar2.yaml --out "$OUT/planar2" --count 2 --seed 424242 --side 256
+$C2G dataset --robot models/robots/arm3.yaml --out "$OUT/arm3" --count 1 --seed 424242
+
+echo "== server on DDS domain $C2G_DOMAIN_ID (UDP on 127.0.0.1, shared memory, no multicast)"
+$C2G serve --log-level warn > "$OUT/server.log" 2>&1 &
+SERVER=$!
+trap 'kill -INT $SERVER 2>/dev/null || true; wait $SERVER 2>/dev/null || true' EXIT
+
+plan() {  # robot workspace start goal planner [extra options]
+  local robot=$1 ws=$2 start=$3 goal=$4 planner=$5
+  shift 5
+  $C2G plan --remote --robot "models/robots/$robot.yaml" --workspace "$ws" --start "$start" --goal "$goal" \
+    --planner "$planner" --json "$@" | tee -a "$OUT/plans.jsonl" |
+    sed -E 's/"trajectory":\[[^]]*(\][^]]*)*\]\],?//' | cut -c1-220
+}
+
+echo "== planar2 through the server: learned planner and baselines on the same query"
+for p in c2g c2g-raw astar astar-lazy rrtconnect; do
+  plan planar2 "$OUT/planar2/ws0000.png" 1.2,0.4 -2.0,1.8 $p || true
+done
+echo "== arm3 on an OctoMap through the server"
+for p in c2g astar rrtconnect; do
+  plan arm3 "$OUT/arm3/ws0000.bt" 0.3,0.6,-0.5 2.5,0.9,0.8 $p || true
+done
+echo "== a bad request gets a clear status (start outside the joint limits)"
+plan planar2 "$OUT/planar2/ws0000.png" 9,0 0,0 c2g || true
+
+echo "== pictures (workspace + robot poses, Dijkstra and learned cost-to-go, path) in $OUT/"
+$C2G render --robot models/robots/planar2.yaml --workspace "$OUT/planar2/ws0000.png" --model models/planar2 \
+  --start 1.2,0.4 --goal -2.0,1.8 --planner c2g --out "$OUT/planar2_c2g.png"
+$C2G render --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --model models/arm3 \
+  --start 0.3,0.6,-0.5 --goal 2.5,0.9,0.8 --planner c2g --out "$OUT/arm3_c2g.png"
+$C2G cmap --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --out "$OUT/arm3_cmap.npy" \
+  --png "$OUT/arm3_cmap.png" --local
+echo "demo done: $(ls "$OUT" | tr '\n' ' ')"
