@@ -189,13 +189,14 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
 TEST_F(Service, SlowColdLoadDoesNotStallWarmQueries) {
   auto warm = client_->load_workspace(box_upload());
   ASSERT_EQ(warm.status, S::STATUS_OK) << warm.message;
-  // 1620 x 1620 pixels at 1/1620 m: the engine's fast C-map builder needs seconds for it.
+  // 700 x 700 pixels at 1/700 m, a grid geometry the server has not seen: tabulating the fast C-map builder for
+  // it takes seconds (grids above half a million voxels use the reference builder instead).
   WorkspaceUpload slow;
   slow.robot = "planar2";
   slow.kind = "image";
   slow.name = "fine.pgm";
-  slow.data = pgm_image(1620, 5, 4, 60);
-  slow.mpp = 1.0 / 1620.0;
+  slow.data = pgm_image(700, 5, 4, 60);
+  slow.mpp = 1.0 / 700.0;
   Client loader(client_options());
   ASSERT_TRUE(loader.connect(20.0)) << loader.last_error();
   // A short call budget: the test only needs the load to be under way (it ends in a timeout on the client).

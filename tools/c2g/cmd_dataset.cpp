@@ -41,7 +41,7 @@ void register_dataset(CLI::App& app, Registry& reg) {
   auto robot = std::make_shared<std::string>(), out = std::make_shared<std::string>();
   auto count = std::make_shared<int>(10), side = std::make_shared<int>(256);
   auto seed = std::make_shared<std::uint64_t>(7);
-  auto res = std::make_shared<double>(0.01);
+  auto res = std::make_shared<double>(0.02);
   cmd->add_option("--robot", *robot, "robot description")->required();
   cmd->add_option("--out", *out, "output directory")->required();
   cmd->add_option("--count", *count, "number of workspaces")->capture_default_str();

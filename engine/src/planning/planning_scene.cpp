@@ -17,9 +17,10 @@ PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace 
 const CMap& PlanningScene::cmap() {
   std::lock_guard<std::mutex> lock(mu_);
   if (!have_cmap_) {
-    // The fast builder's table grows with the grid (a 3240^2 image took 60 s to tabulate); past a million voxels
-    // one exact check per C-map cell is cheaper.
-    constexpr std::size_t kFastTableMaxVoxels = 1u << 20;
+    // The fast builder's table is built once per grid geometry and grows with the grid (measured here: 0.6 s for
+    // a 256^2 image, 11 s for an arm3 OctoMap crop of 553 k voxels at 1 cm, 60 s for a 3240^2 image). Past half a
+    // million voxels one exact FCL check per C-map cell (0.3 s for arm3) is cheaper than tabulating.
+    constexpr std::size_t kFastTableMaxVoxels = 1u << 19;
     cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_)
                                                        : build_cmap_reference(*robot_, *checker_);
     components_ = connected_components(cmap_);
