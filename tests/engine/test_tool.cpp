@@ -3,6 +3,8 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -96,6 +98,46 @@ TEST_F(Tool, CmapWritesTheNpyContract) {
 TEST_F(Tool, HelpListsTheSubcommands) {
   const ToolRun r = run("--help");
   for (const char* sub : {"cmap", "plan", "render", "train", "dataset"}) EXPECT_NE(r.out.find(sub), std::string::npos);
+}
+
+}  // namespace
+}  // namespace c2g
+
+namespace c2g {
+namespace {
+
+TEST(ToolBench, QuickModeWritesTheCsvContractAndEveryOkRowIsVerified) {
+  const std::string dir = test::temp_dir() + "/bench";
+  const std::string cmd = std::string(C2G_BIN) + " bench --quick --robot " + test::source_path("models/robots/planar2.yaml") +
+                          " --planners astar,astar-lazy,rrtconnect --out " + dir + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream csv(dir + "/results.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("workspace,query,planner,regime,status,time_ms,length,verified", 0), 0u) << line;
+  int rows = 0, ok = 0, cold = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 8u) << line;
+    ++rows;
+    cold += f[3] == "cold";
+    if (f[4] == "ok") {
+      ++ok;
+      EXPECT_EQ(f[7], "true") << line;
+      EXPECT_GT(std::stod(f[6]), 0.0);
+    }
+  }
+  EXPECT_EQ(rows, 3 * 5 * 3);  // --quick: 3 workspaces x 5 queries, three planners
+  EXPECT_EQ(cold, 3 * 3);
+  EXPECT_GE(ok, rows - 2);
+  for (const char* png : {"times_histogram.png", "time_mean_sd.png", "length_mean_sd.png"})
+    EXPECT_FALSE(cv::imread(dir + "/" + png).empty()) << png;
+  std::ifstream md(dir + "/summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(summary.find("| astar |"), std::string::npos);
+  EXPECT_NE(summary.find("machine:"), std::string::npos);
 }
 
 }  // namespace

@@ -43,11 +43,11 @@ const std::vector<std::string> kOrder = {"c2g", "c2g-raw", "dijkstra", "astar", 
 
 void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ofstream out(path);
-  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum\n";
+  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms\n";
   out.precision(10);
   for (const auto& r : rows)
     out << r.workspace << ',' << r.query << ',' << r.planner << ',' << r.regime << ',' << r.status << ',' << r.time_ms
-        << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << '\n';
+        << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << ',' << r.network_ms << '\n';
 }
 
 std::string machine_description() {
@@ -118,6 +118,18 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
       (a->second->regime == "cold" ? cold : warm).push_back(b->second->time_ms / std::max(1e-6, a->second->time_ms));
     }
     md << "| " << p << " | " << f(median(warm)) << "x | " << f(median(cold)) << "x | " << warm.size() << " |\n";
+  }
+  for (const std::string p : {"c2g", "c2g-raw"}) {
+    std::vector<double> net, rest;
+    for (const auto& r : rows)
+      if (r.planner == p && r.regime == "warm" && r.status == "ok") {
+        net.push_back(r.network_ms);
+        rest.push_back(r.time_ms - r.network_ms);
+      }
+    if (net.empty()) continue;
+    md << "\n" << p << " on a cached workspace: a new goal costs the goal head, median " << f(median(net))
+       << " ms; a new start on a cached goal costs the rest (gradient following, verification, repair), median "
+       << f(median(rest)) << " ms.\n";
   }
   md << "\n## The paper's figures (extended abstract, same protocol: 200 workspaces x 50 queries)\n\n"
         "| | paper 2D | paper 3D |\n|---|---|---|\n| c2g-HOF vs RRT | 14x faster | n/a |\n| c2g-HOF vs A* | 5x faster | "

@@ -12,6 +12,7 @@ struct BenchRow {
   double time_ms, length;
   bool verified;
   double optimum;  // Dijkstra grid optimum (plus snap segments) of the same query, radians
+  double network_ms;  // c2g: encoder (cold) and goal head, i.e. what a new goal costs; 0 for other planners
 };
 
 struct BenchInfo {

@@ -105,7 +105,8 @@ void register_bench(CLI::App& app, Registry& reg) {
                          const bool verified = r.trajectory.size() >= 2 && r.trajectory.front() == req.start &&
                                                r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
                          rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"),
-                                         r.length, verified, queries[static_cast<std::size_t>(k)].optimum});
+                                         r.length, verified, queries[static_cast<std::size_t>(k)].optimum,
+                                         r.time_ms.count("network") ? r.time_ms.at("network") : 0.0});
                        }
                      }
                      bar.update(static_cast<std::size_t>(w + 1));
