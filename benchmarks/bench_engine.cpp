@@ -32,15 +32,12 @@ Workspace arm3_octomap(const RobotModel& r) {
   DatasetOptions opt;
   const Workspace boxes = random_workspace(r, opt, rng);
   octomap::OcTree tree(0.02);
-  for (int z = 0; z < boxes.size.z(); ++z)
-    for (int y = 0; y < boxes.size.y(); ++y)
-      for (int x = 0; x < boxes.size.x(); ++x)
-        if (boxes.occ(x, y, z)) {
-          Eigen::Vector3d lo, hi;
-          boxes.box(x, y, z, &lo, &hi);
-          const Eigen::Vector3d c = (lo + hi) / 2;
-          tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true);
-        }
+  boxes.for_each_occupied([&](int x, int y, int z) {
+    Eigen::Vector3d lo, hi;
+    boxes.box(x, y, z, &lo, &hi);
+    const Eigen::Vector3d c = (lo + hi) / 2;
+    tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true);
+  });
   std::ostringstream out;
   tree.writeBinaryConst(out);
   const std::string s = out.str();

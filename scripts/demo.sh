@@ -29,7 +29,7 @@ plan() {  # robot workspace start goal planner [extra options]
 
 echo "== planar2 through the server: learned planner and baselines on the same query"
 for p in c2g c2g-raw astar astar-lazy rrtconnect; do
-  plan planar2 "$OUT/planar2/ws0000.png" 1.2,0.4 -2.0,1.8 $p || true
+  plan planar2 "$OUT/planar2/ws0000.png" -2.0,-2.2 -1.4,2.6 $p || true
 done
 echo "== arm3 on an OctoMap through the server"
 for p in c2g astar rrtconnect; do
@@ -40,9 +40,12 @@ plan planar2 "$OUT/planar2/ws0000.png" 9,0 0,0 c2g || true
 
 echo "== pictures (workspace + robot poses, Dijkstra and learned cost-to-go, path) in $OUT/"
 $C2G render --robot models/robots/planar2.yaml --workspace "$OUT/planar2/ws0000.png" --model models/planar2 \
-  --start 1.2,0.4 --goal -2.0,1.8 --planner c2g --out "$OUT/planar2_c2g.png"
+  --start -2.0,-2.2 --goal -1.4,2.6 --planner c2g --out "$OUT/planar2_c2g.png"
 $C2G render --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --model models/arm3 \
   --start 0.3,0.6,-0.5 --goal 2.5,0.9,0.8 --planner c2g --out "$OUT/arm3_c2g.png"
 $C2G cmap --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --out "$OUT/arm3_cmap.npy" \
   --png "$OUT/arm3_cmap.png" --local
+echo "== side by side: every planner on 3 held-out workspaces x 5 queries (c2g bench --quick)"
+$C2G bench --quick --robot models/robots/planar2.yaml --model models/planar2 --out "$OUT/bench_planar2" |
+  sed -n '/| planner/,/^$/p'
 echo "demo done: $(ls "$OUT" | tr '\n' ' ')"

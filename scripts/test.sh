@@ -4,7 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 bash scripts/build.sh
-# Keep DDS traffic of parallel test runs apart (tests also pick their own domains where they start servers).
-export C2G_DOMAIN_ID="${C2G_DOMAIN_ID:-$((RANDOM % 100 + 100))}"
+# The service tests pick a free DDS domain each (lock files), so parallel tests keep apart; a C2G_DOMAIN_ID set
+# here would put them all on one domain.
+unset C2G_DOMAIN_ID
 cd build
 ctest --output-on-failure -j"${C2G_TEST_JOBS:-2}" --timeout 900

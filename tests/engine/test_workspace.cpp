@@ -94,14 +94,11 @@ TEST(OctomapSource, BinaryAndFullFilesGiveTheSameVoxels) {
     Workspace ws = workspace_from_octomap(octree_bytes(tree, binary), *robot);
     EXPECT_EQ(ws.occupied_count(), 1u) << (binary ? ".bt" : ".ot");
     EXPECT_NEAR(ws.voxel.x(), 0.05, 1e-9);
-    for (int z = 0; z < ws.size.z(); ++z)
-      for (int y = 0; y < ws.size.y(); ++y)
-        for (int x = 0; x < ws.size.x(); ++x)
-          if (ws.occ(x, y, z)) {
-            Eigen::Vector3d lo, hi;
-            ws.box(x, y, z, &lo, &hi);
-            EXPECT_NEAR(((lo + hi) / 2 - Eigen::Vector3d(0.725, 0.525, 0.125)).norm(), 0.0, 1e-6);
-          }
+    ws.for_each_occupied([&](int x, int y, int z) {
+      Eigen::Vector3d lo, hi;
+      ws.box(x, y, z, &lo, &hi);
+      EXPECT_NEAR(((lo + hi) / 2 - Eigen::Vector3d(0.725, 0.525, 0.125)).norm(), 0.0, 1e-6);
+    });
   }
 }
 
@@ -143,17 +140,14 @@ TEST(DepthSource, FlatFloorWithABoxBecomesOccupiedVoxels) {
   Workspace ws = workspace_from_depth(png, *robot, opt);
   // Top of the box: z = 0.2 m. Image column u maps to x = 0.5 + (u + 0.5 - 40) * z / 80, rows to -y (camera down).
   int high = 0;
-  for (int z = 0; z < ws.size.z(); ++z)
-    for (int y = 0; y < ws.size.y(); ++y)
-      for (int x = 0; x < ws.size.x(); ++x) {
-        if (!ws.occ(x, y, z)) continue;
-        Eigen::Vector3d lo, hi;
-        ws.box(x, y, z, &lo, &hi);
-        if (lo.z() > 0.1) {
-          ++high;
-          EXPECT_GT(lo.x(), 0.5 + 0.0);  // the box is right of the image centre
-        }
-      }
+  ws.for_each_occupied([&](int x, int y, int z) {
+    Eigen::Vector3d lo, hi;
+    ws.box(x, y, z, &lo, &hi);
+    if (lo.z() > 0.1) {
+      ++high;
+      EXPECT_GT(lo.x(), 0.5);  // the box is right of the image centre
+    }
+  });
   EXPECT_GT(high, 0);
   cv::Mat eight(4, 4, CV_8UC1, cv::Scalar(10));
   std::vector<uint8_t> wrong;

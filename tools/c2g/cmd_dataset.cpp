@@ -17,10 +17,7 @@ namespace {
 
 void write_octomap(const Workspace& ws, double resolution, const std::string& path) {
   octomap::OcTree tree(resolution);
-  for (int z = 0; z < ws.size.z(); ++z)
-    for (int y = 0; y < ws.size.y(); ++y)
-      for (int x = 0; x < ws.size.x(); ++x) {
-        if (!ws.occ(x, y, z)) continue;
+  ws.for_each_occupied([&](int x, int y, int z) {
         Eigen::Vector3d lo, hi;
         ws.box(x, y, z, &lo, &hi);
         // Every OctoMap voxel whose centre lies inside the box.
@@ -29,7 +26,7 @@ void write_octomap(const Workspace& ws, double resolution, const std::string& pa
             for (double cx = std::floor(lo.x() / resolution) * resolution + resolution / 2; cx < hi.x(); cx += resolution)
               if (cx >= lo.x() && cy >= lo.y() && cz >= lo.z())
                 tree.updateNode(octomap::point3d(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz)), true);
-      }
+  });
   tree.updateInnerOccupancy();
   if (!tree.writeBinary(path)) throw InputError("cannot write " + path);
 }

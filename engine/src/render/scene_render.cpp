@@ -82,16 +82,13 @@ cv::Mat workspace_image(PlanningScene& scene, const Path& path, bool side) {
     return cv::Point(static_cast<int>((p[a] - lo[a]) / span * kPanel), static_cast<int>((1 - (p[b] - lo[b]) / span) * kPanel));
   };
   cv::Mat img(kPanel, kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
-  for (int z = 0; z < ws.size.z(); ++z)
-    for (int y = 0; y < ws.size.y(); ++y)
-      for (int x = 0; x < ws.size.x(); ++x) {
-        if (!ws.occ(x, y, z)) continue;
-        Eigen::Vector3d blo, bhi;
-        ws.box(x, y, z, &blo, &bhi);
-        cv::rectangle(img, px(Eigen::Vector3d(blo.x(), side ? blo.y() : bhi.y(), side ? bhi.z() : blo.z())),
-                      px(Eigen::Vector3d(bhi.x(), side ? bhi.y() : blo.y(), side ? blo.z() : bhi.z())),
-                      cv::Scalar(90, 90, 90), cv::FILLED);
-      }
+  ws.for_each_occupied([&](int x, int y, int z) {
+    Eigen::Vector3d blo, bhi;
+    ws.box(x, y, z, &blo, &bhi);
+    cv::rectangle(img, px(Eigen::Vector3d(blo.x(), side ? blo.y() : bhi.y(), side ? bhi.z() : blo.z())),
+                  px(Eigen::Vector3d(bhi.x(), side ? bhi.y() : blo.y(), side ? blo.z() : bhi.z())),
+                  cv::Scalar(90, 90, 90), cv::FILLED);
+  });
   // Eight poses at equal joint-space arc length along the path, blue (start) to red (goal).
   const double total = path_length(path);
   const int poses = path.size() < 2 ? static_cast<int>(path.size()) : 8;

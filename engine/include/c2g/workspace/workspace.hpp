@@ -21,6 +21,14 @@ struct Workspace {
   bool occ(int x, int y, int z) const { return occupied[index(x, y, z)] != 0; }
   void box(int x, int y, int z, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;
   std::size_t occupied_count() const;
+  // Calls f(x, y, z) for every occupied voxel, x fastest.
+  template <typename F>
+  void for_each_occupied(F&& f) const {
+    for (int z = 0; z < size.z(); ++z)
+      for (int y = 0; y < size.y(); ++y)
+        for (int x = 0; x < size.x(); ++x)
+          if (occ(x, y, z)) f(x, y, z);
+  }
   // Bytes of a content hash input: geometry and occupancy (used for cache keys).
   std::string fingerprint() const;
 };
