@@ -36,7 +36,8 @@ Workspace arm3_octomap(const RobotModel& r) {
     Eigen::Vector3d lo, hi;
     boxes.box(x, y, z, &lo, &hi);
     const Eigen::Vector3d c = (lo + hi) / 2;
-    tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())), true);
+    tree.updateNode(octomap::point3d(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())),
+                    true);
   });
   std::ostringstream out;
   tree.writeBinaryConst(out);
@@ -75,7 +76,8 @@ void BM_Planner(benchmark::State& state, const std::string& planner) {
   for (int k = 0; k < 16; ++k) {
     PlanRequest q;
     q.start = random_free_config(*scene, rng);
-    q.goal = random_free_config(*scene, rng, scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(q.start))]);
+    q.goal = random_free_config(*scene, rng,
+                                scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(q.start))]);
     q.planner = planner;
     reqs.push_back(q);
   }
@@ -89,7 +91,9 @@ void BM_Planner(benchmark::State& state, const std::string& planner) {
 
 BENCHMARK_CAPTURE(BM_CMapFast, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_CMapFast, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_CMapTableBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -20,7 +20,7 @@ TEST(CapsuleBox, AnalyticCases) {
   EXPECT_TRUE(capsule_overlaps_box(c, {1.06, 0.06, -0.1}, {1.3, 0.3, 0.1}));  // 0.085 away
   // A diagonal segment passing near a box corner.
   const Capsule d{{0, 0, 0}, {1, 1, 0}, 0.05};
-  EXPECT_TRUE(capsule_overlaps_box(d, {0.5, 0.4, -1}, {1, 0.45, 1}));    // corner (0.5, 0.45): 0.05/sqrt2 = 0.035
+  EXPECT_TRUE(capsule_overlaps_box(d, {0.5, 0.4, -1}, {1, 0.45, 1}));   // corner (0.5, 0.45): 0.05/sqrt2 = 0.035
   EXPECT_FALSE(capsule_overlaps_box(d, {0.6, 0.4, -1}, {1, 0.45, 1}));  // corner (0.6, 0.45): 0.15/sqrt2 = 0.106
 }
 

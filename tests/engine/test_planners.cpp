@@ -135,8 +135,10 @@ TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
     std::size_t a = m.total(), b = m.total();
     for (std::size_t c = 0; c < m.total(); ++c) {
       if (comp[c] < 0) continue;
-      if (a == m.total()) a = c;
-      else if (comp[c] != comp[a] && !scene->checker().in_collision(m.center(c))) b = c;
+      if (a == m.total())
+        a = c;
+      else if (comp[c] != comp[a] && !scene->checker().in_collision(m.center(c)))
+        b = c;
     }
     if (b == m.total() || scene->checker().in_collision(m.center(a))) continue;
     for (const std::string planner : {"astar", "rrtconnect"}) {

@@ -4,9 +4,9 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "c2g/common/npy.hpp"
 #include "test_support.hpp"
@@ -45,7 +45,7 @@ class Tool : public ::testing::Test {
 
 TEST_F(Tool, PlanPrintsTheContractJson) {
   const ToolRun r = run("plan --local --robot " + robot_ + " --workspace " + image_ +
-                    " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json");
+                        " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "ok");
@@ -56,7 +56,8 @@ TEST_F(Tool, PlanPrintsTheContractJson) {
   EXPECT_EQ(traj.front(), (std::vector<double>{0.5, 0.3}));
   EXPECT_EQ(traj.back(), (std::vector<double>{-2.0, 1.0}));
   double len = 0;
-  for (std::size_t i = 1; i < traj.size(); ++i) len += std::hypot(traj[i][0] - traj[i - 1][0], traj[i][1] - traj[i - 1][1]);
+  for (std::size_t i = 1; i < traj.size(); ++i)
+    len += std::hypot(traj[i][0] - traj[i - 1][0], traj[i][1] - traj[i - 1][1]);
   EXPECT_NEAR(j["length"].get<double>(), len, 1e-9);
   EXPECT_GT(j["time_ms"]["total"].get<double>(), 0.0);
 }
@@ -76,14 +77,16 @@ TEST_F(Tool, BadInputGivesStatusMessageAndNonZeroExit) {
   EXPECT_EQ(status_of("--start abc,0 --goal 1,1"), "bad_request");
   // Link 1 pointing into the block at x = 0.78..0.9 m, y = 0.45..0.61 m: start in collision.
   EXPECT_EQ(status_of("--start 0.0,0.0 --goal 1,1"), "start_in_collision");
-  const ToolRun missing = run("plan --local --robot " + robot_ + " --workspace /nonexistent.png --start 0,0 --goal 1,1 --json");
+  const ToolRun missing =
+      run("plan --local --robot " + robot_ + " --workspace /nonexistent.png --start 0,0 --goal 1,1 --json");
   EXPECT_NE(missing.status, 0);
   EXPECT_EQ(nlohmann::json::parse(missing.out)["status"], "bad_request");
 }
 
 TEST_F(Tool, CmapWritesTheNpyContract) {
   const std::string out = dir_ + "/c.npy", png = dir_ + "/c.png";
-  const ToolRun r = run("cmap --local --robot " + robot_ + " --workspace " + image_ + " --out " + out + " --png " + png);
+  const ToolRun r =
+      run("cmap --local --robot " + robot_ + " --workspace " + image_ + " --out " + out + " --png " + png);
   ASSERT_EQ(r.status, 0);
   std::vector<int> shape;
   const auto cells = read_npy_u8(out, &shape);
@@ -108,7 +111,8 @@ namespace {
 
 TEST(ToolBench, QuickModeWritesTheCsvContractAndEveryOkRowIsVerified) {
   const std::string dir = test::temp_dir() + "/bench";
-  const std::string cmd = std::string(C2G_BIN) + " bench --quick --robot " + test::source_path("models/robots/planar2.yaml") +
+  const std::string cmd = std::string(C2G_BIN) + " bench --quick --robot " +
+                          test::source_path("models/robots/planar2.yaml") +
                           " --planners astar,astar-lazy,rrtconnect --out " + dir + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream csv(dir + "/results.csv");

@@ -29,7 +29,8 @@ TEST(Dataset, SameSeedSameSampleOtherSeedOtherSample) {
   auto robot = test::shipped_robot("planar2");
   DatasetOptions opt;
   opt.points = 64;
-  const Sample a = make_sample(*robot, opt, 7, 3), b = make_sample(*robot, opt, 7, 3), c = make_sample(*robot, opt, 8, 3);
+  const Sample a = make_sample(*robot, opt, 7, 3), b = make_sample(*robot, opt, 7, 3),
+               c = make_sample(*robot, opt, 8, 3);
   EXPECT_EQ(a.cmap.cells, b.cmap.cells);
   EXPECT_EQ(a.goal, b.goal);
   EXPECT_EQ(a.q, b.q);

@@ -9,7 +9,7 @@
 
 namespace c2g::test {
 
-std::string source_path(const std::string& relative);  // path inside the repository
+std::string source_path(const std::string& relative);                // path inside the repository
 std::shared_ptr<RobotModel> shipped_robot(const std::string& name);  // "planar2" or "arm3"
 std::string temp_dir();                                              // fresh, removed at exit
 void write_file(const std::string& path, const std::string& bytes);

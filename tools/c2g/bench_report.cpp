@@ -78,7 +78,8 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         "other queries on the cached workspace. Success = status ok and every segment verified by the FCL checker. "
         "Lengths in radians of joint space, normalised by `astar` on the same query (and by the Dijkstra grid "
         "optimum).\n\n";
-  md << "| planner | success | warm median ms | warm mean ms | warm sd ms | cold median ms | length / astar (mean +- sd) | "
+  md << "| planner | success | warm median ms | warm mean ms | warm sd ms | cold median ms | length / astar (mean +- "
+        "sd) | "
         "length / Dijkstra (mean, median) |\n|---|---|---|---|---|---|---|---|\n";
   std::vector<double> bar_time_mean, bar_time_sd, bar_len_mean, bar_len_sd;
   std::vector<Series> hist;
@@ -94,12 +95,14 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
       (r.regime == "cold" ? cold : warm).push_back(r.time_ms);
       const auto& q = by_query[{r.workspace, r.query}];
       const auto a = q.find("astar");
-      if (a != q.end() && a->second->status == "ok" && a->second->length > 0) norm_astar.push_back(r.length / a->second->length);
+      if (a != q.end() && a->second->status == "ok" && a->second->length > 0)
+        norm_astar.push_back(r.length / a->second->length);
       if (r.optimum > 0) norm_opt.push_back(r.length / r.optimum);
     }
-    md << "| " << p << " | " << f(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | " << f(median(warm))
-       << " | " << f(mean(warm)) << " | " << f(stddev(warm)) << " | " << f(median(cold)) << " | " << f(mean(norm_astar))
-       << " +- " << f(stddev(norm_astar)) << " | " << f(mean(norm_opt)) << ", " << f(median(norm_opt)) << " |\n";
+    md << "| " << p << " | " << f(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | "
+       << f(median(warm)) << " | " << f(mean(warm)) << " | " << f(stddev(warm)) << " | " << f(median(cold)) << " | "
+       << f(mean(norm_astar)) << " +- " << f(stddev(norm_astar)) << " | " << f(mean(norm_opt)) << ", "
+       << f(median(norm_opt)) << " |\n";
     bar_time_mean.push_back(mean(warm));
     bar_time_sd.push_back(stddev(warm));
     bar_len_mean.push_back(mean(norm_astar));
@@ -107,14 +110,16 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
     hist.push_back({p, {}, warm});
   }
   md << "\n## Speed-up of c2g\n\nMedian over queries that both planners solved of (other planner's time / c2g's time), "
-        "warm and cold separately; above 1 means c2g is faster.\n\n| against | warm | cold | queries (warm) |\n|---|---|---|---|\n";
+        "warm and cold separately; above 1 means c2g is faster.\n\n| against | warm | cold | queries (warm) "
+        "|\n|---|---|---|---|\n";
   for (const auto& p : planners) {
     if (p == "c2g") continue;
     std::vector<double> warm, cold;
     for (const auto& [key, q] : by_query) {
       const auto a = q.find("c2g"), b = q.find(p);
       if (a == q.end() || b == q.end()) continue;
-      if (a->second->status != "ok" || b->second->status != "ok" || !a->second->verified || !b->second->verified) continue;
+      if (a->second->status != "ok" || b->second->status != "ok" || !a->second->verified || !b->second->verified)
+        continue;
       (a->second->regime == "cold" ? cold : warm).push_back(b->second->time_ms / std::max(1e-6, a->second->time_ms));
     }
     md << "| " << p << " | " << f(median(warm)) << "x | " << f(median(cold)) << "x | " << warm.size() << " |\n";
@@ -127,16 +132,19 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         rest.push_back(r.time_ms - r.network_ms);
       }
     if (net.empty()) continue;
-    md << "\n" << p << " on a cached workspace: a new goal costs the goal head, median " << f(median(net))
+    md << "\n"
+       << p << " on a cached workspace: a new goal costs the goal head, median " << f(median(net))
        << " ms; a new start on a cached goal costs the rest (gradient following, verification, repair), median "
        << f(median(rest)) << " ms.\n";
   }
   md << "\n## The paper's figures (extended abstract, same protocol: 200 workspaces x 50 queries)\n\n"
-        "| | paper 2D | paper 3D |\n|---|---|---|\n| c2g-HOF vs RRT | 14x faster | n/a |\n| c2g-HOF vs A* | 5x faster | "
+        "| | paper 2D | paper 3D |\n|---|---|---|\n| c2g-HOF vs RRT | 14x faster | n/a |\n| c2g-HOF vs A* | 5x faster "
+        "| "
         "4x faster |\n| length vs A* | +5% | +17% |\n| success | 99% | n/a |\n\n"
         "The paper did not check its trajectories between waypoints; every success counted here is verified.\n\n"
         "![times](times_histogram.png) ![time](time_mean_sd.png) ![length](length_mean_sd.png)\n";
-  write_histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30, true);
+  write_histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30,
+                  true);
   write_bar_chart(dir + "/time_mean_sd.png", info.robot + ": warm planning time, mean and sd (ms)", planners,
                   bar_time_mean, bar_time_sd, true);
   write_bar_chart(dir + "/length_mean_sd.png", info.robot + ": path length / astar, mean and sd", planners,

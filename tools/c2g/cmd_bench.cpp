@@ -6,11 +6,11 @@
 
 #include "bench_report.hpp"
 #include "c2g/common/progress.hpp"
+#include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/learning/learned_model.hpp"
-#include "c2g/common/status.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "commands.hpp"
 
@@ -62,71 +62,72 @@ void register_bench(CLI::App& app, Registry& reg) {
   cmd->add_option("--planners", a->planners, "comma-separated planners")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "seconds per query for rrt and rrtconnect")->capture_default_str();
   cmd->add_flag("--quick", a->quick, "3 workspaces x 5 queries (for tests)");
-  reg.push_back({cmd, [a] {
-                   if (a->quick) {
-                     a->workspaces = 3;
-                     a->queries = 5;
-                   }
-                   auto robot = load_robot(a->robot);
-                   std::vector<std::string> planners;
-                   std::stringstream ss(a->planners);
-                   for (std::string p; std::getline(ss, p, ',');) {
-                     if (!make_planner(p)) throw InputError("--planners: unknown planner '" + p + "'");
-                     planners.push_back(p);
-                   }
-                   std::shared_ptr<const LearnedModel> model;
-                   if (!a->model.empty()) model = LearnedModel::load(a->model, *robot);
-                   for (const auto& p : planners)
-                     if (p.rfind("c2g", 0) == 0 && !model)
-                       throw InputError("--planners includes " + p + ": give --model DIR (or leave it out of --planners)");
-                   std::filesystem::create_directories(a->out);
-                   DatasetOptions data;
-                   std::vector<BenchRow> rows;
-                   Timer wall;
-                   Progress bar("bench " + robot->kind(), static_cast<std::size_t>(a->workspaces));
-                   for (int w = 0; w < a->workspaces; ++w) {
-                     std::seed_seq seq{static_cast<std::uint32_t>(a->seed), static_cast<std::uint32_t>(w)};
-                     std::mt19937_64 rng(seq);
-                     const Workspace ws = random_workspace(*robot, data, rng);
-                     PlanningScene reference(robot, ws);
-                     const auto queries = make_queries(reference, a->queries, rng);
-                     for (const auto& p : planners) {
-                       // A new scene per planner: its first query pays for the C-map (and the encoding).
-                       PlanningScene scene(robot, ws);
-                       if (p.rfind("c2g", 0) == 0) scene.set_model(model);
-                       for (int k = 0; k < a->queries; ++k) {
-                         PlanRequest req;
-                         req.start = queries[static_cast<std::size_t>(k)].start;
-                         req.goal = queries[static_cast<std::size_t>(k)].goal;
-                         req.planner = p;
-                         req.options.timeout_s = a->timeout;
-                         const PlanResult r = scene.plan(req);
-                         // Verified again here by the engine's checker, for every planner alike.
-                         const bool verified = r.trajectory.size() >= 2 && r.trajectory.front() == req.start &&
-                                               r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
-                         rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"),
-                                         r.length, verified, queries[static_cast<std::size_t>(k)].optimum,
-                                         r.time_ms.count("network") ? r.time_ms.at("network") : 0.0});
-                       }
-                     }
-                     bar.update(static_cast<std::size_t>(w + 1));
-                   }
-                   bar.finish();
-                   write_results_csv(a->out + "/results.csv", rows);
-                   BenchInfo info{robot->kind(),
-                                  "c2g bench --robot " + a->robot + (a->model.empty() ? "" : " --model " + a->model) +
-                                      " --workspaces " + std::to_string(a->workspaces) + " --queries " +
-                                      std::to_string(a->queries) + " --seed " + std::to_string(a->seed),
-                                  machine_description(),
-                                  "Debian 12: FCL 0.7, OMPL 1.5, LibTorch 1.13, OctoMap 1.9, Eigen 3.4",
-                                  model ? model->description() : "none",
-                                  a->seed,
-                                  a->workspaces,
-                                  a->queries,
-                                  wall.ms() / 1000};
-                   std::cout << write_summary(a->out, rows, info);
-                   return 0;
-                 }});
+  reg.push_back(
+      {cmd, [a] {
+         if (a->quick) {
+           a->workspaces = 3;
+           a->queries = 5;
+         }
+         auto robot = load_robot(a->robot);
+         std::vector<std::string> planners;
+         std::stringstream ss(a->planners);
+         for (std::string p; std::getline(ss, p, ',');) {
+           if (!make_planner(p)) throw InputError("--planners: unknown planner '" + p + "'");
+           planners.push_back(p);
+         }
+         std::shared_ptr<const LearnedModel> model;
+         if (!a->model.empty()) model = LearnedModel::load(a->model, *robot);
+         for (const auto& p : planners)
+           if (p.rfind("c2g", 0) == 0 && !model)
+             throw InputError("--planners includes " + p + ": give --model DIR (or leave it out of --planners)");
+         std::filesystem::create_directories(a->out);
+         DatasetOptions data;
+         std::vector<BenchRow> rows;
+         Timer wall;
+         Progress bar("bench " + robot->kind(), static_cast<std::size_t>(a->workspaces));
+         for (int w = 0; w < a->workspaces; ++w) {
+           std::seed_seq seq{static_cast<std::uint32_t>(a->seed), static_cast<std::uint32_t>(w)};
+           std::mt19937_64 rng(seq);
+           const Workspace ws = random_workspace(*robot, data, rng);
+           PlanningScene reference(robot, ws);
+           const auto queries = make_queries(reference, a->queries, rng);
+           for (const auto& p : planners) {
+             // A new scene per planner: its first query pays for the C-map (and the encoding).
+             PlanningScene scene(robot, ws);
+             if (p.rfind("c2g", 0) == 0) scene.set_model(model);
+             for (int k = 0; k < a->queries; ++k) {
+               PlanRequest req;
+               req.start = queries[static_cast<std::size_t>(k)].start;
+               req.goal = queries[static_cast<std::size_t>(k)].goal;
+               req.planner = p;
+               req.options.timeout_s = a->timeout;
+               const PlanResult r = scene.plan(req);
+               // Verified again here by the engine's checker, for every planner alike.
+               const bool verified = r.trajectory.size() >= 2 && r.trajectory.front() == req.start &&
+                                     r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
+               rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"), r.length,
+                               verified, queries[static_cast<std::size_t>(k)].optimum,
+                               r.time_ms.count("network") ? r.time_ms.at("network") : 0.0});
+             }
+           }
+           bar.update(static_cast<std::size_t>(w + 1));
+         }
+         bar.finish();
+         write_results_csv(a->out + "/results.csv", rows);
+         BenchInfo info{robot->kind(),
+                        "c2g bench --robot " + a->robot + (a->model.empty() ? "" : " --model " + a->model) +
+                            " --workspaces " + std::to_string(a->workspaces) + " --queries " +
+                            std::to_string(a->queries) + " --seed " + std::to_string(a->seed),
+                        machine_description(),
+                        "Debian 12: FCL 0.7, OMPL 1.5, LibTorch 1.13, OctoMap 1.9, Eigen 3.4",
+                        model ? model->description() : "none",
+                        a->seed,
+                        a->workspaces,
+                        a->queries,
+                        wall.ms() / 1000};
+         std::cout << write_summary(a->out, rows, info);
+         return 0;
+       }});
 }
 
 }  // namespace c2g::tool

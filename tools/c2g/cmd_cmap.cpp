@@ -50,7 +50,11 @@ void register_cmap(CLI::App& app, Registry& reg) {
                    write_npy_u8(*out, m.cells, m.n);
                    if (!png->empty()) render_cmap_png(*png, m);
                    std::cerr << "C-map " << m.total() << " cells, " << 100.0 * m.free_fraction() << "% free, built in "
-                             << ms << " ms (" << (*reference ? "reference" : done ? "server" : "fast") << ")\n";
+                             << ms << " ms ("
+                             << (*reference ? "reference"
+                                 : done     ? "server"
+                                            : "fast")
+                             << ")\n";
                    return 0;
                  }});
 }

@@ -18,14 +18,15 @@ namespace {
 void write_octomap(const Workspace& ws, double resolution, const std::string& path) {
   octomap::OcTree tree(resolution);
   ws.for_each_occupied([&](int x, int y, int z) {
-        Eigen::Vector3d lo, hi;
-        ws.box(x, y, z, &lo, &hi);
-        // Every OctoMap voxel whose centre lies inside the box.
-        for (double cz = std::floor(lo.z() / resolution) * resolution + resolution / 2; cz < hi.z(); cz += resolution)
-          for (double cy = std::floor(lo.y() / resolution) * resolution + resolution / 2; cy < hi.y(); cy += resolution)
-            for (double cx = std::floor(lo.x() / resolution) * resolution + resolution / 2; cx < hi.x(); cx += resolution)
-              if (cx >= lo.x() && cy >= lo.y() && cz >= lo.z())
-                tree.updateNode(octomap::point3d(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz)), true);
+    Eigen::Vector3d lo, hi;
+    ws.box(x, y, z, &lo, &hi);
+    // Every OctoMap voxel whose centre lies inside the box.
+    for (double cz = std::floor(lo.z() / resolution) * resolution + resolution / 2; cz < hi.z(); cz += resolution)
+      for (double cy = std::floor(lo.y() / resolution) * resolution + resolution / 2; cy < hi.y(); cy += resolution)
+        for (double cx = std::floor(lo.x() / resolution) * resolution + resolution / 2; cx < hi.x(); cx += resolution)
+          if (cx >= lo.x() && cy >= lo.y() && cz >= lo.z())
+            tree.updateNode(octomap::point3d(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz)),
+                            true);
   });
   tree.updateInnerOccupancy();
   if (!tree.writeBinary(path)) throw InputError("cannot write " + path);
@@ -34,7 +35,8 @@ void write_octomap(const Workspace& ws, double resolution, const std::string& pa
 }  // namespace
 
 void register_dataset(CLI::App& app, Registry& reg) {
-  auto* cmd = app.add_subcommand("dataset", "write random workspaces (PNG for planar, OctoMap .bt for arm3) from a seed");
+  auto* cmd =
+      app.add_subcommand("dataset", "write random workspaces (PNG for planar, OctoMap .bt for arm3) from a seed");
   auto robot = std::make_shared<std::string>(), out = std::make_shared<std::string>();
   auto count = std::make_shared<int>(10), side = std::make_shared<int>(256);
   auto seed = std::make_shared<std::uint64_t>(7);

@@ -69,7 +69,9 @@ void register_plan(CLI::App& app, Registry& reg) {
                    } else {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
-                   if (!png->empty() && scene) render_scene_png(*png, *scene, r.trajectory, r.trajectory.empty() ? Config() : r.trajectory.back());
+                   if (!png->empty() && scene)
+                     render_scene_png(*png, *scene, r.trajectory,
+                                      r.trajectory.empty() ? Config() : r.trajectory.back());
                    return r.status == Status::kOk ? 0 : 1;
                  }});
 }

@@ -44,10 +44,12 @@ void register_train(CLI::App& app, Registry& reg) {
   cmd->add_flag("--resume", opt->resume, "continue from OUT/checkpoint");
   cmd->add_option("--hidden", opt->arch.hidden, "c2g MLP width")->capture_default_str();
   cmd->add_option("--latent", opt->arch.latent, "weight generator width")->capture_default_str();
-  cmd->add_option("--image-side", opt->data.image_side, "pixels per side of generated workspaces")->capture_default_str();
+  cmd->add_option("--image-side", opt->data.image_side, "pixels per side of generated workspaces")
+      ->capture_default_str();
   cmd->add_option("--clearance-penalty", opt->data.clearance_penalty, "label cost factor next to C-obstacles")
       ->capture_default_str();
-  cmd->add_option("--narrow-share", opt->data.narrow_share, "share of narrow-passage workspaces")->capture_default_str();
+  cmd->add_option("--narrow-share", opt->data.narrow_share, "share of narrow-passage workspaces")
+      ->capture_default_str();
   reg.push_back({cmd, [opt] {
                    const TrainReport r = train_hof(*opt);
                    std::cout << "trained " << r.steps << " steps in " << r.seconds << " s; train loss " << r.first_loss

@@ -1,8 +1,8 @@
 // c2g: learned cost-to-go motion planning. `c2g --help` lists the sub-commands.
 #include <iostream>
 
-#include "commands.hpp"
 #include "c2g/common/status.hpp"
+#include "commands.hpp"
 
 int main(int argc, char** argv) {
   c2g::tool::prepare_train_process(argc, argv);

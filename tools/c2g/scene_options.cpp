@@ -10,7 +10,8 @@ namespace c2g::tool {
 
 void SceneOptions::add(CLI::App* app, bool with_model) {
   app->add_option("--robot", robot, "robot description (models/robots/*.yaml)")->required();
-  app->add_option("--workspace", workspace, "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
+  app->add_option("--workspace", workspace,
+                  "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
       ->required();
   app->add_option("--kind", kind, "workspace kind: image | depth | octomap (default: from the file name)");
   app->add_option("--mpp", spec.image.mpp, "image: metres per pixel")->capture_default_str();
@@ -23,7 +24,8 @@ void SceneOptions::add(CLI::App* app, bool with_model) {
   app->add_option("--cx", spec.depth.cx, "depth: principal point x (px)");
   app->add_option("--cy", spec.depth.cy, "depth: principal point y (px)");
   app->add_option("--cam-pos", cam_pos, "depth: camera position x,y,z (m)")->delimiter(',');
-  app->add_option("--cam-rpy", cam_rpy, "depth: camera roll,pitch,yaw (rad; default pi,0,0 looks down)")->delimiter(',');
+  app->add_option("--cam-rpy", cam_rpy, "depth: camera roll,pitch,yaw (rad; default pi,0,0 looks down)")
+      ->delimiter(',');
   app->add_option("--depth-resolution", spec.depth.resolution, "depth: OctoMap resolution (m)")->capture_default_str();
   if (with_model) app->add_option("--model", model, "trained model directory (models/planar2, models/arm3)");
 }

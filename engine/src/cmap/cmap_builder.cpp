@@ -89,7 +89,8 @@ void rasterize_capsule(const Capsule& c, const Eigen::Vector3d& origin, const Ei
     *bhi = origin + Eigen::Vector3d(x1 * voxel.x(), y1 * voxel.y(), z1 * voxel.z());
   };
   auto emit = [&](int x, int y, int z) {
-    out->push_back(static_cast<uint32_t>(x + static_cast<std::size_t>(size.x()) * (y + static_cast<std::size_t>(size.y()) * z)));
+    out->push_back(
+        static_cast<uint32_t>(x + static_cast<std::size_t>(size.x()) * (y + static_cast<std::size_t>(size.y()) * z)));
   };
   for (int bz = from[2]; bz < to[2]; bz += block[2]) {
     for (int by = from[1]; by < to[1]; by += block[1]) {

@@ -62,7 +62,8 @@ bool CollisionChecker::in_collision(const Config& q) const {
     const Capsule& c = bodies[i];
     const Eigen::Vector3d axis = c.b - c.a;
     fcl::Transform3d tf = fcl::Transform3d::Identity();
-    if (axis.norm() > 1e-12) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    if (axis.norm() > 1e-12)
+      tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
     tf.translation() = (c.a + c.b) / 2;
     fcl::CollisionObjectd obj(impl_->capsules[i], tf);
     fcl::DefaultCollisionData<double> data;

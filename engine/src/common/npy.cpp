@@ -13,7 +13,8 @@ void write_npy(const std::string& path, const char* descr, const void* data, std
                const std::vector<int>& shape) {
   std::ostringstream dict;
   dict << "{'descr': '" << descr << "', 'fortran_order': False, 'shape': (";
-  for (std::size_t i = 0; i < shape.size(); ++i) dict << shape[i] << (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
+  for (std::size_t i = 0; i < shape.size(); ++i)
+    dict << shape[i] << (shape.size() == 1 || i + 1 < shape.size() ? "," : "");
   dict << "), }";
   std::string header = dict.str();
   // Magic (6) + version (2) + header length (2) + header, padded with spaces to a multiple of 64, ending in \n.
@@ -47,7 +48,8 @@ std::vector<uint8_t> read_npy_u8(const std::string& path, std::vector<int>* shap
   char magic[10];
   in.read(magic, 10);
   if (!in || std::string(magic, 6) != "\x93NUMPY") throw InputError(path + ": not a .npy file");
-  const std::size_t hlen = static_cast<uint8_t>(magic[8]) | (static_cast<std::size_t>(static_cast<uint8_t>(magic[9])) << 8);
+  const std::size_t hlen =
+      static_cast<uint8_t>(magic[8]) | (static_cast<std::size_t>(static_cast<uint8_t>(magic[9])) << 8);
   std::string header(hlen, '\0');
   in.read(header.data(), static_cast<std::streamsize>(hlen));
   if (header.find("'|u1'") == std::string::npos) throw InputError(path + ": dtype is not uint8");

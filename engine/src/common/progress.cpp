@@ -1,7 +1,8 @@
 #include "c2g/common/progress.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace c2g {
 

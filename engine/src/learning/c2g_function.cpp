@@ -54,8 +54,7 @@ double C2GFunction::value_and_gradient(const Config& q, Eigen::VectorXd* grad) c
 Eigen::VectorXf C2GFunction::values(const Eigen::MatrixXd& qs) const {
   Eigen::MatrixXf h(2 * static_cast<int>(limits_.size()), qs.cols());
   for (int c = 0; c < qs.cols(); ++c) h.col(c) = features(qs.col(c));
-  for (std::size_t i = 0; i + 1 < layers_.size(); ++i)
-    h = ((layers_[i].w * h).colwise() + layers_[i].b).cwiseMax(0.0f);
+  for (std::size_t i = 0; i + 1 < layers_.size(); ++i) h = ((layers_[i].w * h).colwise() + layers_[i].b).cwiseMax(0.0f);
   Eigen::MatrixXf out = (layers_.back().w * h).array() + layers_.back().b[0];
   return out.row(0).transpose() * value_scale_;
 }

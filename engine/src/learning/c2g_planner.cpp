@@ -56,8 +56,7 @@ Descent follow_gradient(const C2GFunction& f, const RobotModel& robot, const CMa
       return out;
     }
     Config next = q - h * grad / gn;
-    for (int j = 0; j < robot.dof(); ++j)
-      next[j] = std::clamp(next[j], robot.limits()[j].min, robot.limits()[j].max);
+    for (int j = 0; j < robot.dof(); ++j) next[j] = std::clamp(next[j], robot.limits()[j].min, robot.limits()[j].max);
     // Oscillation: coming back to where we were two steps ago.
     if (out.path.size() >= 2 && (next - out.path[out.path.size() - 2]).norm() < 0.25 * h) {
       out.why = "oscillation between two waypoints";

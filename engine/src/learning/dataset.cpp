@@ -18,8 +18,10 @@ void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double
   // Rotated rectangle in metres on a 1 m picture; y up, row 0 at the top.
   const double ca = std::cos(angle), sa = std::sin(angle);
   const double reach = std::hypot(w, h) / 2;
-  const int c0 = std::max(0, static_cast<int>((cx - reach) * side)), c1 = std::min(side - 1, static_cast<int>((cx + reach) * side));
-  const int y0 = std::max(0, static_cast<int>((cy - reach) * side)), y1 = std::min(side - 1, static_cast<int>((cy + reach) * side));
+  const int c0 = std::max(0, static_cast<int>((cx - reach) * side)),
+            c1 = std::min(side - 1, static_cast<int>((cx + reach) * side));
+  const int y0 = std::max(0, static_cast<int>((cy - reach) * side)),
+            y1 = std::min(side - 1, static_cast<int>((cy + reach) * side));
   for (int yi = y0; yi <= y1; ++yi) {
     for (int c = c0; c <= c1; ++c) {
       const double x = (c + 0.5) / side - cx, y = (yi + 0.5) / side - cy;
@@ -183,7 +185,8 @@ Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint
     const double kind = uni(rng);
     Config q(d);
     if (kind < 0.4 || boundary.empty()) {
-      for (int j = 0; j < d; ++j) q[j] = s.cmap.limits[j].min + uni(rng) * (s.cmap.limits[j].max - s.cmap.limits[j].min);
+      for (int j = 0; j < d; ++j)
+        q[j] = s.cmap.limits[j].min + uni(rng) * (s.cmap.limits[j].max - s.cmap.limits[j].min);
     } else if (kind < 0.85) {
       const Config c = s.cmap.center(boundary[static_cast<std::size_t>(uni(rng) * boundary.size()) % boundary.size()]);
       for (int j = 0; j < d; ++j) q[j] = c[j] + (uni(rng) - 0.5) * s.cmap.step(j);

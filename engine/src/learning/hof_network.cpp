@@ -41,7 +41,8 @@ torch::Tensor normalise(const HofSpec& spec, const torch::Tensor& q) {
 namespace {
 
 torch::nn::AnyModule conv(int dims, int in, int out, int stride) {
-  if (dims == 2) return torch::nn::AnyModule(torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1)));
+  if (dims == 2)
+    return torch::nn::AnyModule(torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1)));
   return torch::nn::AnyModule(torch::nn::Conv3d(torch::nn::Conv3dOptions(in, out, 3).stride(stride).padding(1)));
 }
 
@@ -248,15 +249,18 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
   }
   HofSpec spec = make_hof_spec(robot, arch);
   const std::string kind = y["robot_kind"].as<std::string>("");
-  if (kind != robot.kind()) throw InputError(dir + ": the model is for a '" + kind + "' robot, not '" + robot.kind() + "'");
+  if (kind != robot.kind())
+    throw InputError(dir + ": the model is for a '" + kind + "' robot, not '" + robot.kind() + "'");
   if (y["cells"].as<std::vector<int>>(std::vector<int>{}) != robot.cmap_cells())
     throw InputError(dir + ": the model was trained on a C-map of other cell counts than the robot file's cmap.cells");
   const auto limits = y["limits"];
   for (std::size_t j = 0; j < spec.limits.size(); ++j) {
-    const auto l = limits && limits.IsSequence() && limits.size() == spec.limits.size() ? limits[j].as<std::vector<double>>()
-                                                                                          : std::vector<double>{};
+    const auto l = limits && limits.IsSequence() && limits.size() == spec.limits.size()
+                       ? limits[j].as<std::vector<double>>()
+                       : std::vector<double>{};
     if (l.size() != 2 || std::abs(l[0] - spec.limits[j].min) > 1e-6 || std::abs(l[1] - spec.limits[j].max) > 1e-6)
-      throw InputError(dir + ": the model's joint limits differ from the robot file's (joint " + std::to_string(j) + ")");
+      throw InputError(dir + ": the model's joint limits differ from the robot file's (joint " + std::to_string(j) +
+                       ")");
   }
   spec.value_scale = y["value_scale"].as<float>(spec.value_scale);
   HofNet net(spec);
@@ -274,8 +278,8 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
   } catch (const c10::Error& e) {
     throw InputError(weights_path + ": corrupt or unreadable weights: " + std::string(e.what_without_backtrace()));
   }
-  return std::make_shared<TorchLearnedModel>(net, dir + " (" + kind + ", hidden " + std::to_string(arch.hidden) + "x" +
-                                                      std::to_string(arch.layers) + ")");
+  return std::make_shared<TorchLearnedModel>(
+      net, dir + " (" + kind + ", hidden " + std::to_string(arch.hidden) + "x" + std::to_string(arch.layers) + ")");
 }
 
 }  // namespace c2g

@@ -26,7 +26,7 @@ struct HofSpec {
 class HofNetImpl : public torch::nn::Module {
  public:
   explicit HofNetImpl(const HofSpec& spec);
-  torch::Tensor trunk_forward(const torch::Tensor& cmaps);                   // [B,1,n..] -> [B,C,r..]
+  torch::Tensor trunk_forward(const torch::Tensor& cmaps);                             // [B,1,n..] -> [B,C,r..]
   torch::Tensor weights(const torch::Tensor& features, const torch::Tensor& goals_n);  // -> [B,P]
   // Generated MLPs applied to features x [B,N,2d] -> [B,N] (normalised cost-to-go).
   torch::Tensor apply_mlp(const torch::Tensor& w, const torch::Tensor& x) const;

@@ -137,8 +137,7 @@ TrainReport train_hof(const TrainOptions& opt) {
   // swamp the generated weights with noise, so it trains with a smaller rate (measured: validation loss stalls
   // at the level of a goal-distance function otherwise).
   std::vector<torch::Tensor> generator, rest;
-  for (const auto& p : net->named_parameters())
-    (p.key().rfind("fc2", 0) == 0 ? generator : rest).push_back(p.value());
+  for (const auto& p : net->named_parameters()) (p.key().rfind("fc2", 0) == 0 ? generator : rest).push_back(p.value());
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(rest, std::make_unique<torch::optim::AdamOptions>(opt.lr));
   groups.emplace_back(generator, std::make_unique<torch::optim::AdamOptions>(opt.lr * opt.generator_lr_scale));

@@ -58,8 +58,9 @@ class OmplPlanner : public Planner {
     const ob::PlannerStatus st = ss.solve(ob::timedPlannerTerminationCondition(opt.timeout_s));
     out.time_ms["search"] = t.ms();
     if (st != ob::PlannerStatus::EXACT_SOLUTION) {
-      out.status = st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::APPROXIMATE_SOLUTION ? Status::kTimeout
-                                                                                                    : Status::kNoSolution;
+      out.status = st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::APPROXIMATE_SOLUTION
+                       ? Status::kTimeout
+                       : Status::kNoSolution;
       out.message = name() + " found no path within " + std::to_string(opt.timeout_s) + " s (" + st.asString() + ")";
       return out;
     }

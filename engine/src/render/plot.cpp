@@ -11,7 +11,7 @@ namespace c2g {
 
 namespace {
 
-const cv::Scalar kColors[] = {{200, 80, 30}, {40, 140, 240}, {60, 170, 60}, {40, 40, 210},
+const cv::Scalar kColors[] = {{200, 80, 30},  {40, 140, 240},  {60, 170, 60},  {40, 40, 210},
                               {160, 80, 160}, {120, 120, 120}, {20, 190, 200}, {0, 0, 0}};
 
 struct Frame {
@@ -53,7 +53,8 @@ Frame make_frame(const std::string& title, double x0, double x1, double y0, doub
   for (int i = 0; i <= 4; ++i) {
     const double ty = f.y0 + (f.y1 - f.y0) * i / 4, tx = f.x0 + (f.x1 - f.x0) * i / 4;
     const double vy = log_y ? std::pow(10, ty) : ty, vx = log_x ? std::pow(10, tx) : tx;
-    cv::putText(f.img, fmt(vy), {5, f.py(vy) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+    cv::putText(f.img, fmt(vy), {5, f.py(vy) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(60, 60, 60), 1,
+                cv::LINE_AA);
     cv::putText(f.img, fmt(vx), {f.px(vx) - 10, f.area.y + f.area.height + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   }
@@ -91,8 +92,8 @@ void write_line_plot(const std::string& path, const std::string& title, const st
   for (std::size_t k = 0; k < series.size(); ++k) {
     names.push_back(series[k].name);
     for (std::size_t i = 1; i < series[k].x.size(); ++i)
-      cv::line(f.img, {f.px(series[k].x[i - 1]), f.py(series[k].y[i - 1])}, {f.px(series[k].x[i]), f.py(series[k].y[i])},
-               kColors[k % 8], 2, cv::LINE_AA);
+      cv::line(f.img, {f.px(series[k].x[i - 1]), f.py(series[k].y[i - 1])},
+               {f.px(series[k].x[i]), f.py(series[k].y[i])}, kColors[k % 8], 2, cv::LINE_AA);
   }
   legend(f, names);
   save(path, f.img);

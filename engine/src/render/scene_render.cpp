@@ -79,7 +79,8 @@ cv::Mat workspace_image(PlanningScene& scene, const Path& path, bool side) {
   const int a = 0, b = side ? 2 : 1;
   const double span = std::max(hi[a] - lo[a], hi[b] - lo[b]);
   auto px = [&](const Eigen::Vector3d& p) {
-    return cv::Point(static_cast<int>((p[a] - lo[a]) / span * kPanel), static_cast<int>((1 - (p[b] - lo[b]) / span) * kPanel));
+    return cv::Point(static_cast<int>((p[a] - lo[a]) / span * kPanel),
+                     static_cast<int>((1 - (p[b] - lo[b]) / span) * kPanel));
   };
   cv::Mat img(kPanel, kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
   ws.for_each_occupied([&](int x, int y, int z) {

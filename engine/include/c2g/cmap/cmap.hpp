@@ -10,9 +10,9 @@
 namespace c2g {
 
 struct CMap {
-  std::vector<int> n;            // cells per joint
+  std::vector<int> n;  // cells per joint
   std::vector<JointLimit> limits;
-  std::vector<uint8_t> cells;    // 1 = in collision; row-major, joint 0 slowest (NumPy C order)
+  std::vector<uint8_t> cells;  // 1 = in collision; row-major, joint 0 slowest (NumPy C order)
 
   int dims() const { return static_cast<int>(n.size()); }
   std::size_t total() const { return cells.size(); }

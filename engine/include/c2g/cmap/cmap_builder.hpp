@@ -25,9 +25,9 @@ class CMapTable {
 
  private:
   struct BodyTable {
-    int prefix;                       // joints the body depends on
-    std::vector<uint32_t> offsets;    // per voxel, into `cells` (size voxels + 1)
-    std::vector<uint32_t> cells;      // prefix-cell indices
+    int prefix;                     // joints the body depends on
+    std::vector<uint32_t> offsets;  // per voxel, into `cells` (size voxels + 1)
+    std::vector<uint32_t> cells;    // prefix-cell indices
   };
   std::vector<BodyTable> bodies_;
   std::vector<uint8_t> static_mask_;  // table plane / self-collision per C-map cell

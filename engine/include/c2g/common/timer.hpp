@@ -7,7 +7,9 @@ namespace c2g {
 class Timer {
  public:
   Timer() : start_(std::chrono::steady_clock::now()) {}
-  double ms() const { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count(); }
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  }
   void reset() { start_ = std::chrono::steady_clock::now(); }
 
  private:

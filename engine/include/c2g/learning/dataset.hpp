@@ -14,23 +14,24 @@
 namespace c2g {
 
 struct DatasetOptions {
-  int image_side = 128;             // overhead image pixels per side (1 m x 1 m)
-  int points = 512;                 // labelled configurations per sample
-  double narrow_share = 0.5;        // share of workspaces built around a narrow passage
-  double clearance_penalty = 1.0;   // extra edge cost factor entering a cell next to a C-obstacle
-  double extrude_max = 0.3;         // arm3: boxes are 1 to extrude_max / 0.05 layers of 5 cm high
+  int image_side = 128;            // overhead image pixels per side (1 m x 1 m)
+  int points = 512;                // labelled configurations per sample
+  double narrow_share = 0.5;       // share of workspaces built around a narrow passage
+  double clearance_penalty = 1.0;  // extra edge cost factor entering a cell next to a C-obstacle
+  double extrude_max = 0.3;        // arm3: boxes are 1 to extrude_max / 0.05 layers of 5 cm high
 };
 
 // One training example: a workspace's C-map, a goal and labelled configurations.
 struct Sample {
   CMap cmap;
   Config goal;
-  std::vector<float> q;       // points x dof, radians
-  std::vector<float> label;   // cost-to-go in radians
+  std::vector<float> q;      // points x dof, radians
+  std::vector<float> label;  // cost-to-go in radians
 };
 
 // Random overhead image (grey, 0 = obstacle, 255 = free) around the robot's base, from `rng`.
-std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share, std::mt19937_64& rng);
+std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
+                                            std::mt19937_64& rng);
 Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng);
 
 // Dijkstra with the clearance penalty used for training labels (penalty 0 gives the plain grid cost-to-go).

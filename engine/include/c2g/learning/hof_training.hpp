@@ -10,11 +10,11 @@
 namespace c2g {
 
 struct HofArchitecture {
-  int hidden = 128;      // c2g MLP width (paper: 128)
-  int layers = 3;        // c2g MLP hidden layers (paper: 3)
-  int trunk = 32;        // C-map encoder channels
-  int branch = 64;       // goal branch channels
-  int latent = 256;      // width of the layer that generates the weights
+  int hidden = 128;  // c2g MLP width (paper: 128)
+  int layers = 3;    // c2g MLP hidden layers (paper: 3)
+  int trunk = 32;    // C-map encoder channels
+  int branch = 64;   // goal branch channels
+  int latent = 256;  // width of the layer that generates the weights
 };
 
 struct TrainOptions {
@@ -30,9 +30,9 @@ struct TrainOptions {
   int threads = 2;
   int eval_every = 250;
   int checkpoint_every = 500;
-  double time_limit_min = 0;         // stop (and save) after this many minutes; 0 = no limit
+  double time_limit_min = 0;  // stop (and save) after this many minutes; 0 = no limit
   bool resume = false;
-  bool overfit_one = false;          // every step uses sample 0 (tests)
+  bool overfit_one = false;  // every step uses sample 0 (tests)
   bool progress = true;
   DatasetOptions data;
   HofArchitecture arch;

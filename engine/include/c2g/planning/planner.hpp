@@ -24,7 +24,7 @@ struct PlannerOutput {
   std::string message;
   Path path;  // start ... goal (exact)
   bool repaired = false;
-  bool verified = false;  // the planner checked every segment with the scene's checker itself
+  bool verified = false;                  // the planner checked every segment with the scene's checker itself
   std::map<std::string, double> time_ms;  // planner-specific phases
 };
 
@@ -32,8 +32,7 @@ class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
-  virtual PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal,
-                             const PlanOptions& opt) = 0;
+  virtual PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) = 0;
 };
 
 // Registered planner names (contract): c2g, c2g-raw, dijkstra, astar, astar-lazy, rrt, rrtconnect.

@@ -19,7 +19,7 @@
 
 namespace c2g {
 
-class LearnedModel;     // learning/learned_model.hpp
+class LearnedModel;  // learning/learned_model.hpp
 class WorkspaceEncoding;
 class C2GFunction;
 

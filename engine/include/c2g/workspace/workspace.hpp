@@ -16,7 +16,8 @@ struct Workspace {
   std::string description;                           // where it came from, for messages
 
   std::size_t index(int x, int y, int z) const {
-    return static_cast<std::size_t>(x) + static_cast<std::size_t>(size.x()) * (y + static_cast<std::size_t>(size.y()) * z);
+    return static_cast<std::size_t>(x) +
+           static_cast<std::size_t>(size.x()) * (y + static_cast<std::size_t>(size.y()) * z);
   }
   bool occ(int x, int y, int z) const { return occupied[index(x, y, z)] != 0; }
   void box(int x, int y, int z, Eigen::Vector3d* lo, Eigen::Vector3d* hi) const;

@@ -18,11 +18,11 @@ struct ImageOptions {
 };
 
 struct DepthOptions {
-  double fx = 0, fy = 0, cx = 0, cy = 0;          // pinhole intrinsics (pixels)
-  Eigen::Vector3d cam_pos = Eigen::Vector3d(0, 0, 1);   // camera position in the workspace frame
+  double fx = 0, fy = 0, cx = 0, cy = 0;                  // pinhole intrinsics (pixels)
+  Eigen::Vector3d cam_pos = Eigen::Vector3d(0, 0, 1);     // camera position in the workspace frame
   Eigen::Vector3d cam_rpy = Eigen::Vector3d(M_PI, 0, 0);  // roll, pitch, yaw of the camera (optical z forward)
-  double resolution = 0.02;                       // OctoMap resolution of the built map
-  double max_range = 5.0;                         // metres; farther or zero readings are ignored
+  double resolution = 0.02;                               // OctoMap resolution of the built map
+  double max_range = 5.0;                                 // metres; farther or zero readings are ignored
 };
 
 // Largest image side we accept (pixels), and largest file (bytes).
