@@ -104,24 +104,14 @@ Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, s
 
 CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
   if (penalty <= 0) return dijkstra(m, goal);
-  const auto offsets = neighbour_offsets(m.dims());
+  const GridNeighbours neighbours(m);
   // Cells next to a C-obstacle cost more to enter: learned paths then keep off the boundaries they would clip.
   std::vector<float> weight(m.total(), 1.0f);
   for (std::size_t c = 0; c < m.total(); ++c) {
     if (m.blocked(c)) continue;
-    const auto idx = m.unflat(c);
-    for (const auto& o : offsets) {
-      std::vector<int> nb(idx);
-      bool in = true;
-      for (int j = 0; j < m.dims(); ++j) {
-        nb[j] += o[j];
-        in = in && nb[j] >= 0 && nb[j] < m.n[j];
-      }
-      if (in && m.blocked(m.flat(nb))) {
-        weight[c] = static_cast<float>(1 + penalty);
-        break;
-      }
-    }
+    neighbours.for_each(c, [&](std::size_t v, float) {
+      if (m.blocked(v)) weight[c] = static_cast<float>(1 + penalty);
+    });
   }
   return dijkstra_weighted(m, goal, &weight);
 }

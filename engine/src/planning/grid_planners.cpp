@@ -28,7 +28,7 @@ std::uint64_t edge_key(std::size_t a, std::size_t b) {
 std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t goal, bool heuristic,
                                 const std::function<bool(std::size_t)>& cell_free,
                                 const std::unordered_set<std::uint64_t>& bad_edges, bool settle_all) {
-  const auto offsets = neighbour_offsets(m.dims());
+  const GridNeighbours neighbours(m);
   std::vector<float> g(m.total(), kUnreachableCost);
   std::vector<long> parent(m.total(), -1);
   std::vector<uint8_t> closed(m.total(), 0);
@@ -38,33 +38,21 @@ std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t go
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   g[goal] = 0;
   open.push({h(goal), goal});
-  std::vector<int> idx(m.dims());
   while (!open.empty()) {
     const std::size_t u = open.top().second;
     open.pop();
     if (closed[u]) continue;
     closed[u] = 1;
     if (u == start && !settle_all) break;
-    idx = m.unflat(u);
-    for (const auto& o : offsets) {
-      bool in = true;
-      double len2 = 0;
-      std::vector<int> nb(idx);
-      for (int j = 0; j < m.dims(); ++j) {
-        nb[j] += o[j];
-        in = in && nb[j] >= 0 && nb[j] < m.n[j];
-        len2 += (o[j] * m.step(j)) * (o[j] * m.step(j));
-      }
-      if (!in) continue;
-      const std::size_t v = m.flat(nb);
-      if (closed[v] || bad_edges.count(edge_key(u, v)) || !cell_free(v)) continue;
-      const float nc = g[u] + static_cast<float>(std::sqrt(len2));
+    neighbours.for_each(u, [&](std::size_t v, float length) {
+      if (closed[v] || bad_edges.count(edge_key(u, v)) || !cell_free(v)) return;
+      const float nc = g[u] + length;
       if (nc < g[v]) {
         g[v] = nc;
         parent[v] = static_cast<long>(u);
         open.push({nc + h(v), v});
       }
-    }
+    });
   }
   std::vector<std::size_t> cells;
   if (!std::isfinite(g[start])) return cells;

@@ -1,6 +1,7 @@
 #pragma once
 // Exact grid cost-to-go: Dijkstra from a goal cell over the free C-map, 8-connected (2D) / 26-connected (3D),
 // edge cost = Euclidean joint-space distance between cell centres.
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -15,8 +16,37 @@ struct CostField {
   std::vector<int> n;
 };
 
-// Neighbour offsets (flat index deltas are not used: grids are not wrapped) for 2D or 3D.
-std::vector<std::vector<int>> neighbour_offsets(int dims);
+// The 8 (2D) or 26 (3D) neighbours of a C-map cell, as flat indices with the joint-space length of the step.
+// Grids are not wrapped: steps that leave the grid are skipped. Shared by every search over the C-map.
+class GridNeighbours {
+ public:
+  explicit GridNeighbours(const CMap& m);
+  // Calls f(neighbour, step_length) for each neighbour of `cell` inside the grid.
+  template <typename F>
+  void for_each(std::size_t cell, F&& f) const {
+    int c[3] = {0, 0, 0};
+    std::size_t rest = cell;
+    for (int j = dims_ - 1; j >= 0; --j) {
+      c[j] = static_cast<int>(rest % static_cast<std::size_t>(n_[j]));
+      rest /= static_cast<std::size_t>(n_[j]);
+    }
+    for (std::size_t k = 0; k < delta_.size(); ++k) {
+      bool in = true;
+      for (int j = 0; j < dims_ && in; ++j) {
+        const int v = c[j] + move_[k][j];
+        in = v >= 0 && v < n_[j];
+      }
+      if (in) f(static_cast<std::size_t>(static_cast<long>(cell) + delta_[k]), length_[k]);
+    }
+  }
+
+ private:
+  int dims_;
+  std::vector<int> n_;
+  std::vector<long> delta_;
+  std::vector<float> length_;
+  std::vector<std::array<int, 3>> move_;
+};
 
 CostField dijkstra(const CMap& cmap, std::size_t goal_cell);
 // The same with a per-cell weight: an edge costs its length times the mean weight of its two cells.
