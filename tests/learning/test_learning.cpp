@@ -197,5 +197,38 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
   }
 }
 
+
+// Quality guard for the shipped models and the descent's step rule: on workspaces that training never saw, plain
+// gradient following (no A* repair) must reach most goals, and every path it returns is verified.
+TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
+  for (const std::string name : {"planar2", "arm3"}) {
+    const std::string dir = test::source_path("models/" + name);
+    if (!std::filesystem::exists(dir + "/weights.pt")) {
+      ADD_FAILURE() << "shipped model " << dir << " is missing";
+      continue;
+    }
+    auto robot = test::shipped_robot(name);
+    auto model = LearnedModel::load(dir, *robot);
+    int ok = 0, n = 0;
+    for (std::uint64_t seed = 300; seed < 305; ++seed) {
+      auto scene = test::random_scene(name, seed);
+      scene->set_model(model);
+      std::mt19937_64 rng(seed);
+      for (int k = 0; k < 4; ++k, ++n) {
+        PlanRequest req;
+        req.start = test::random_free_config(*scene, rng);
+        req.goal = test::random_free_config(*scene, rng, req.start);
+        req.planner = "c2g-raw";
+        const PlanResult r = scene->plan(req);
+        if (r.status != Status::kOk) continue;
+        EXPECT_TRUE(r.verified) << name;
+        EXPECT_EQ(r.trajectory.back(), req.goal);
+        ++ok;
+      }
+    }
+    EXPECT_GE(ok, n * 8 / 10) << name << ": c2g-raw reached " << ok << " of " << n << " goals";
+  }
+}
+
 }  // namespace
 }  // namespace c2g

@@ -37,17 +37,26 @@ std::string f(double v, int prec = 3) {
   return o.str();
 }
 
+// RFC 4180: a field with commas or quotes is quoted, quotes doubled.
+std::string csv_quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + '"';
+}
+
 const std::vector<std::string> kOrder = {"c2g", "c2g-raw", "dijkstra", "astar", "astar-lazy", "rrt", "rrtconnect"};
 
 }  // namespace
 
 void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ofstream out(path);
-  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms\n";
+  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms,message\n";
   out.precision(10);
   for (const auto& r : rows)
     out << r.workspace << ',' << r.query << ',' << r.planner << ',' << r.regime << ',' << r.status << ',' << r.time_ms
-        << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << ',' << r.network_ms << '\n';
+        << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << ',' << r.network_ms << ','
+        << csv_quoted(r.message) << '\n';
 }
 
 std::string machine_description() {

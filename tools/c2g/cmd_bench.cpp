@@ -107,7 +107,7 @@ void register_bench(CLI::App& app, Registry& reg) {
                                      r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
                rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"), r.length,
                                verified, queries[static_cast<std::size_t>(k)].optimum,
-                               r.time_ms.count("network") ? r.time_ms.at("network") : 0.0});
+                               r.time_ms.count("network") ? r.time_ms.at("network") : 0.0, r.message});
              }
            }
            bar.update(static_cast<std::size_t>(w + 1));

@@ -1,6 +1,7 @@
-// The learned planner: follow the negative gradient of the generated cost-to-go from the start to the goal.
-// c2g-raw returns the path as it is (verification decides); c2g verifies each segment and repairs the first
-// failure, or a stall, with lazy A* on the C-map from the last valid waypoint.
+// The learned planner: follow the negative gradient of the generated cost-to-go from the start to the goal, checking
+// each step. c2g-raw answers no_solution where the descent stalls; c2g repairs a stall with lazy A* on the C-map
+// from the last waypoint.
+#include <algorithm>
 #include <cmath>
 
 #include "c2g/common/timer.hpp"
@@ -18,11 +19,46 @@ struct Descent {
   std::string why;  // when not reached
 };
 
-// Normalised gradient steps of fixed length h. The ideal cost-to-go has unit slope along shortest paths
+// Unit directions turned away from d (unit) by 30, 60 and 90 degrees, toward each direction of an orthonormal basis
+// of d's complement and their diagonals, so that every side of d is tried.
+std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
+  const int n = static_cast<int>(d.size());
+  std::vector<Eigen::VectorXd> basis;
+  for (int j = 0; j < n && static_cast<int>(basis.size()) < n - 1; ++j) {
+    Eigen::VectorXd u = Eigen::VectorXd::Unit(n, j) - d[j] * d;
+    for (const auto& b : basis) u -= u.dot(b) * b;
+    if (u.norm() > 1e-6) basis.push_back(u.normalized());
+  }
+  std::vector<Eigen::VectorXd> sides;
+  for (std::size_t i = 0; i < basis.size(); ++i) {
+    sides.push_back(basis[i]);
+    sides.push_back(-basis[i]);
+    for (std::size_t k = i + 1; k < basis.size(); ++k)
+      for (double s : {1.0, -1.0}) {
+        sides.push_back((basis[i] + s * basis[k]).normalized());
+        sides.push_back(-(basis[i] + s * basis[k]).normalized());
+      }
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (double deg : {30.0, 60.0, 90.0}) {
+    const double a = deg * M_PI / 180;
+    for (const auto& u : sides) out.push_back(std::cos(a) * d + std::sin(a) * u);
+  }
+  return out;
+}
+
+// Step rule. Normalised steps of fixed length h: the ideal cost-to-go has unit slope along shortest paths
 // (|grad| = 1), so a normalised step advances h along the path whatever the network's scale error; h is half a
-// C-map cell, below the resolution the network learned from. Within 1.5 h of the goal we join it exactly.
-Descent follow_gradient(const C2GFunction& f, const RobotModel& robot, const CMap& m, const Config& start,
-                        const Config& goal) {
+// C-map cell, below the resolution the network learned from. Every step is checked with FCL before it is taken
+// (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
+// corners off, so where the gradient step collides we take, among the free steps turned up to 90 degrees away
+// from it, the one that ends lowest on the learned cost-to-go: the descent slides along the boundary instead of
+// cutting through it. Within two cells of the goal we join it exactly when that last segment is free: the network
+// learned from a grid of that resolution, so its minimum can sit up to about a cell away from the true goal.
+Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config& start, const Config& goal) {
+  const RobotModel& robot = scene.robot();
+  const CMap& m = scene.cmap();
+  const CollisionChecker& checker = scene.checker();
   Descent out;
   double cell = std::numeric_limits<double>::infinity(), span = 0;
   for (int j = 0; j < m.dims(); ++j) {
@@ -31,13 +67,18 @@ Descent follow_gradient(const C2GFunction& f, const RobotModel& robot, const CMa
   }
   const double h = 0.5 * cell;
   const int budget = static_cast<int>(4 * span / h);  // four times the longest axis-aligned tour
+  auto clamp_to_limits = [&](Config q) {
+    for (int j = 0; j < robot.dof(); ++j) q[j] = std::clamp(q[j], robot.limits()[j].min, robot.limits()[j].max);
+    return q;
+  };
+  double step = h;
   Config q = start;
   out.path.push_back(q);
   double best = std::numeric_limits<double>::infinity();
   int since_best = 0;
   Eigen::VectorXd grad;
   for (int k = 0; k < budget; ++k) {
-    if ((q - goal).norm() <= 1.5 * h) {
+    if ((q - goal).norm() <= 2 * cell && checker.segment_free(q, goal)) {
       out.path.push_back(goal);
       out.reached = true;
       return out;
@@ -55,13 +96,35 @@ Descent follow_gradient(const C2GFunction& f, const RobotModel& robot, const CMa
       out.why = "local minimum: no progress for 12 steps";
       return out;
     }
-    Config next = q - h * grad / gn;
-    for (int j = 0; j < robot.dof(); ++j) next[j] = std::clamp(next[j], robot.limits()[j].min, robot.limits()[j].max);
-    // Oscillation: coming back to where we were two steps ago.
-    if (out.path.size() >= 2 && (next - out.path[out.path.size() - 2]).norm() < 0.25 * h) {
+    const Eigen::VectorXd down = -grad / gn;
+    Config next = clamp_to_limits(q + step * down);
+    if (!checker.segment_free(q, next)) {
+      // Slide: the free turned step with the lowest learned value.
+      std::vector<std::pair<double, Config>> options;
+      for (const auto& d : turned_directions(down)) {
+        Config c = clamp_to_limits(q + step * d);
+        options.emplace_back(f.value(c), std::move(c));
+      }
+      std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      const auto free = std::find_if(options.begin(), options.end(),
+                                     [&](const auto& o) { return checker.segment_free(q, o.second); });
+      if (free == options.end()) {
+        out.why = "blocked: every step within 90 degrees of the gradient collides";
+        return out;
+      }
+      next = free->second;
+    }
+    // Oscillation (coming back to where we were two steps ago) means the steps straddle a valley narrower than
+    // them: halve the step, down to a quarter of h, before giving up.
+    if (out.path.size() >= 2 && (next - out.path[out.path.size() - 2]).norm() < 0.25 * step) {
+      if (step > 0.3 * h) {
+        step *= 0.5;
+        continue;
+      }
       out.why = "oscillation between two waypoints";
       return out;
     }
+    step = std::min(h, 2 * step);
     q = next;
     out.path.push_back(q);
   }
@@ -85,31 +148,19 @@ class C2GPlanner : public Planner {
     auto fn = scene.c2g_function(goal);
     out.time_ms["network"] = t.ms();
     t.reset();
-    Descent d = follow_gradient(*fn, scene.robot(), scene.cmap(), start, goal);
+    Descent d = follow_gradient(*fn, scene, start, goal);
     out.time_ms["descent"] = t.ms();
-    if (!repair_) {
+    // Every segment of the descent was checked before it was taken.
+    if (d.reached || !repair_) {
       out.path = std::move(d.path);
       out.status = d.reached ? Status::kOk : Status::kNoSolution;
+      out.verified = d.reached;
       if (!d.reached) out.message = "gradient following stopped: " + d.why;
-      return out;
-    }
-    t.reset();
-    const int bad = d.reached ? scene.checker().first_invalid_segment(d.path) : -1;
-    out.time_ms["verify"] = t.ms();
-    if (d.reached && bad < 0) {
-      out.path = std::move(d.path);
-      out.status = Status::kOk;
-      out.verified = true;
       return out;
     }
     // Keep the verified prefix and let A* finish from its last waypoint (back off if that one cannot snap).
     t.reset();
-    int keep = bad >= 0 ? bad : static_cast<int>(d.path.size()) - 1;
-    if (!d.reached) {
-      const int prefix_bad = scene.checker().first_invalid_segment(d.path);
-      if (prefix_bad >= 0) keep = std::min(keep, prefix_bad);
-    }
-    for (; keep >= 0; keep = keep > 8 ? keep - 8 : keep - 1) {
+    for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0; keep = keep > 8 ? keep - 8 : keep - 1) {
       PlannerOutput rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, opt.smooth);
       if (rest.status != Status::kOk) continue;
       out.path.assign(d.path.begin(), d.path.begin() + keep);

@@ -139,21 +139,27 @@ void write_histogram(const std::string& path, const std::string& title, const st
 
 void write_bar_chart(const std::string& path, const std::string& title, const std::vector<std::string>& labels,
                      const std::vector<double>& mean, const std::vector<double>& sd, bool log_y) {
+  // A planner without a value (no successes, or no astar to normalise by) gets an empty slot, not a NaN bar.
+  auto known = [&](std::size_t i) { return std::isfinite(mean[i]) && std::isfinite(sd[i]); };
   double top = 0, bottom = 1e300;
   for (std::size_t i = 0; i < mean.size(); ++i) {
+    if (!known(i)) continue;
     top = std::max(top, mean[i] + sd[i]);
     bottom = std::min(bottom, std::max(mean[i] - sd[i], mean[i] * 0.1));
   }
+  if (!(top > 0)) top = 1;
+  if (bottom > top) bottom = top;
   const double n = static_cast<double>(labels.size());
   Frame f = make_frame(title, 0, n, log_y ? std::max(1e-4, bottom * 0.5) : 0, top * 1.1 + 1e-9, false, log_y);
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const int x0 = f.px(i + 0.15), x1 = f.px(i + 0.85), xm = f.px(i + 0.5);
+    cv::putText(f.img, labels[i], {x0, f.area.y + f.area.height + 34}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    if (!known(i)) continue;
     const double base = log_y ? std::pow(10, f.y0) : 0;
     cv::rectangle(f.img, {x0, f.py(mean[i])}, {x1, f.py(base)}, kColors[i % 8], cv::FILLED);
     const double lo = log_y ? std::max(mean[i] - sd[i], base) : std::max(0.0, mean[i] - sd[i]);
     cv::line(f.img, {xm, f.py(lo)}, {xm, f.py(mean[i] + sd[i])}, cv::Scalar(0, 0, 0), 2);
-    cv::putText(f.img, labels[i], {x0, f.area.y + f.area.height + 34}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   save(path, f.img);
 }
