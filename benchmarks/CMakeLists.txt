@@ -6,4 +6,4 @@ target_compile_definitions(bench_engine PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE
 target_link_libraries(bench_engine PRIVATE c2g_engine benchmark::benchmark octomap octomath)
 target_include_directories(bench_engine SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 
-# bench_service.cpp (the DDS service benchmark) is built by server/CMakeLists.txt.
+# The DDS service benchmark is `c2g bench-service` (tools/c2g/cmd_bench_service.cpp).

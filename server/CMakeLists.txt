@@ -16,14 +16,3 @@ add_executable(c2g-discovery src/discovery_main.cpp)
 target_link_libraries(c2g-discovery PRIVATE fastrtps CLI11::CLI11)
 target_compile_options(c2g-discovery PRIVATE ${C2G_WARNINGS})
 install(TARGETS c2g-discovery RUNTIME DESTINATION bin)
-
-# Benchmark of the service against the in-process planner (source in benchmarks/, built here because it needs
-# the server binary's path).
-if(C2G_BUILD_BENCHMARKS)
-  add_executable(bench_service ${PROJECT_SOURCE_DIR}/benchmarks/bench_service.cpp)
-  target_link_libraries(bench_service PRIVATE c2g_engine c2g_client CLI11::CLI11)
-  target_compile_definitions(bench_service PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
-                                                   C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_compile_options(bench_service PRIVATE ${C2G_WARNINGS})
-  add_dependencies(bench_service c2g-server)
-endif()

@@ -197,7 +197,6 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
   }
 }
 
-
 // Quality guard for the shipped models and the descent's step rule: on workspaces that training never saw, plain
 // gradient following (no A* repair) must reach most goals, and every path it returns is verified.
 TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {

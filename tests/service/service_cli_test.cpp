@@ -4,7 +4,9 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "service_test_util.hpp"
 
@@ -82,6 +84,48 @@ TEST_F(ServiceCli, PlanFailureStatusesComeBackFromTheServer) {
   auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["status"], "out_of_limits");
   EXPECT_FALSE(j["message"].get<std::string>().empty());
+}
+
+// `c2g bench-service --quick` starts its own server and writes one row per request; every request is answered ok
+// (astar on feasible queries), in both paths and all three sections.
+TEST(ServiceBench, QuickRunWritesEveryRequestAndItsSummary) {
+  const std::string dir = "/tmp/c2g-bench-service-test-" + std::to_string(::getpid());
+  std::string out;
+  ASSERT_EQ(
+      run(std::string(C2G_BIN) +
+              " bench-service --quick --planner astar --robot " C2G_SOURCE_DIR "/models/robots/planar2.yaml --out " +
+              dir + " 2>&1",
+          &out),
+      0)
+      << out;
+  std::ifstream csv(dir + "/results.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "section,setting,path,rep,status,time_ms,server_ms");
+  std::map<std::string, int> rows;  // section/path -> count
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    ASSERT_EQ(f.size(), 7u) << line;
+    EXPECT_EQ(f[4], "ok") << line;
+    EXPECT_GT(std::stod(f[5]), 0.0) << line;
+    ++rows[f[0] + "/" + f[2]];
+  }
+  // --quick: 20 warm queries for 1 and 4 clients; 2 sizes x 2 loads; 1 and 10 goals x 2 requests.
+  EXPECT_EQ(rows["warm/in-process"], 40);
+  EXPECT_EQ(rows["warm/service"], 40);
+  EXPECT_EQ(rows["cold/service"], 4);
+  EXPECT_EQ(rows["cold/in-process"], 4);
+  EXPECT_EQ(rows["goals/service"], 4);
+  EXPECT_EQ(rows["goals/in-process"], 4);
+  std::ifstream md(dir + "/summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(md)), {});
+  for (const char* part : {"## Warm queries", "| 4 clients | service |", "## Cold workspaces by size", "| 10 goals |"})
+    EXPECT_NE(summary.find(part), std::string::npos) << part;
+  for (const char* png : {"warm_latency_histogram.png", "cold_by_size.png", "goals_per_request.png"})
+    EXPECT_TRUE(std::ifstream(dir + "/" + png).good()) << png;
+  std::system(("rm -rf " + dir).c_str());
 }
 
 }  // namespace

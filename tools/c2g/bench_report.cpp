@@ -7,35 +7,12 @@
 #include <sstream>
 #include <thread>
 
+#include "bench_stats.hpp"
 #include "c2g/render/plot.hpp"
 
 namespace c2g::tool {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double mean(const std::vector<double>& v) {
-  return v.empty() ? NAN : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-std::string f(double v, int prec = 3) {
-  if (std::isnan(v)) return "n/a";
-  std::ostringstream o;
-  o.precision(prec);
-  o << v;
-  return o.str();
-}
 
 // RFC 4180: a field with commas or quotes is quoted, quotes doubled.
 std::string csv_quoted(const std::string& s) {
@@ -82,7 +59,8 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
   md << "# c2g benchmark: " << info.robot << "\n\n";
   md << "- command: `" << info.command << "`\n- machine: " << info.machine << "\n- versions: " << info.versions
      << "\n- model: " << info.model << "\n- seed: " << info.seed << " (workspaces never used in training)\n- "
-     << info.workspaces << " workspaces x " << info.queries << " queries; wall time " << f(info.seconds, 4) << " s\n\n";
+     << info.workspaces << " workspaces x " << info.queries << " queries; wall time " << num(info.seconds, 4)
+     << " s\n\n";
   md << "Cold = first query on a new workspace (C-map, and for c2g the network encoding, counted in it); warm = the "
         "other queries on the cached workspace. Success = status ok and every segment verified by the FCL checker. "
         "Lengths in radians of joint space, normalised by `astar` on the same query (and by the Dijkstra grid "
@@ -108,10 +86,10 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         norm_astar.push_back(r.length / a->second->length);
       if (r.optimum > 0) norm_opt.push_back(r.length / r.optimum);
     }
-    md << "| " << p << " | " << f(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | "
-       << f(median(warm)) << " | " << f(mean(warm)) << " | " << f(stddev(warm)) << " | " << f(median(cold)) << " | "
-       << f(mean(norm_astar)) << " +- " << f(stddev(norm_astar)) << " | " << f(mean(norm_opt)) << ", "
-       << f(median(norm_opt)) << " |\n";
+    md << "| " << p << " | " << num(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | "
+       << num(median(warm)) << " | " << num(mean(warm)) << " | " << num(stddev(warm)) << " | " << num(median(cold))
+       << " | " << num(mean(norm_astar)) << " +- " << num(stddev(norm_astar)) << " | " << num(mean(norm_opt)) << ", "
+       << num(median(norm_opt)) << " |\n";
     bar_time_mean.push_back(mean(warm));
     bar_time_sd.push_back(stddev(warm));
     bar_len_mean.push_back(mean(norm_astar));
@@ -131,7 +109,7 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         continue;
       (a->second->regime == "cold" ? cold : warm).push_back(b->second->time_ms / std::max(1e-6, a->second->time_ms));
     }
-    md << "| " << p << " | " << f(median(warm)) << "x | " << f(median(cold)) << "x | " << warm.size() << " |\n";
+    md << "| " << p << " | " << num(median(warm)) << "x | " << num(median(cold)) << "x | " << warm.size() << " |\n";
   }
   for (const std::string p : {"c2g", "c2g-raw"}) {
     std::vector<double> net, rest;
@@ -142,9 +120,9 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
       }
     if (net.empty()) continue;
     md << "\n"
-       << p << " on a cached workspace: a new goal costs the goal head, median " << f(median(net))
+       << p << " on a cached workspace: a new goal costs the goal head, median " << num(median(net))
        << " ms; a new start on a cached goal costs the rest (gradient following, verification, repair), median "
-       << f(median(rest)) << " ms.\n";
+       << num(median(rest)) << " ms.\n";
   }
   md << "\n## The paper's figures (extended abstract, same protocol: 200 workspaces x 50 queries)\n\n"
         "| | paper 2D | paper 3D |\n|---|---|---|\n| c2g-HOF vs RRT | 14x faster | n/a |\n| c2g-HOF vs A* | 5x faster "

@@ -19,6 +19,7 @@ void register_plan(CLI::App& app, Registry& reg);
 void register_render(CLI::App& app, Registry& reg);
 void register_train(CLI::App& app, Registry& reg);
 void register_bench(CLI::App& app, Registry& reg);
+void register_bench_service(CLI::App& app, Registry& reg);
 void register_serve(CLI::App& app, Registry& reg);
 void register_load(CLI::App& app, Registry& reg);
 void register_dataset(CLI::App& app, Registry& reg);

@@ -1,0 +1,485 @@
+// c2g bench-service: the DDS service against the in-process planner on the same queries. Starts `c2g serve` as a
+// child process on a loopback domain, then measures warm round trips with 1, 4 and 16 concurrent clients, cold
+// workspace loads by image size, and requests of 1, 10 and 100 goals; results.csv, summary.md and PNGs in --out.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "bench_report.hpp"
+#include "bench_stats.hpp"
+#include "c2g/client/client.hpp"
+#include "c2g/common/progress.hpp"
+#include "c2g/common/status.hpp"
+#include "c2g/common/timer.hpp"
+#include "c2g/learning/dataset.hpp"
+#include "c2g/learning/learned_model.hpp"
+#include "c2g/planning/planning_scene.hpp"
+#include "c2g/render/plot.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+#include "commands.hpp"
+
+extern char** environ;
+
+namespace c2g::tool {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Args {
+  std::string robot, model, planner, out, clients = "1,4,16", sizes = "128,256,512,1024", goals = "1,10,100";
+  int queries = 200, loads = 5, repeats = 5, workers = 0, domain = -1;
+  std::uint64_t seed = 5000001;
+  bool quick = false;
+};
+
+struct Row {
+  std::string section, setting, path;  // path: in-process | service
+  int rep;
+  std::string status;
+  double time_ms, server_ms;  // server_ms: the server's own handling (service rows)
+};
+
+std::vector<int> parse_ints(const std::string& text, const char* option) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  for (std::string t; std::getline(ss, t, ',');) {
+    try {
+      out.push_back(std::stoi(t));
+    } catch (const std::exception&) {
+      throw InputError(std::string(option) + ": '" + t + "' is not an integer");
+    }
+    if (out.back() <= 0) throw InputError(std::string(option) + ": values must be positive");
+  }
+  if (out.empty()) throw InputError(std::string(option) + ": give at least one value");
+  return out;
+}
+
+std::vector<double> to_vec(const Config& q) { return {q.data(), q.data() + q.size()}; }
+
+// A random overhead workspace of `side` pixels over the dataset's 1 m x 1 m, as an uncompressed PGM so that the
+// upload's size grows with the side.
+struct Image {
+  std::vector<uint8_t> bytes;
+  WorkspaceSpec spec;
+};
+Image random_image(const RobotModel& robot, int side, std::mt19937_64& rng) {
+  Image im;
+  const auto px = random_workspace_image(robot, side, 0.5, rng);
+  const std::string header = "P5\n" + std::to_string(side) + " " + std::to_string(side) + "\n255\n";
+  im.bytes.assign(header.begin(), header.end());
+  im.bytes.insert(im.bytes.end(), px.begin(), px.end());
+  im.spec.kind = "image";
+  im.spec.name = "bench.pgm";
+  im.spec.image.mpp = 1.0 / side;
+  if (robot.dof() == 3) im.spec.image.extrude = 0.15;  // arm3: boxes 15 cm high
+  return im;
+}
+
+WorkspaceUpload upload_of(const Image& im, const std::string& robot_name) {
+  WorkspaceUpload up;
+  up.robot = robot_name;
+  up.kind = im.spec.kind;
+  up.name = im.spec.name;
+  up.data = im.bytes;
+  up.mpp = im.spec.image.mpp;
+  up.extrude = im.spec.image.extrude;
+  return up;
+}
+
+struct Query {
+  Config start;
+  std::vector<Config> goals;
+};
+std::vector<Query> make_queries(PlanningScene& scene, int count, int goals, std::mt19937_64& rng) {
+  std::vector<Query> out;
+  for (int k = 0; k < count; ++k) {
+    Query q;
+    q.start = random_free_config(scene, rng);
+    const long comp = scene.components()[static_cast<std::size_t>(scene.snap_to_free_cell(q.start))];
+    for (int g = 0; g < goals; ++g) q.goals.push_back(random_free_config(scene, rng, comp));
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
+// The server as a child process (`c2g serve`), stopped with SIGTERM when this goes out of scope.
+class ServerProcess {
+ public:
+  ServerProcess(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<char*> argv;
+    std::vector<std::string> a = args;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) throw InputError("cannot start the server " + args[0] + ": " + std::strerror(rc));
+  }
+  ~ServerProcess() {
+    kill(pid_, SIGTERM);
+    int st = 0;
+    waitpid(pid_, &st, 0);
+  }
+  bool alive() const { return waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+std::string status_of(const PlanReply& r) {
+  if (r.status != WireStatus::STATUS_OK) return wire_status_name(r.status);
+  for (const auto& g : r.results)
+    if (g.status != WireStatus::STATUS_OK || !g.verified) return wire_status_name(g.status);
+  return "ok";
+}
+
+class Bench {
+ public:
+  explicit Bench(const Args& a) : a_(a), rng_(a.seed) {
+    robot_ = load_robot(a.robot);
+    robot_name_ = fs::path(a.robot).stem().string();
+    if (!a.model.empty()) {
+      model_ = LearnedModel::load(a.model, *robot_);
+      if (fs::path(a.model).filename().string() != robot_name_)
+        throw InputError("--model " + a.model + ": the server looks models up as <models-dir>/" + robot_name_ +
+                         "/, so the directory must be named " + robot_name_);
+    }
+    planner_ = a.planner.empty() ? (model_ ? "c2g" : "astar") : a.planner;
+    if (planner_.rfind("c2g", 0) == 0 && !model_) throw InputError("--planner " + planner_ + " needs --model DIR");
+    main_ = random_image(*robot_, 128, rng_);
+  }
+
+  int run() {
+    fs::create_directories(a_.out);
+    const int domain = a_.domain >= 0 ? a_.domain : pick_domain();
+    std::vector<std::string> args{fs::read_symlink("/proc/self/exe").string(),
+                                  "serve",
+                                  "--domain",
+                                  std::to_string(domain),
+                                  "--robots-dir",
+                                  fs::absolute(a_.robot).parent_path().string(),
+                                  "--log-level",
+                                  "warn"};
+    if (model_) args.insert(args.end(), {"--models-dir", fs::absolute(a_.model).parent_path().string()});
+    if (a_.workers > 0) args.insert(args.end(), {"--workers", std::to_string(a_.workers)});
+    std::cerr << "bench-service: server on loopback DDS domain " << domain << ", planner " << planner_ << "\n";
+    ServerProcess server(args, a_.out + "/server.log");
+    co_.dds.domain = domain;
+    co_.request_timeout_s = 300;
+    Client client(co_);
+    if (!client.connect(60.0)) throw InputError("no server answered: " + client.last_error());
+    const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
+    if (ws.status != WireStatus::STATUS_OK) throw InputError("workspace upload failed: " + ws.message);
+    ws_id_ = ws.workspace_id;
+    scene_ = std::make_shared<PlanningScene>(robot_, load_workspace(main_.bytes, *robot_, main_.spec));
+    scene_->set_model(model_);
+
+    for (int c : parse_ints(a_.clients, "--clients")) warm(client, c);
+    for (int side : parse_ints(a_.sizes, "--sizes")) cold(client, side);
+    for (int g : parse_ints(a_.goals, "--goals")) multi_goal(client, g);
+    if (!server.alive()) std::cerr << "bench-service: the server exited early; see " << a_.out << "/server.log\n";
+    write_csv();
+    std::cout << summary(domain);
+    return 0;
+  }
+
+ private:
+  static int pick_domain() {
+    if (const char* env = std::getenv("C2G_DOMAIN_ID")) return std::atoi(env);
+    std::random_device rd;
+    return static_cast<int>(1 + rd() % 200);
+  }
+
+  PlanRequest request(const Config& start, const Config& goal) const {
+    PlanRequest r;
+    r.start = start;
+    r.goal = goal;
+    r.planner = planner_;
+    return r;
+  }
+  PlanParams params() const {
+    PlanParams p;
+    p.planner = planner_;
+    return p;
+  }
+  void in_process(const std::string& section, const std::string& setting, int rep, PlanningScene& scene, const Query& q,
+                  double extra_ms = 0) {
+    Timer t;
+    std::string status = "ok";
+    for (const auto& g : q.goals) {
+      const PlanResult r = scene.plan(request(q.start, g));
+      if (r.status != Status::kOk || !r.verified) status = to_string(r.status);
+    }
+    rows_.push_back({section, setting, "in-process", rep, status, extra_ms + t.ms(), 0});
+  }
+
+  // Warm queries: the same queries in this process (one thread) and through the service with `clients`
+  // concurrent clients, each with its own DDS participant, connected before the clock starts.
+  void warm(Client& first, int clients) {
+    const auto qs = make_queries(*scene_, a_.queries, 1, rng_);
+    const std::string setting = std::to_string(clients) + (clients == 1 ? " client" : " clients");
+    Progress bar("warm, " + setting, qs.size() * 2);
+    Timer wall;
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      in_process("warm", setting, static_cast<int>(i), *scene_, qs[i]);
+      bar.update(i + 1);
+    }
+    throughput_[{"in-process", setting}] = 1000.0 * static_cast<double>(qs.size()) / wall.ms();
+    std::vector<std::unique_ptr<Client>> own;
+    std::vector<Client*> cl{&first};
+    for (int c = 1; c < clients; ++c) {
+      own.push_back(std::make_unique<Client>(co_));
+      if (!own.back()->connect(60.0)) throw InputError("client " + std::to_string(c) + ": " + own.back()->last_error());
+      cl.push_back(own.back().get());
+    }
+    for (auto* c : cl) c->plan(ws_id_, to_vec(qs[0].start), {to_vec(qs[0].goals[0])}, params());  // warm-up
+    std::vector<std::vector<Row>> per(cl.size());
+    std::vector<double> finished_ms(cl.size(), 0);  // when each client's last reply came, from the start
+    std::atomic<std::size_t> done{0};
+    std::promise<void> go;
+    std::shared_future<void> started = go.get_future().share();
+    std::vector<std::thread> threads;
+    for (std::size_t c = 0; c < cl.size(); ++c)
+      threads.emplace_back([&, c] {
+        started.wait();
+        for (std::size_t i = c; i < qs.size(); i += cl.size()) {
+          Timer t;
+          const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
+          per[c].push_back({"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms});
+          ++done;
+        }
+        finished_ms[c] = wall.ms();
+      });
+    wall.reset();
+    go.set_value();
+    while (done < qs.size()) {
+      bar.update(qs.size() + done);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    for (auto& t : threads) t.join();
+    throughput_[{"service", setting}] =
+        1000.0 * static_cast<double>(qs.size()) / *std::max_element(finished_ms.begin(), finished_ms.end());
+    bar.finish();
+    for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
+  }
+
+  // Cold: a new workspace of `side` pixels, loaded and planned once. One untimed load of the size first, so that the
+  // one-time C-map table of that grid geometry is not counted (it is shared by all workspaces of the size).
+  void cold(Client& client, int side) {
+    const int reps = a_.loads;
+    Progress bar("cold, " + std::to_string(side) + " px", static_cast<std::size_t>(reps + 1));
+    for (int rep = -1; rep < reps; ++rep) {
+      const Image im = random_image(*robot_, side, rng_);
+      if (rep == 0) cold_bytes_[side] = im.bytes.size();
+      const std::string name = std::to_string(side) + " px";
+      // The query comes from an untimed scene of the same workspace.
+      auto ref = std::make_shared<PlanningScene>(robot_, load_workspace(im.bytes, *robot_, im.spec));
+      const Query q = make_queries(*ref, 1, 1, rng_)[0];
+      Timer t;
+      auto scene = std::make_shared<PlanningScene>(robot_, load_workspace(im.bytes, *robot_, im.spec));
+      scene->set_model(model_);
+      const double load_ms = t.ms();
+      in_process("cold", name, rep, *scene, q, load_ms);
+      t.reset();
+      const LoadReply l = client.load_workspace(upload_of(im, robot_name_));
+      const double upload_ms = t.ms();
+      PlanReply r;
+      if (l.status == WireStatus::STATUS_OK)
+        r = client.plan(l.workspace_id, to_vec(q.start), {to_vec(q.goals[0])}, params());
+      const std::string st = l.status == WireStatus::STATUS_OK ? status_of(r) : wire_status_name(l.status);
+      if (rep >= 0) {
+        rows_.push_back({"cold", name, "service", rep, st, upload_ms + r.round_trip_ms, l.server_ms + r.server_ms});
+        rows_.push_back({"cold-load", name, "service", rep, wire_status_name(l.status), upload_ms, l.server_ms});
+        rows_.push_back({"cold-load", name, "in-process", rep, "ok", load_ms, 0});
+      } else {
+        rows_.pop_back();  // the warm-up of this size
+      }
+      if (l.status == WireStatus::STATUS_OK) client.drop_workspace(l.workspace_id);
+      bar.update(static_cast<std::size_t>(rep + 2));
+    }
+    bar.finish();
+  }
+
+  // One request with `goals` goals from one start on the warm workspace, against planning them one by one here.
+  void multi_goal(Client& client, int goals) {
+    const auto qs = make_queries(*scene_, a_.repeats, goals, rng_);
+    const std::string setting = std::to_string(goals) + (goals == 1 ? " goal" : " goals");
+    Progress bar("multi-goal, " + setting, qs.size());
+    for (std::size_t i = 0; i < qs.size(); ++i) {
+      in_process("goals", setting, static_cast<int>(i), *scene_, qs[i]);
+      std::vector<std::vector<double>> gs;
+      for (const auto& g : qs[i].goals) gs.push_back(to_vec(g));
+      Timer t;
+      const PlanReply r = client.plan(ws_id_, to_vec(qs[i].start), gs, params());
+      rows_.push_back({"goals", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms});
+      bar.update(i + 1);
+    }
+    bar.finish();
+  }
+
+  void write_csv() const {
+    std::ofstream out(a_.out + "/results.csv");
+    out << "section,setting,path,rep,status,time_ms,server_ms\n";
+    out.precision(10);
+    for (const auto& r : rows_)
+      out << r.section << ',' << r.setting << ',' << r.path << ',' << r.rep << ',' << r.status << ',' << r.time_ms
+          << ',' << r.server_ms << '\n';
+  }
+
+  std::vector<double> times(const std::string& section, const std::string& setting, const std::string& path,
+                            bool ok_only = true, int* ok = nullptr, int* n = nullptr) const {
+    std::vector<double> v;
+    for (const auto& r : rows_) {
+      if (r.section != section || r.setting != setting || r.path != path) continue;
+      if (n) ++*n;
+      if (r.status == "ok" && ok) ++*ok;
+      if (!ok_only || r.status == "ok") v.push_back(r.time_ms);
+    }
+    return v;
+  }
+  std::vector<std::string> settings(const std::string& section) const {
+    std::vector<std::string> out;
+    for (const auto& r : rows_)
+      if (r.section == section && std::find(out.begin(), out.end(), r.setting) == out.end()) out.push_back(r.setting);
+    return out;
+  }
+
+  std::string summary(int domain) const {
+    std::ostringstream md;
+    md << "# c2g service benchmark: " << robot_->kind() << ", planner " << planner_
+       << "\n\n- command: `c2g bench-service --robot " << a_.robot << (a_.model.empty() ? "" : " --model " + a_.model)
+       << " --queries " << a_.queries << " --clients " << a_.clients << " --sizes " << a_.sizes << " --goals "
+       << a_.goals << " --seed " << a_.seed << "`\n- machine: " << machine_description()
+       << "\n- model: " << (model_ ? model_->description() : "none")
+       << "\n- server: `c2g serve` child process, loopback DDS domain " << domain
+       << " (UDP on 127.0.0.1 and shared memory)\n- warm workspace: a random 128 px overhead image (1 m x 1 m), "
+          "queries random free start/goal pairs in one component\n\n"
+          "Times are wall-clock milliseconds per request as the caller sees them; the in-process path calls "
+          "PlanningScene::plan on one thread.\n\n## Warm queries\n\n"
+          "| clients | path | ok | median ms | p90 ms | p99 ms | throughput q/s |\n|---|---|---|---|---|---|---|\n";
+    std::vector<Series> hist;
+    for (const auto& s : settings("warm"))
+      for (const std::string path : {"in-process", "service"}) {
+        int ok = 0, n = 0;
+        const auto v = times("warm", s, path, true, &ok, &n);
+        md << "| " << s << " | " << path << " | " << ok << "/" << n << " | " << num(median(v)) << " | "
+           << num(percentile(v, 0.9)) << " | " << num(percentile(v, 0.99)) << " | " << num(throughput_.at({path, s}), 4)
+           << " |\n";
+        if (path == "service" || s == settings("warm").front())
+          hist.push_back({path == "service" ? "service, " + s : "in-process", {}, v});
+      }
+    md << "\nThe in-process rows are the same queries planned in this process on one thread, run just before the "
+          "service rows.\n\n## Cold workspaces by size\n\nA new workspace: upload (service) or decode (in-process), "
+          "C-map, network encoding and the first plan. Median of "
+       << a_.loads
+       << " loads per size, each a new random image; one untimed load per size first builds the C-map table of "
+          "that grid geometry.\n\n| image | bytes | in-process load ms | service load ms (server side) | "
+          "in-process load + plan ms | service load + plan ms |\n|---|---|---|---|---|---|\n";
+    Series cold_in{"in-process", {}, {}}, cold_svc{"service", {}, {}};
+    for (const auto& s : settings("cold")) {
+      std::vector<double> server_side;
+      for (const auto& r : rows_)
+        if (r.section == "cold-load" && r.setting == s && r.path == "service") server_side.push_back(r.server_ms);
+      const int side = std::stoi(s);
+      const double a = median(times("cold", s, "in-process")), b = median(times("cold", s, "service"));
+      md << "| " << s << " | " << cold_bytes_.at(side) << " | " << num(median(times("cold-load", s, "in-process")))
+         << " | " << num(median(times("cold-load", s, "service", false))) << " (" << num(median(server_side)) << ") | "
+         << num(a) << " | " << num(b) << " |\n";
+      cold_in.x.push_back(static_cast<double>(cold_bytes_.at(side)) / 1e6);
+      cold_in.y.push_back(a);
+      cold_svc.x.push_back(static_cast<double>(cold_bytes_.at(side)) / 1e6);
+      cold_svc.y.push_back(b);
+    }
+    md << "\n## Several goals in one request\n\nOne request with G goals from one start (service) against G plans one "
+          "after another in this process. Median of "
+       << a_.repeats
+       << " requests.\n\n| goals | in-process ms | service ms | service ms per goal | service / in-process "
+          "|\n|---|---|---|---|---|\n";
+    Series goals_in{"in-process", {}, {}}, goals_svc{"service", {}, {}};
+    for (const auto& s : settings("goals")) {
+      const double g = std::stod(s);
+      const double a = median(times("goals", s, "in-process", false)), b = median(times("goals", s, "service", false));
+      int ok = 0, n = 0;
+      times("goals", s, "service", false, &ok, &n);
+      md << "| " << s << " | " << num(a) << " | " << num(b) << " | " << num(b / g) << " | " << num(b / a) << "x |"
+         << (ok < n ? " " + std::to_string(n - ok) + " requests not all ok" : "") << "\n";
+      goals_in.x.push_back(g);
+      goals_in.y.push_back(a);
+      goals_svc.x.push_back(g);
+      goals_svc.y.push_back(b);
+    }
+    md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
+    write_histogram(a_.out + "/warm_latency_histogram.png",
+                    robot_->kind() + " " + planner_ + ": warm round trip (ms), share of queries", hist, 30, true);
+    write_line_plot(a_.out + "/cold_by_size.png", "cold load + first plan (ms) against upload size (MB)",
+                    {cold_in, cold_svc}, true);
+    write_line_plot(a_.out + "/goals_per_request.png", "request time (ms) against goals per request",
+                    {goals_in, goals_svc}, true);
+    std::ofstream(a_.out + "/summary.md") << md.str();
+    return md.str();
+  }
+
+  Args a_;
+  std::mt19937_64 rng_;
+  std::shared_ptr<RobotModel> robot_;
+  std::string robot_name_, planner_, ws_id_;
+  std::shared_ptr<const LearnedModel> model_;
+  Image main_;
+  ClientOptions co_;
+  std::shared_ptr<PlanningScene> scene_;
+  std::vector<Row> rows_;
+  std::map<std::pair<std::string, std::string>, double> throughput_;
+  std::map<int, std::size_t> cold_bytes_;
+};
+
+}  // namespace
+
+void register_bench_service(CLI::App& app, Registry& reg) {
+  auto* cmd = app.add_subcommand("bench-service", "benchmark the DDS service against the in-process planner");
+  auto a = std::make_shared<Args>();
+  cmd->add_option("--robot", a->robot, "robot description (its directory is the server's --robots-dir)")->required();
+  cmd->add_option("--model", a->model, "trained model directory, named after the robot (needed for c2g)");
+  cmd->add_option("--planner", a->planner, "planner (default: c2g with --model, else astar)");
+  cmd->add_option("--out", a->out, "output directory (results.csv, summary.md, *.png, server.log)")->required();
+  cmd->add_option("--queries", a->queries, "warm queries per client count")->capture_default_str();
+  cmd->add_option("--clients", a->clients, "concurrent client counts")->capture_default_str();
+  cmd->add_option("--sizes", a->sizes, "image sides (pixels) of the cold loads")->capture_default_str();
+  cmd->add_option("--loads", a->loads, "cold loads per size")->capture_default_str();
+  cmd->add_option("--goals", a->goals, "goals per request of the multi-goal runs")->capture_default_str();
+  cmd->add_option("--repeats", a->repeats, "requests per multi-goal setting")->capture_default_str();
+  cmd->add_option("--workers", a->workers, "server planning threads (0: the server's default)")->capture_default_str();
+  cmd->add_option("--domain", a->domain, "DDS domain (default: C2G_DOMAIN_ID, else random 1-200)");
+  cmd->add_option("--seed", a->seed, "seed of workspaces and queries")->capture_default_str();
+  cmd->add_flag("--quick", a->quick, "small run for tests: 20 queries, 1 and 4 clients, 64/128 px, 1 and 10 goals");
+  reg.push_back({cmd, [a] {
+                   if (a->quick) {
+                     a->queries = 20;
+                     a->clients = "1,4";
+                     a->sizes = "64,128";
+                     a->loads = 2;
+                     a->goals = "1,10";
+                     a->repeats = 2;
+                   }
+                   if (a->queries < 1 || a->loads < 1 || a->repeats < 1)
+                     throw InputError("--queries, --loads and --repeats must be at least 1");
+                   return Bench(*a).run();
+                 }});
+}
+
+}  // namespace c2g::tool
