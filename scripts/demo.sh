@@ -48,4 +48,8 @@ $C2G cmap --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --ou
 echo "== side by side: every planner on 3 held-out workspaces x 5 queries (c2g bench --quick)"
 $C2G bench --quick --robot models/robots/planar2.yaml --model models/planar2 --out "$OUT/bench_planar2" |
   sed -n '/| planner/,/^$/p'
+echo "== the service against the in-process planner, learned planner (c2g bench-service --quick, its own server)"
+$C2G bench-service --quick --domain $((C2G_DOMAIN_ID + 1)) --robot models/robots/planar2.yaml --model models/planar2 \
+  --out "$OUT/bench_service" |
+  sed -n '/| clients/,/^$/p'
 echo "demo done: $(ls "$OUT" | tr '\n' ' ')"

@@ -174,16 +174,22 @@ TEST(ModelFiles, CorruptOrMismatchedModelsAreRefused) {
   EXPECT_THROW(LearnedModel::load(dir, *planar), InputError);
 }
 
+// The shipped model of a robot, or nullptr (and a test failure) when models/<name>/ has no weights.
+std::shared_ptr<LearnedModel> shipped_model(const std::string& name) {
+  const std::string dir = test::source_path("models/" + name);
+  if (!std::filesystem::exists(dir + "/weights.pt")) {
+    ADD_FAILURE() << "shipped model " << dir << " is missing";
+    return nullptr;
+  }
+  return LearnedModel::load(dir, *test::shipped_robot(name));
+}
+
 TEST(ShippedModels, LoadAndPlanWhenPresent) {
   for (const std::string name : {"planar2", "arm3"}) {
-    const std::string dir = test::source_path("models/" + name);
-    if (!std::filesystem::exists(dir + "/weights.pt")) {
-      ADD_FAILURE() << "shipped model " << dir << " is missing";
-      continue;
-    }
-    auto robot = test::shipped_robot(name);
+    auto model = shipped_model(name);
+    if (!model) continue;
     auto scene = test::random_scene(name, 77);
-    scene->set_model(LearnedModel::load(dir, *robot));
+    scene->set_model(model);
     std::mt19937_64 rng(10);
     for (int k = 0; k < 3; ++k) {
       PlanRequest req;
@@ -201,13 +207,8 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
 // gradient following (no A* repair) must reach most goals, and every path it returns is verified.
 TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
   for (const std::string name : {"planar2", "arm3"}) {
-    const std::string dir = test::source_path("models/" + name);
-    if (!std::filesystem::exists(dir + "/weights.pt")) {
-      ADD_FAILURE() << "shipped model " << dir << " is missing";
-      continue;
-    }
-    auto robot = test::shipped_robot(name);
-    auto model = LearnedModel::load(dir, *robot);
+    auto model = shipped_model(name);
+    if (!model) continue;
     int ok = 0, n = 0;
     for (std::uint64_t seed = 300; seed < 305; ++seed) {
       auto scene = test::random_scene(name, seed);
