@@ -9,9 +9,9 @@ hidden: 128
 layers: 3
 trunk: 32
 branch: 64
-latent: 256
+latent: 64
 training:
-  steps: 12252
+  steps: 28662
   batch: 16
   points: 512
   seed: 1
@@ -20,6 +20,6 @@ training:
   clearance_penalty: 0.5
   image_side: 128
   narrow_share: 0.5
-  seconds: 3000.37
-  final_train_loss: 0.00542677
-  final_val_loss: 0.00697681
+  seconds: 3000.11
+  final_train_loss: 0.00342674
+  final_val_loss: 0.00447745

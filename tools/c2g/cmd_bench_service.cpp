@@ -386,10 +386,11 @@ class Bench {
       }
     md << "\nThe in-process rows are the same queries planned in this process on one thread, run just before the "
           "service rows.\n\n## Cold workspaces by size\n\nA new workspace: upload (service) or decode (in-process), "
-          "C-map, network encoding and the first plan. Median of "
+          "C-map, network encoding and the first plan (the in-process decode leaves the C-map to the first plan; the "
+          "server builds it at load). Median of "
        << a_.loads
        << " loads per size, each a new random image; one untimed load per size first builds the C-map table of "
-          "that grid geometry.\n\n| image | bytes | in-process load ms | service load ms (server side) | "
+          "that grid geometry.\n\n| image | bytes | in-process decode ms | service upload + load ms (server side) | "
           "in-process load + plan ms | service load + plan ms |\n|---|---|---|---|---|---|\n";
     Series cold_in{"in-process", {}, {}}, cold_svc{"service", {}, {}};
     for (const auto& s : settings("cold")) {
