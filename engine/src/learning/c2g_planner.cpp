@@ -156,6 +156,7 @@ class C2GPlanner : public Planner {
       out.status = d.reached ? Status::kOk : Status::kNoSolution;
       out.verified = d.reached;
       if (!d.reached) out.message = "gradient following stopped: " + d.why;
+      if (d.reached && repair_) smooth(scene, opt, &out);
       return out;
     }
     // Keep the verified prefix and let A* finish from its last waypoint (back off if that one cannot snap).
@@ -169,6 +170,7 @@ class C2GPlanner : public Planner {
       out.repaired = true;
       out.verified = true;
       out.time_ms["repair"] = t.ms();
+      smooth(scene, opt, &out);
       return out;
     }
     out.status = Status::kNoSolution;
@@ -177,6 +179,15 @@ class C2GPlanner : public Planner {
   }
 
  private:
+  // The served planner shortcuts its path as the grid planners do (verified straight jumps); c2g-raw keeps the
+  // descent as it is, to measure the network.
+  static void smooth(PlanningScene& scene, const PlanOptions& opt, PlannerOutput* out) {
+    if (!opt.smooth) return;
+    Timer t;
+    out->path = shortcut_path(scene.checker(), out->path);
+    out->time_ms["smooth"] = t.ms();
+  }
+
   bool repair_;
 };
 
