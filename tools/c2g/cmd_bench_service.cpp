@@ -218,15 +218,16 @@ class Bench {
     p.planner = planner_;
     return p;
   }
-  void in_process(const std::string& section, const std::string& setting, int rep, PlanningScene& scene, const Query& q,
-                  double extra_ms = 0) {
+  // Plans every goal of `q` in this process, one after another: the in-process row of a measurement.
+  Row in_process(const std::string& section, const std::string& setting, int rep, PlanningScene& scene, const Query& q,
+                 double extra_ms = 0) const {
     Timer t;
     std::string status = "ok";
     for (const auto& g : q.goals) {
       const PlanResult r = scene.plan(request(q.start, g));
       if (r.status != Status::kOk || !r.verified) status = to_string(r.status);
     }
-    rows_.push_back({section, setting, "in-process", rep, status, extra_ms + t.ms(), 0});
+    return {section, setting, "in-process", rep, status, extra_ms + t.ms(), 0};
   }
 
   // Warm queries: the same queries in this process (one thread) and through the service with `clients`
@@ -237,7 +238,7 @@ class Bench {
     Progress bar("warm, " + setting, qs.size() * 2);
     Timer wall;
     for (std::size_t i = 0; i < qs.size(); ++i) {
-      in_process("warm", setting, static_cast<int>(i), *scene_, qs[i]);
+      rows_.push_back(in_process("warm", setting, static_cast<int>(i), *scene_, qs[i]));
       bar.update(i + 1);
     }
     throughput_[{"in-process", setting}] = 1000.0 * static_cast<double>(qs.size()) / wall.ms();
@@ -295,7 +296,7 @@ class Bench {
       auto scene = std::make_shared<PlanningScene>(robot_, load_workspace(im.bytes, *robot_, im.spec));
       scene->set_model(model_);
       const double load_ms = t.ms();
-      in_process("cold", name, rep, *scene, q, load_ms);
+      const Row local = in_process("cold", name, rep, *scene, q, load_ms);
       t.reset();
       const LoadReply l = client.load_workspace(upload_of(im, robot_name_));
       const double upload_ms = t.ms();
@@ -303,12 +304,11 @@ class Bench {
       if (l.status == WireStatus::STATUS_OK)
         r = client.plan(l.workspace_id, to_vec(q.start), {to_vec(q.goals[0])}, params());
       const std::string st = l.status == WireStatus::STATUS_OK ? status_of(r) : wire_status_name(l.status);
-      if (rep >= 0) {
+      if (rep >= 0) {  // rep -1 is the untimed warm-up of this size
+        rows_.push_back(local);
         rows_.push_back({"cold", name, "service", rep, st, upload_ms + r.round_trip_ms, l.server_ms + r.server_ms});
         rows_.push_back({"cold-load", name, "service", rep, wire_status_name(l.status), upload_ms, l.server_ms});
         rows_.push_back({"cold-load", name, "in-process", rep, "ok", load_ms, 0});
-      } else {
-        rows_.pop_back();  // the warm-up of this size
       }
       if (l.status == WireStatus::STATUS_OK) client.drop_workspace(l.workspace_id);
       bar.update(static_cast<std::size_t>(rep + 2));
@@ -322,7 +322,7 @@ class Bench {
     const std::string setting = std::to_string(goals) + (goals == 1 ? " goal" : " goals");
     Progress bar("multi-goal, " + setting, qs.size());
     for (std::size_t i = 0; i < qs.size(); ++i) {
-      in_process("goals", setting, static_cast<int>(i), *scene_, qs[i]);
+      rows_.push_back(in_process("goals", setting, static_cast<int>(i), *scene_, qs[i]));
       std::vector<std::vector<double>> gs;
       for (const auto& g : qs[i].goals) gs.push_back(to_vec(g));
       Timer t;

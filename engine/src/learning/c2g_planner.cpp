@@ -151,18 +151,23 @@ class C2GPlanner : public Planner {
     Descent d = follow_gradient(*fn, scene, start, goal);
     out.time_ms["descent"] = t.ms();
     // Every segment of the descent was checked before it was taken.
-    if (d.reached || !repair_) {
+    if (d.reached) {
       out.path = std::move(d.path);
-      out.status = d.reached ? Status::kOk : Status::kNoSolution;
-      out.verified = d.reached;
-      if (!d.reached) out.message = "gradient following stopped: " + d.why;
-      if (d.reached && repair_) smooth(scene, opt, &out);
+      out.status = Status::kOk;
+      out.verified = true;
+      if (repair_) smooth(scene, opt, &out);
       return out;
     }
-    // Keep the verified prefix and let A* finish from its last waypoint (back off if that one cannot snap).
+    if (!repair_) {
+      out.path = std::move(d.path);
+      out.message = "gradient following stopped: " + d.why;
+      return out;
+    }
+    // Keep the verified prefix and let A* finish from its last waypoint (back off if that one cannot snap). The
+    // joined path is shortcut once, below, so A* leaves its part as found.
     t.reset();
     for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0; keep = keep > 8 ? keep - 8 : keep - 1) {
-      PlannerOutput rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, opt.smooth);
+      PlannerOutput rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false);
       if (rest.status != Status::kOk) continue;
       out.path.assign(d.path.begin(), d.path.begin() + keep);
       out.path.insert(out.path.end(), rest.path.begin(), rest.path.end());
