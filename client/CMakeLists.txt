@@ -1,6 +1,6 @@
 # c2g::client: the C++ client library of the planning service. Depends on Fast DDS and the wire types only (no
 # engine), and is installed with CMake package files: find_package(c2g) then link c2g::client.
-add_library(c2g_client SHARED src/client.cpp src/dds.cpp src/sha256.cpp)
+add_library(c2g_client SHARED src/client.cpp src/dds.cpp src/security.cpp src/sha256.cpp)
 add_library(c2g::client ALIAS c2g_client)
 target_include_directories(c2g_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)

@@ -11,6 +11,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "c2g/client/security.hpp"
+
 namespace c2g {
 namespace dds {
 
@@ -92,8 +94,20 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
     qos.transport().send_socket_buffer_size = opt.socket_buffer_bytes;
     qos.transport().listen_socket_buffer_size = opt.socket_buffer_bytes;
   }
+  std::string security = resolve_security_dir(opt.security_dir);
+  if (!security.empty()) {
+    try {
+      apply_security(qos, security);
+    } catch (const std::exception& e) {
+      if (error) *error = e.what();
+      return nullptr;
+    }
+  }
   DomainParticipant* p = factory->create_participant(static_cast<DomainId_t>(domain), qos);
-  if (p == nullptr && error) *error = "cannot create a DDS participant on domain " + std::to_string(domain);
+  if (p == nullptr && error) {
+    *error = "cannot create a DDS participant on domain " + std::to_string(domain);
+    if (!security.empty()) *error += " with security folder " + security + " (see the Fast DDS security errors above)";
+  }
   return p;
 }
 

@@ -48,6 +48,7 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(d, "profile_file", &cfg->dds.profile_file, "dds.");
   get(d, "shm_segment_bytes", &cfg->dds.shm_segment_bytes, "dds.");
   get(d, "socket_buffer_bytes", &cfg->dds.socket_buffer_bytes, "dds.");
+  get(d, "security_dir", &cfg->dds.security_dir, "dds.");
   if (cfg->workers < 0 || cfg->load_workers < 1) throw std::runtime_error("config: workers >= 0, load_workers >= 1");
 }
 
@@ -69,6 +70,8 @@ void ServerFlags::add_to(CLI::App& app) {
   app.add_option("--log-level", v_.log_level, "trace, debug, info, warn, error");
   app.add_option("--dds-profile", v_.dds.profile_file,
                  "Fast DDS XML profile; its default participant replaces the loopback-only set-up");
+  app.add_option("--security", v_.dds.security_dir,
+                 "DDS Security identity folder (scripts/make_security.sh; default: C2G_SECURITY_DIR, else none)");
 }
 
 ServerConfig ServerFlags::apply() const {
@@ -87,6 +90,7 @@ ServerConfig ServerFlags::apply() const {
   if (given("--status-period")) cfg.status_period_s = v_.status_period_s;
   if (given("--log-level")) cfg.log_level = v_.log_level;
   if (given("--dds-profile")) cfg.dds.profile_file = v_.dds.profile_file;
+  if (given("--security")) cfg.dds.security_dir = v_.dds.security_dir;
   return cfg;
 }
 

@@ -20,6 +20,7 @@ namespace c2g::tool {
 struct RemoteOptions {
   int domain = -1;
   std::string server;
+  std::string security;  // DDS Security identity folder; "" = C2G_SECURITY_DIR, else none
   double connect_timeout_s = 10.0;
   double call_timeout_s = 120.0;
   bool send_path = false;
@@ -28,6 +29,8 @@ struct RemoteOptions {
   void add(CLI::App* app) {
     app->add_option("--domain", domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
     app->add_option("--server", server, "server id (default: chosen by rendezvous hashing)");
+    app->add_option("--security", security,
+                    "DDS Security identity folder (scripts/make_security.sh; default: C2G_SECURITY_DIR, else none)");
     app->add_option("--connect-timeout", connect_timeout_s, "seconds to wait for a server")->capture_default_str();
     app->add_option("--call-timeout", call_timeout_s, "seconds to wait for a reply")->capture_default_str();
     app->add_flag("--send-path", send_path, "send the workspace path (read by the server) instead of its bytes");
@@ -46,6 +49,7 @@ struct RemoteOptions {
   std::unique_ptr<Client> try_connect() const {
     ClientOptions o;
     o.dds.domain = domain;
+    o.dds.security_dir = security;
     o.server_id = server;
     o.request_timeout_s = call_timeout_s;
     auto c = std::make_unique<Client>(o);
@@ -59,6 +63,7 @@ struct RemoteOptions {
   std::unique_ptr<Client> connect() const {
     ClientOptions o;
     o.dds.domain = domain;
+    o.dds.security_dir = security;
     o.server_id = server;
     o.request_timeout_s = call_timeout_s;
     auto c = std::make_unique<Client>(o);

@@ -28,6 +28,8 @@ struct ParticipantOptions {
   uint32_t shm_segment_bytes = 32u << 20;   // the default 512 kB made a 2 MB sample take 54 ms
   uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
   bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
+  // DDS Security identity folder (security.hpp); "" = C2G_SECURITY_DIR, else no security.
+  std::string security_dir;
 };
 
 // --domain value if >= 0, else C2G_DOMAIN_ID, else 0. Throws std::invalid_argument for a bad variable.
