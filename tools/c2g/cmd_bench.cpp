@@ -49,6 +49,7 @@ void register_bench(CLI::App& app, Registry& reg) {
     int workspaces = 200, queries = 50;
     std::uint64_t seed = 5000001;
     double timeout = 2.0;
+    std::string shapes = "rects";
     bool quick = false;
   };
   auto a = std::make_shared<Args>();
@@ -61,6 +62,9 @@ void register_bench(CLI::App& app, Registry& reg) {
       ->capture_default_str();
   cmd->add_option("--planners", a->planners, "comma-separated planners")->capture_default_str();
   cmd->add_option("--timeout", a->timeout, "seconds per query for rrt and rrtconnect")->capture_default_str();
+  cmd->add_option("--shapes", a->shapes, "obstacle family of the workspaces: rects, mixed, shapes")
+      ->check(CLI::IsMember({"rects", "mixed", "shapes"}))
+      ->capture_default_str();
   cmd->add_flag("--quick", a->quick, "3 workspaces x 5 queries (for tests)");
   reg.push_back(
       {cmd, [a] {
@@ -82,6 +86,7 @@ void register_bench(CLI::App& app, Registry& reg) {
              throw InputError("--planners includes " + p + ": give --model DIR (or leave it out of --planners)");
          std::filesystem::create_directories(a->out);
          DatasetOptions data;
+         data.shapes = a->shapes;
          std::vector<BenchRow> rows;
          Timer wall;
          Progress bar("bench " + robot->kind(), static_cast<std::size_t>(a->workspaces));

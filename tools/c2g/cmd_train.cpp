@@ -44,6 +44,13 @@ void register_train(CLI::App& app, Registry& reg) {
   cmd->add_flag("--resume", opt->resume, "continue from OUT/checkpoint");
   cmd->add_option("--hidden", opt->arch.hidden, "c2g MLP width")->capture_default_str();
   cmd->add_option("--latent", opt->arch.latent, "weight generator width")->capture_default_str();
+  cmd->add_option("--goal-head", opt->arch.goal_head, "what the goal generates: full (every weight) or first_layer")
+      ->check(CLI::IsMember({"full", "first_layer"}))
+      ->capture_default_str();
+  cmd->add_option("--goal-hidden", opt->arch.goal_hidden, "width of the first_layer goal head")->capture_default_str();
+  cmd->add_option("--shapes", opt->data.shapes, "obstacle family of the generated workspaces: rects, mixed, shapes")
+      ->check(CLI::IsMember({"rects", "mixed", "shapes"}))
+      ->capture_default_str();
   cmd->add_option("--image-side", opt->data.image_side, "pixels per side of generated workspaces")
       ->capture_default_str();
   cmd->add_option("--clearance-penalty", opt->data.clearance_penalty, "label cost factor next to C-obstacles")

@@ -1,61 +1,93 @@
-// Eigen evaluator of the generated cost-to-go MLP, with analytic back-propagation for the gradient.
+// Eigen evaluator of the generated cost-to-go MLP, with analytic back-propagation for the gradient. One call costs
+// a few microseconds: the activations live in fixed-size stack buffers, so the query path never allocates here.
 #include "c2g/common/status.hpp"
 #include "c2g/learning/learned_model.hpp"
 
 namespace c2g {
 
-C2GFunction::C2GFunction(std::vector<Layer> layers, std::vector<JointLimit> limits, Config goal, float value_scale)
-    : layers_(std::move(layers)), limits_(std::move(limits)), goal_(std::move(goal)), value_scale_(value_scale) {
+namespace {
+
+using Buffer = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, C2GFunction::kMaxWidth, 1>;
+
+}  // namespace
+
+C2GFunction::C2GFunction(Layer first, std::shared_ptr<const Layers> rest, std::vector<JointLimit> limits, Config goal,
+                         float value_scale)
+    : first_(std::move(first)),
+      rest_(std::move(rest)),
+      limits_(std::move(limits)),
+      goal_(std::move(goal)),
+      value_scale_(value_scale) {
   const int d = static_cast<int>(limits_.size());
-  if (layers_.empty() || layers_.front().w.cols() != 2 * d || layers_.back().w.rows() != 1)
+  if (!rest_ || rest_->empty() || first_.w.cols() != 2 * d || rest_->back().w.rows() != 1)
     throw InputError("c2g MLP shape does not match a robot with " + std::to_string(d) + " joints");
+  if (static_cast<int>(rest_->size()) + 1 > kMaxLayers || first_.w.rows() > kMaxWidth)
+    throw InputError("c2g MLP is larger than the evaluator supports");
+  long in = first_.w.rows();
+  for (const auto& l : *rest_) {
+    if (l.w.cols() != in || l.w.rows() > kMaxWidth || l.b.size() != l.w.rows())
+      throw InputError("c2g MLP layers do not chain");
+    in = l.w.rows();
+  }
+  goal_n_.resize(d);
+  for (int j = 0; j < d; ++j)
+    goal_n_[j] = static_cast<float>(2 * (goal_[j] - limits_[j].min) / (limits_[j].max - limits_[j].min) - 1);
 }
 
-Eigen::VectorXf C2GFunction::features(const Config& q) const {
+std::size_t C2GFunction::own_bytes() const {
+  return static_cast<std::size_t>(first_.w.size() + first_.b.size()) * sizeof(float) + sizeof(*this);
+}
+
+template <bool kGradient>
+double C2GFunction::evaluate(const Config& q, Eigen::VectorXd* grad) const {
   const int d = static_cast<int>(limits_.size());
-  Eigen::VectorXf x(2 * d);
+  Buffer x(2 * d);
   for (int j = 0; j < d; ++j) {
-    const double span = limits_[j].max - limits_[j].min;
-    const double qn = 2 * (q[j] - limits_[j].min) / span - 1, gn = 2 * (goal_[j] - limits_[j].min) / span - 1;
-    x[j] = static_cast<float>(qn);
-    x[d + j] = static_cast<float>(qn - gn);
+    const float qn = static_cast<float>(2 * (q[j] - limits_[j].min) / (limits_[j].max - limits_[j].min) - 1);
+    x[j] = qn;
+    x[d + j] = qn - goal_n_[j];
   }
-  return x;
+  const int hidden = static_cast<int>(rest_->size());  // hidden layers: first_ and rest_ except the output
+  Buffer pre[kMaxLayers];
+  pre[0].noalias() = first_.w * x + first_.b;
+  for (int i = 1; i < hidden; ++i) {
+    const Layer& l = (*rest_)[static_cast<std::size_t>(i - 1)];
+    pre[i].noalias() = l.w * pre[i - 1].cwiseMax(0.0f) + l.b;
+  }
+  const Layer& out = rest_->back();
+  const float v = out.w.row(0).dot(pre[hidden - 1].cwiseMax(0.0f)) + out.b[0];
+  if (kGradient) {
+    Buffer g = out.w.row(0).transpose();
+    for (int i = hidden - 1; i >= 0; --i) {
+      g = g.cwiseProduct((pre[i].array() > 0.0f).cast<float>().matrix());
+      const auto& w = i == 0 ? first_.w : (*rest_)[static_cast<std::size_t>(i - 1)].w;
+      Buffer next = w.transpose() * g;
+      g = next;
+    }
+    if (grad->size() != d) grad->resize(d);
+    for (int j = 0; j < d; ++j)
+      (*grad)[j] = static_cast<double>(g[j] + g[d + j]) * 2.0 / (limits_[j].max - limits_[j].min) * value_scale_;
+  }
+  return static_cast<double>(v) * value_scale_;
 }
 
-double C2GFunction::value(const Config& q) const {
-  Eigen::VectorXf h = features(q);
-  for (std::size_t i = 0; i + 1 < layers_.size(); ++i) h = (layers_[i].w * h + layers_[i].b).cwiseMax(0.0f);
-  return static_cast<double>((layers_.back().w * h + layers_.back().b)[0]) * value_scale_;
-}
+double C2GFunction::value(const Config& q) const { return evaluate<false>(q, nullptr); }
 
-double C2GFunction::value_and_gradient(const Config& q, Eigen::VectorXd* grad) const {
-  const int d = static_cast<int>(limits_.size());
-  std::vector<Eigen::VectorXf> pre;  // pre-activations of the hidden layers
-  Eigen::VectorXf h = features(q);
-  for (std::size_t i = 0; i + 1 < layers_.size(); ++i) {
-    pre.push_back(layers_[i].w * h + layers_[i].b);
-    h = pre.back().cwiseMax(0.0f);
-  }
-  const float out = (layers_.back().w * h + layers_.back().b)[0];
-  Eigen::VectorXf g = layers_.back().w.row(0).transpose();
-  for (int i = static_cast<int>(pre.size()) - 1; i >= 0; --i) {
-    g = g.cwiseProduct((pre[static_cast<std::size_t>(i)].array() > 0.0f).cast<float>().matrix());
-    g = layers_[static_cast<std::size_t>(i)].w.transpose() * g;
-  }
-  grad->resize(d);
-  for (int j = 0; j < d; ++j) {
-    const double span = limits_[j].max - limits_[j].min;
-    (*grad)[j] = static_cast<double>(g[j] + g[d + j]) * 2.0 / span * value_scale_;
-  }
-  return static_cast<double>(out) * value_scale_;
-}
+double C2GFunction::value_and_gradient(const Config& q, Eigen::VectorXd* grad) const { return evaluate<true>(q, grad); }
 
 Eigen::VectorXf C2GFunction::values(const Eigen::MatrixXd& qs) const {
-  Eigen::MatrixXf h(2 * static_cast<int>(limits_.size()), qs.cols());
-  for (int c = 0; c < qs.cols(); ++c) h.col(c) = features(qs.col(c));
-  for (std::size_t i = 0; i + 1 < layers_.size(); ++i) h = ((layers_[i].w * h).colwise() + layers_[i].b).cwiseMax(0.0f);
-  Eigen::MatrixXf out = (layers_.back().w * h).array() + layers_.back().b[0];
+  const int d = static_cast<int>(limits_.size());
+  Eigen::MatrixXf h(2 * d, qs.cols());
+  for (int c = 0; c < qs.cols(); ++c)
+    for (int j = 0; j < d; ++j) {
+      const float qn = static_cast<float>(2 * (qs(j, c) - limits_[j].min) / (limits_[j].max - limits_[j].min) - 1);
+      h(j, c) = qn;
+      h(d + j, c) = qn - goal_n_[j];
+    }
+  h = ((first_.w * h).colwise() + first_.b).cwiseMax(0.0f);
+  for (std::size_t i = 0; i + 1 < rest_->size(); ++i)
+    h = (((*rest_)[i].w * h).colwise() + (*rest_)[i].b).cwiseMax(0.0f);
+  Eigen::MatrixXf out = (rest_->back().w * h).array() + rest_->back().b[0];
   return out.row(0).transpose() * value_scale_;
 }
 

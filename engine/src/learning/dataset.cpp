@@ -34,10 +34,29 @@ void fill_rect(std::vector<uint8_t>& img, int side, double cx, double cy, double
   }
 }
 
+void fill_disc(std::vector<uint8_t>& img, int side, double cx, double cy, double radius, uint8_t value) {
+  const int c0 = std::max(0, static_cast<int>((cx - radius) * side)),
+            c1 = std::min(side - 1, static_cast<int>((cx + radius) * side));
+  const int y0 = std::max(0, static_cast<int>((cy - radius) * side)),
+            y1 = std::min(side - 1, static_cast<int>((cy + radius) * side));
+  for (int yi = y0; yi <= y1; ++yi)
+    for (int c = c0; c <= c1; ++c)
+      if (std::hypot((c + 0.5) / side - cx, (yi + 0.5) / side - cy) <= radius) {
+        auto& px = img[static_cast<std::size_t>(side - 1 - yi) * side + c];
+        px = std::max(px, value);
+      }
+}
+
 }  // namespace
 
+void check_shapes(const std::string& shapes) {
+  if (shapes != "rects" && shapes != "mixed" && shapes != "shapes")
+    throw InputError("unknown obstacle family '" + shapes + "' (known: rects, mixed, shapes)");
+}
+
 std::vector<uint8_t> random_height_levels(const RobotModel& robot, int side, double narrow_share, int levels,
-                                          std::mt19937_64& rng) {
+                                          std::mt19937_64& rng, const std::string& family) {
+  check_shapes(family);
   std::vector<uint8_t> img(static_cast<std::size_t>(side) * side, 0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   auto level = [&] { return static_cast<uint8_t>(1 + std::min(levels - 1, static_cast<int>(uni(rng) * levels))); };
@@ -49,11 +68,40 @@ std::vector<uint8_t> random_height_levels(const RobotModel& robot, int side, dou
     *y = base.y() + r * std::sin(a);
     *ang = a;
   };
-  const int blobs = 1 + static_cast<int>(uni(rng) * 4);
-  for (int i = 0; i < blobs; ++i) {
-    double x, y, a;
-    place(0.12, 0.5, &x, &y, &a);
-    fill_rect(img, side, x, y, 0.02 + 0.12 * uni(rng), 0.02 + 0.12 * uni(rng), M_PI * uni(rng), level());
+  // "mixed" draws its family per workspace; the draw comes after the family-independent ones above.
+  const bool shapes = family == "shapes" || (family == "mixed" && uni(rng) < 0.5);
+  if (!shapes) {
+    const int blobs = 1 + static_cast<int>(uni(rng) * 4);
+    for (int i = 0; i < blobs; ++i) {
+      double x, y, a;
+      place(0.12, 0.5, &x, &y, &a);
+      fill_rect(img, side, x, y, 0.02 + 0.12 * uni(rng), 0.02 + 0.12 * uni(rng), M_PI * uni(rng), level());
+    }
+  } else {
+    // Other shapes, sizes and densities: discs, L-shapes, thin bars and small clutter, 1-8 of them.
+    const int blobs = 1 + static_cast<int>(uni(rng) * 8);
+    for (int i = 0; i < blobs; ++i) {
+      double x, y, a;
+      place(0.12, 0.5, &x, &y, &a);
+      const double kind = uni(rng);
+      const uint8_t h = level();
+      if (kind < 0.3) {
+        fill_disc(img, side, x, y, 0.01 + 0.08 * uni(rng), h);
+      } else if (kind < 0.5) {
+        const double len = 0.06 + 0.12 * uni(rng), th = 0.015 + 0.03 * uni(rng), ang = M_PI * uni(rng);
+        fill_rect(img, side, x, y, len, th, ang, h);
+        fill_rect(img, side, x + (len - th) / 2 * std::cos(ang) - (len - th) / 2 * std::sin(ang),
+                  y + (len - th) / 2 * std::sin(ang) + (len - th) / 2 * std::cos(ang), th, len, ang, h);
+      } else if (kind < 0.7) {
+        fill_rect(img, side, x, y, 0.1 + 0.2 * uni(rng), 0.01 + 0.015 * uni(rng), M_PI * uni(rng), h);
+      } else if (kind < 0.85) {
+        for (int k = 0; k < 3 + static_cast<int>(uni(rng) * 5); ++k)
+          fill_rect(img, side, x + 0.08 * (uni(rng) - 0.5), y + 0.08 * (uni(rng) - 0.5), 0.015 + 0.02 * uni(rng),
+                    0.015 + 0.02 * uni(rng), M_PI * uni(rng), h);
+      } else {
+        fill_rect(img, side, x, y, 0.02 + 0.2 * uni(rng), 0.02 + 0.2 * uni(rng), M_PI * uni(rng), h);
+      }
+    }
   }
   if (uni(rng) < narrow_share) {
     // A wall across the reach with a gap a little wider than a link: the arm must thread through it.
@@ -70,8 +118,8 @@ std::vector<uint8_t> random_height_levels(const RobotModel& robot, int side, dou
 }
 
 std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
-                                            std::mt19937_64& rng) {
-  auto img = random_height_levels(robot, side, narrow_share, 1, rng);
+                                            std::mt19937_64& rng, const std::string& shapes) {
+  auto img = random_height_levels(robot, side, narrow_share, 1, rng, shapes);
   for (auto& px : img) px = px ? 0 : 255;
   return img;
 }
@@ -81,14 +129,14 @@ Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, s
   io.mpp = 1.0 / opt.image_side;
   const auto* arm = dynamic_cast<const Arm3*>(&robot);
   if (!arm) {
-    const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng);
+    const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng, opt.shapes);
     return workspace_from_gray(img, opt.image_side, opt.image_side, robot, io, "random");
   }
   // Boxes of several heights on the table: layers of kLayer metres, so all workspaces share one grid geometry
   // (and one C-map table).
   constexpr double kLayer = 0.05;
   const int levels = std::max(1, static_cast<int>(std::lround(opt.extrude_max / kLayer)));
-  const auto heights = random_height_levels(robot, opt.image_side, opt.narrow_share, levels, rng);
+  const auto heights = random_height_levels(robot, opt.image_side, opt.narrow_share, levels, rng, opt.shapes);
   Workspace ws;
   ws.description = "random boxes";
   ws.origin = Eigen::Vector3d(0, 0, arm->table_z());

@@ -61,7 +61,9 @@ HofNetImpl::HofNetImpl(const HofSpec& spec) : spec_(spec) {
   trunk_->push_back(conv(d, a.trunk, a.trunk, 2));
   trunk_->push_back(torch::nn::ReLU());
   branch_ = torch::nn::Sequential();
-  branch_->push_back(conv(d, a.trunk + 1, a.branch, 1));
+  // The full head sees the goal as an extra channel; the first_layer head's branch is goal-independent.
+  const bool goal_channel = !spec.first_layer_head();
+  branch_->push_back(conv(d, a.trunk + (goal_channel ? 1 : 0), a.branch, 1));
   branch_->push_back(torch::nn::ReLU());
   branch_->push_back(conv(d, a.branch, a.branch, 2));
   branch_->push_back(torch::nn::ReLU());
@@ -72,12 +74,21 @@ HofNetImpl::HofNetImpl(const HofSpec& spec) : spec_(spec) {
   trunk_res_ = spec.cells[0] / 4;
   long flat = a.branch;
   for (int j = 0; j < d; ++j) flat *= spec.cells[static_cast<std::size_t>(j)] / 16;
-  fc1_ = register_module("fc1", torch::nn::Linear(flat + d, a.latent));
+  fc1_ = register_module("fc1", torch::nn::Linear(flat + (goal_channel ? d : 0), a.latent));
   fc2_ = register_module("fc2", torch::nn::Linear(a.latent, spec.mlp_params()));
   {
     torch::NoGradGuard ng;
     fc2_->weight.mul_(0.05);  // start close to the shared base function
     fc2_->bias.zero_();
+  }
+  if (spec.first_layer_head()) {
+    if (a.goal_hidden <= 0) throw InputError("the goal head needs a positive width");
+    goal1_ = register_module("goal1", torch::nn::Linear(a.latent + d, a.goal_hidden));
+    // "fc2" prefix: the trainer gives every weight generator the generator learning rate.
+    goal2_ = register_module("fc2_goal", torch::nn::Linear(a.goal_hidden, spec.first_layer_params()));
+    torch::NoGradGuard ng;
+    goal2_->weight.mul_(0.05);
+    goal2_->bias.zero_();
   }
   // Base MLP: He initialisation of each layer, biases zero.
   std::vector<torch::Tensor> parts;
@@ -110,8 +121,23 @@ torch::Tensor HofNetImpl::goal_map(const torch::Tensor& goals_n, int64_t batch) 
   return diff.pow(2).sum(1, true).sqrt() / std::sqrt(4.0 * d);
 }
 
+std::pair<torch::Tensor, torch::Tensor> HofNetImpl::workspace_weights(const torch::Tensor& features) {
+  auto code = torch::relu(fc1_->forward(branch_->forward(features).flatten(1)));
+  return {code, base_.unsqueeze(0) + fc2_->forward(code)};
+}
+
+torch::Tensor HofNetImpl::goal_offset(const torch::Tensor& code, const torch::Tensor& goals_n) {
+  return goal2_->forward(torch::relu(goal1_->forward(torch::cat({code, goals_n}, 1))));
+}
+
 torch::Tensor HofNetImpl::weights(const torch::Tensor& features, const torch::Tensor& goals_n) {
   const int64_t b = features.size(0);
+  if (spec_.first_layer_head()) {
+    auto [code, w] = workspace_weights(features);
+    auto offset = goal_offset(code, goals_n);
+    return torch::cat(
+        {w.narrow(1, 0, offset.size(1)) + offset, w.narrow(1, offset.size(1), w.size(1) - offset.size(1))}, 1);
+  }
   auto x = torch::cat({features, goal_map(goals_n, b)}, 1);
   x = branch_->forward(x).flatten(1);
   x = torch::relu(fc1_->forward(torch::cat({x, goals_n}, 1)));
@@ -152,6 +178,8 @@ std::string spec_yaml(const HofSpec& s) {
   e << YAML::Key << "trunk" << YAML::Value << s.arch.trunk;
   e << YAML::Key << "branch" << YAML::Value << s.arch.branch;
   e << YAML::Key << "latent" << YAML::Value << s.arch.latent;
+  e << YAML::Key << "goal_head" << YAML::Value << s.arch.goal_head;
+  e << YAML::Key << "goal_hidden" << YAML::Value << s.arch.goal_hidden;
   e << YAML::EndMap;
   return e.c_str();
 }
@@ -171,17 +199,65 @@ void save_hof(const HofNet& net, const std::string& dir, const std::string& extr
 
 namespace {
 
+using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The c2g MLP's layers from its flat parameter vector (per layer: out x in weights row-major, then out biases).
+C2GFunction::Layers layers_from(const HofSpec& spec, const float* p) {
+  C2GFunction::Layers layers;
+  long in = spec.mlp_inputs();
+  for (int l = 0; l <= spec.arch.layers; ++l) {
+    const long out = l == spec.arch.layers ? 1 : spec.arch.hidden;
+    C2GFunction::Layer layer;
+    layer.w = Eigen::Map<const RowMatrix>(p, out, in);
+    p += out * in;
+    layer.b = Eigen::Map<const Eigen::VectorXf>(p, out);
+    p += out;
+    layers.push_back(std::move(layer));
+    in = out;
+  }
+  return layers;
+}
+
+std::size_t layer_bytes(const C2GFunction::Layer& l) {
+  return static_cast<std::size_t>(l.w.size() + l.b.size()) * sizeof(float);
+}
+
 class TorchEncoding : public WorkspaceEncoding {
  public:
-  explicit TorchEncoding(torch::Tensor f) : features(std::move(f)) {}
-  std::size_t memory_bytes() const override { return static_cast<std::size_t>(features.numel()) * sizeof(float); }
-  torch::Tensor features;
+  std::size_t memory_bytes() const override {
+    std::size_t bytes = static_cast<std::size_t>(features.defined() ? features.numel() : 0) * sizeof(float);
+    bytes += static_cast<std::size_t>(code.size()) * sizeof(float) + layer_bytes(first);
+    if (rest)
+      for (const auto& l : *rest) bytes += layer_bytes(l);
+    return bytes;
+  }
+  torch::Tensor features;  // full head: the trunk's output, fed to the goal branch for every goal
+  // first_layer head: the workspace code and the generated MLP; a goal only offsets the first layer.
+  Eigen::VectorXf code;
+  C2GFunction::Layer first;
+  std::shared_ptr<const C2GFunction::Layers> rest;
 };
+
+// Where LibTorch runs on OpenBLAS, its pool spins in sched_yield between calls; the query path wants one thread.
+extern "C" void openblas_set_num_threads(int) __attribute__((weak));
 
 class TorchLearnedModel : public LearnedModel {
  public:
   TorchLearnedModel(HofNet net, std::string description) : net_(std::move(net)), description_(std::move(description)) {
     net_->eval();
+    torch::set_num_threads(1);
+    if (openblas_set_num_threads) openblas_set_num_threads(1);
+    if (net_->spec().first_layer_head()) {
+      for (const auto& p : net_->named_parameters()) {
+        const torch::Tensor t = p.value().detach().contiguous();
+        if (p.key() == "goal1.weight")
+          goal1_w_ = Eigen::Map<const RowMatrix>(t.data_ptr<float>(), t.size(0), t.size(1));
+        if (p.key() == "goal1.bias") goal1_b_ = Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.size(0));
+        if (p.key() == "fc2_goal.weight")
+          goal2_w_ = Eigen::Map<const RowMatrix>(t.data_ptr<float>(), t.size(0), t.size(1));
+        if (p.key() == "fc2_goal.bias") goal2_b_ = Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.size(0));
+      }
+    }
   }
 
   std::shared_ptr<const WorkspaceEncoding> encode(const CMap& cmap) const override {
@@ -190,30 +266,75 @@ class TorchLearnedModel : public LearnedModel {
     for (int c : cmap.n) shape.push_back(c);
     std::vector<float> cells(cmap.cells.begin(), cmap.cells.end());
     auto t = torch::from_blob(cells.data(), shape, torch::kFloat).clone();
-    return std::make_shared<TorchEncoding>(net_->trunk_forward(t));
+    auto enc = std::make_shared<TorchEncoding>();
+    const torch::Tensor features = net_->trunk_forward(t);
+    if (!net_->spec().first_layer_head()) {
+      enc->features = features;
+      return enc;
+    }
+    auto [code, w] = net_->workspace_weights(features);
+    code = code.contiguous();
+    w = w.contiguous();
+    enc->code = Eigen::Map<const Eigen::VectorXf>(code.data_ptr<float>(), code.size(1));
+    auto layers = layers_from(net_->spec(), w.data_ptr<float>());
+    enc->first = std::move(layers.front());
+    layers.erase(layers.begin());
+    enc->rest = std::make_shared<const C2GFunction::Layers>(std::move(layers));
+    return enc;
   }
 
   std::shared_ptr<const C2GFunction> function(const WorkspaceEncoding& enc, const Config& goal) const override {
-    torch::NoGradGuard ng;
+    return functions(enc, {goal}).front();
+  }
+
+  std::vector<std::shared_ptr<const C2GFunction>> functions(const WorkspaceEncoding& encoding,
+                                                            const std::vector<Config>& goals) const override {
     const auto& spec = net_->spec();
-    std::vector<float> g(goal.data(), goal.data() + goal.size());
-    auto gn = normalise(spec, torch::from_blob(g.data(), {1, spec.dims()}, torch::kFloat).clone());
-    const auto& features = dynamic_cast<const TorchEncoding&>(enc).features;
-    const torch::Tensor w = net_->weights(features, gn).contiguous();
-    const float* p = w.data_ptr<float>();
-    std::vector<C2GFunction::Layer> layers;
-    long in = spec.mlp_inputs();
-    for (int l = 0; l <= spec.arch.layers; ++l) {
-      const long out = l == spec.arch.layers ? 1 : spec.arch.hidden;
-      C2GFunction::Layer layer;
-      layer.w = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(p, out, in);
-      p += out * in;
-      layer.b = Eigen::Map<const Eigen::VectorXf>(p, out);
-      p += out;
-      layers.push_back(std::move(layer));
-      in = out;
+    const auto& enc = dynamic_cast<const TorchEncoding&>(encoding);
+    const int d = spec.dims(), n = static_cast<int>(goals.size());
+    std::vector<std::shared_ptr<const C2GFunction>> out;
+    if (n == 0) return out;
+    if (spec.first_layer_head()) {
+      // [code; goal_n] for every goal as the columns of one matrix: two small GEMMs in Eigen, no LibTorch.
+      const long latent = enc.code.size();
+      Eigen::MatrixXf in(latent + d, n);
+      for (int k = 0; k < n; ++k) {
+        in.col(k).head(latent) = enc.code;
+        for (int j = 0; j < d; ++j) {
+          const auto& l = spec.limits[static_cast<std::size_t>(j)];
+          in(latent + j, k) =
+              static_cast<float>(2 * (goals[static_cast<std::size_t>(k)][j] - l.min) / (l.max - l.min) - 1);
+        }
+      }
+      const Eigen::MatrixXf hidden = ((goal1_w_ * in).colwise() + goal1_b_).cwiseMax(0.0f);
+      const Eigen::MatrixXf offsets = (goal2_w_ * hidden).colwise() + goal2_b_;
+      const long h = enc.first.w.rows(), inputs = enc.first.w.cols();
+      for (int k = 0; k < n; ++k) {
+        C2GFunction::Layer first = enc.first;
+        first.w += Eigen::Map<const RowMatrix>(offsets.col(k).data(), h, inputs);
+        first.b += offsets.col(k).segment(h * inputs, h);
+        out.push_back(std::make_shared<C2GFunction>(std::move(first), enc.rest, spec.limits,
+                                                    goals[static_cast<std::size_t>(k)], spec.value_scale));
+      }
+      return out;
     }
-    return std::make_shared<C2GFunction>(std::move(layers), spec.limits, goal, spec.value_scale);
+    torch::NoGradGuard ng;
+    std::vector<float> g;
+    for (const auto& goal : goals)
+      for (int j = 0; j < d; ++j) g.push_back(static_cast<float>(goal[j]));
+    auto gn = normalise(spec, torch::from_blob(g.data(), {n, d}, torch::kFloat).clone());
+    std::vector<int64_t> shape(enc.features.sizes().begin(), enc.features.sizes().end());
+    shape[0] = n;
+    const torch::Tensor w = net_->weights(enc.features.expand(shape), gn).contiguous();
+    for (int k = 0; k < n; ++k) {
+      auto layers = layers_from(spec, w.data_ptr<float>() + static_cast<long>(k) * w.size(1));
+      C2GFunction::Layer first = std::move(layers.front());
+      layers.erase(layers.begin());
+      out.push_back(std::make_shared<C2GFunction>(std::move(first),
+                                                  std::make_shared<const C2GFunction::Layers>(std::move(layers)),
+                                                  spec.limits, goals[static_cast<std::size_t>(k)], spec.value_scale));
+    }
+    return out;
   }
 
   std::string description() const override { return description_; }
@@ -221,6 +342,8 @@ class TorchLearnedModel : public LearnedModel {
  private:
   mutable HofNet net_;  // torch modules have no const forward; inference does not modify it
   std::string description_;
+  RowMatrix goal1_w_, goal2_w_;  // first_layer head, copied out of LibTorch for the query path
+  Eigen::VectorXf goal1_b_, goal2_b_;
 };
 
 }  // namespace
@@ -244,11 +367,15 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
     arch.trunk = y["trunk"].as<int>();
     arch.branch = y["branch"].as<int>();
     arch.latent = y["latent"].as<int>();
+    arch.goal_head = y["goal_head"].as<std::string>("full");  // models before the first_layer head
+    arch.goal_hidden = y["goal_hidden"].as<int>(arch.goal_hidden);
   } catch (const YAML::Exception& e) {
     throw InputError(yaml_path + ": missing or bad architecture key: " + e.what());
   }
   HofSpec spec = make_hof_spec(robot, arch);
   const std::string kind = y["robot_kind"].as<std::string>("");
+  if (arch.goal_head != "full" && arch.goal_head != "first_layer")
+    throw InputError(yaml_path + ": unknown goal_head '" + arch.goal_head + "' (known: full, first_layer)");
   if (kind != robot.kind())
     throw InputError(dir + ": the model is for a '" + kind + "' robot, not '" + robot.kind() + "'");
   if (y["cells"].as<std::vector<int>>(std::vector<int>{}) != robot.cmap_cells())
@@ -278,8 +405,9 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
   } catch (const c10::Error& e) {
     throw InputError(weights_path + ": corrupt or unreadable weights: " + std::string(e.what_without_backtrace()));
   }
-  return std::make_shared<TorchLearnedModel>(
-      net, dir + " (" + kind + ", hidden " + std::to_string(arch.hidden) + "x" + std::to_string(arch.layers) + ")");
+  return std::make_shared<TorchLearnedModel>(net, dir + " (" + kind + ", hidden " + std::to_string(arch.hidden) + "x" +
+                                                      std::to_string(arch.layers) + ", " + arch.goal_head +
+                                                      " goal head)");
 }
 
 }  // namespace c2g

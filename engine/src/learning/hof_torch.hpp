@@ -21,6 +21,8 @@ struct HofSpec {
   int dims() const { return static_cast<int>(cells.size()); }
   int mlp_inputs() const { return 2 * dims(); }
   long mlp_params() const;
+  long first_layer_params() const { return (mlp_inputs() + 1) * arch.hidden; }
+  bool first_layer_head() const { return arch.goal_head == "first_layer"; }
 };
 
 class HofNetImpl : public torch::nn::Module {
@@ -28,6 +30,10 @@ class HofNetImpl : public torch::nn::Module {
   explicit HofNetImpl(const HofSpec& spec);
   torch::Tensor trunk_forward(const torch::Tensor& cmaps);                             // [B,1,n..] -> [B,C,r..]
   torch::Tensor weights(const torch::Tensor& features, const torch::Tensor& goals_n);  // -> [B,P]
+  // first_layer head only: the goal-independent code [B,latent] and weights [B,P] of one workspace's features.
+  std::pair<torch::Tensor, torch::Tensor> workspace_weights(const torch::Tensor& features);
+  // first_layer head only: the first-layer offset [B,first_layer_params] for codes [B,latent] and goals [B,d].
+  torch::Tensor goal_offset(const torch::Tensor& code, const torch::Tensor& goals_n);
   // Generated MLPs applied to features x [B,N,2d] -> [B,N] (normalised cost-to-go).
   torch::Tensor apply_mlp(const torch::Tensor& w, const torch::Tensor& x) const;
   const HofSpec& spec() const { return spec_; }
@@ -37,6 +43,7 @@ class HofNetImpl : public torch::nn::Module {
   HofSpec spec_;
   torch::nn::Sequential trunk_{nullptr}, branch_{nullptr};
   torch::nn::Linear fc1_{nullptr}, fc2_{nullptr};
+  torch::nn::Linear goal1_{nullptr}, goal2_{nullptr};  // first_layer head
   torch::Tensor base_;    // shared c2g MLP weights; the head generates a per-workspace offset
   torch::Tensor coords_;  // [d, r..] normalised centres of the trunk's cells
   int trunk_res_ = 0;

@@ -244,8 +244,9 @@ TrainReport train_hof(const TrainOptions& opt) {
   extra << "training:\n  steps: " << step << "\n  batch: " << opt.batch << "\n  points: " << opt.data.points
         << "\n  seed: " << opt.seed << "\n  val_seed: " << opt.val_seed << "\n  lr: " << opt.lr
         << "\n  clearance_penalty: " << opt.data.clearance_penalty << "\n  image_side: " << opt.data.image_side
-        << "\n  narrow_share: " << opt.data.narrow_share << "\n  seconds: " << report.seconds
-        << "\n  final_train_loss: " << report.final_loss << "\n  final_val_loss: " << report.val_loss << "\n";
+        << "\n  narrow_share: " << opt.data.narrow_share << "\n  shapes: " << opt.data.shapes
+        << "\n  seconds: " << report.seconds << "\n  final_train_loss: " << report.final_loss
+        << "\n  final_val_loss: " << report.val_loss << "\n";
   save_hof(net, opt.out_dir, extra.str());
   write_curves(opt.out_dir, report);
   return report;

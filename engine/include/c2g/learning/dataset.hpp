@@ -4,6 +4,7 @@
 // densely near C-obstacle boundaries and near the goal (paper, section 5).
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "c2g/cmap/cmap.hpp"
@@ -19,7 +20,13 @@ struct DatasetOptions {
   double narrow_share = 0.5;       // share of workspaces built around a narrow passage
   double clearance_penalty = 1.0;  // extra edge cost factor entering a cell next to a C-obstacle
   double extrude_max = 0.3;        // arm3: boxes are 1 to extrude_max / 0.05 layers of 5 cm high
+  // Obstacle family: "rects" (1-4 rotated rectangles, the first models' data), "mixed" (each workspace draws
+  // rects or shapes), "shapes" (discs, L-shapes, thin bars and small clutter, 1-8 of them, wider size range).
+  std::string shapes = "rects";
 };
+
+// Throws InputError unless `shapes` names an obstacle family.
+void check_shapes(const std::string& shapes);
 
 // One training example: a workspace's C-map, a goal and labelled configurations.
 struct Sample {
@@ -31,7 +38,7 @@ struct Sample {
 
 // Random overhead image (grey, 0 = obstacle, 255 = free) around the robot's base, from `rng`.
 std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, double narrow_share,
-                                            std::mt19937_64& rng);
+                                            std::mt19937_64& rng, const std::string& shapes = "rects");
 Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng);
 
 // Dijkstra with the clearance penalty used for training labels (penalty 0 gives the plain grid cost-to-go).

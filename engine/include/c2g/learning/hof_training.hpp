@@ -15,6 +15,11 @@ struct HofArchitecture {
   int trunk = 32;    // C-map encoder channels
   int branch = 64;   // goal branch channels
   int latent = 256;  // width of the layer that generates the weights
+  // "full": the goal-conditioned head generates every weight of the c2g MLP (a multi-megabyte GEMV per goal).
+  // "first_layer": the workspace code generates every weight once per workspace and a small goal head generates an
+  // offset of the first layer only (the paper's public code generates only the first layer): microseconds a goal.
+  std::string goal_head = "full";
+  int goal_hidden = 64;  // width of the first_layer goal head
 };
 
 struct TrainOptions {

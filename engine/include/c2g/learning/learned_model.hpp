@@ -13,13 +13,20 @@ namespace c2g {
 
 // The generated cost-to-go function f(q) for one workspace and goal: an MLP with ReLU hidden layers.
 // Input features are (q_n, q_n - g_n) with q_n the configuration normalised to [-1, 1] over the joint limits.
+// The input layer belongs to the goal; the deeper layers may be shared by every goal of a workspace. Evaluation
+// works in fixed-size stack buffers (no allocation per call) in float32.
 class C2GFunction {
  public:
   struct Layer {
-    Eigen::MatrixXf w;  // out x in
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w;  // out x in
     Eigen::VectorXf b;
   };
-  C2GFunction(std::vector<Layer> layers, std::vector<JointLimit> limits, Config goal, float value_scale);
+  using Layers = std::vector<Layer>;
+  static constexpr int kMaxWidth = 256;  // widest hidden layer the stack buffers hold
+  static constexpr int kMaxLayers = 8;
+
+  C2GFunction(Layer first, std::shared_ptr<const Layers> rest, std::vector<JointLimit> limits, Config goal,
+              float value_scale);
   // Cost-to-go estimate in radians.
   double value(const Config& q) const;
   // Value and analytic gradient with respect to q (radians).
@@ -27,13 +34,17 @@ class C2GFunction {
   // Batched values for many configurations (columns of qs).
   Eigen::VectorXf values(const Eigen::MatrixXd& qs) const;
   const Config& goal() const { return goal_; }
-  const std::vector<Layer>& layers() const { return layers_; }
-  Eigen::VectorXf features(const Config& q) const;
+  // Bytes this goal adds beyond the shared layers.
+  std::size_t own_bytes() const;
 
  private:
-  std::vector<Layer> layers_;
+  template <bool kGradient>
+  double evaluate(const Config& q, Eigen::VectorXd* grad) const;
+  Layer first_;
+  std::shared_ptr<const Layers> rest_;
   std::vector<JointLimit> limits_;
   Config goal_;
+  Eigen::VectorXf goal_n_;  // goal normalised to [-1, 1]
   float value_scale_;
 };
 
@@ -48,9 +59,13 @@ class LearnedModel {
  public:
   virtual ~LearnedModel() = default;
   // Loads models/<robot>/ (weights + model.yaml); throws InputError on a missing, corrupt or mismatched model.
+  // Inference runs on the calling thread: the loader sets LibTorch and OpenBLAS to one thread.
   static std::shared_ptr<LearnedModel> load(const std::string& dir, const RobotModel& robot);
   virtual std::shared_ptr<const WorkspaceEncoding> encode(const CMap& cmap) const = 0;
   virtual std::shared_ptr<const C2GFunction> function(const WorkspaceEncoding& enc, const Config& goal) const = 0;
+  // The functions of several goals at once (one matrix product instead of one per goal); equal to function().
+  virtual std::vector<std::shared_ptr<const C2GFunction>> functions(const WorkspaceEncoding& enc,
+                                                                    const std::vector<Config>& goals) const = 0;
   virtual std::string description() const = 0;
 };
 
