@@ -3,6 +3,7 @@
 # way SROS2's keystore tooling does it:
 #
 #   scripts/make_security.sh OUT server:NAME client:NAME ...   # creates the CAs on first use, then the identities
+#   scripts/make_security.sh OUT observer:NAME                 # may only read c2g/status (monitoring)
 #   scripts/make_security.sh OUT revoke:NAME                   # revokes NAME's certificate (identity CRL)
 #
 # OUT/ca/ holds the private keys of the two CAs (keep it off the machines that run c2g); every OUT/NAME/ is one
@@ -13,7 +14,8 @@
 #   governance.p7s      the domain's rules, S/MIME-signed: authenticated discovery, encrypted discovery,
 #                       liveliness and payloads, read and write access control on c2g/*
 #   permissions.p7s     what NAME may do, S/MIME-signed: a client publishes c2g/request and subscribes to
-#                       c2g/reply and c2g/status; a server the reverse; everything else is denied
+#                       c2g/reply and c2g/status; a server the reverse; an observer only subscribes to
+#                       c2g/status; everything else is denied
 #   identity_crl.pem    the identity CA's revocation list (present once something was revoked)
 # Run again on the same OUT, it adds identities under the same CAs; an existing NAME is an error (revoke it, or
 # delete OUT/NAME, to re-issue). Environment: C2G_CERT_DAYS (identity certificates and permissions, default 730),
@@ -21,7 +23,7 @@
 set -euo pipefail
 
 usage() {
-  echo "usage: $0 OUT (server:NAME | client:NAME | revoke:NAME)..." >&2
+  echo "usage: $0 OUT (server:NAME | client:NAME | observer:NAME | revoke:NAME)..." >&2
   echo "  NAME: letters, digits, '.', '_' and '-'" >&2
   exit 2
 }
@@ -41,7 +43,7 @@ DOMAIN_MAX=${DOMAINS#*-}
 for arg in "$@"; do
   role=${arg%%:*}
   name=${arg#*:}
-  [[ $arg == *:* && ($role == server || $role == client || $role == revoke) ]] || usage
+  [[ $arg == *:* && ($role == server || $role == client || $role == observer || $role == revoke) ]] || usage
   [[ $name =~ ^[A-Za-z0-9._-]+$ && $name != ca && $name != . && $name != .. ]] || {
     echo "$0: bad identity name '$name' (letters, digits, '.', '_', '-'; not 'ca')" >&2
     exit 2
@@ -185,13 +187,20 @@ make_identity() {  # ROLE NAME
   rm -f "$tmp/cert.csr"
 
   local pub sub
-  if [ "$role" = client ]; then
-    pub=(c2g/request)
-    sub=(c2g/reply c2g/status)
-  else
-    pub=(c2g/reply c2g/status)
-    sub=(c2g/request)
-  fi
+  case $role in
+    client)
+      pub=(c2g/request)
+      sub=(c2g/reply c2g/status)
+      ;;
+    server)
+      pub=(c2g/reply c2g/status)
+      sub=(c2g/request)
+      ;;
+    observer)
+      pub=()
+      sub=(c2g/status)
+      ;;
+  esac
   {
     cat << EOF
 <?xml version="1.0" encoding="UTF-8"?>
@@ -206,10 +215,12 @@ make_identity() {  # ROLE NAME
       </validity>
       <allow_rule>
         <domains><id_range><min>$DOMAIN_MIN</min><max>$DOMAIN_MAX</max></id_range></domains>
-        <publish>
 EOF
-    topics_xml "${pub[@]}"
-    echo "        </publish>"
+    if [ ${#pub[@]} -gt 0 ]; then
+      echo "        <publish>"
+      topics_xml "${pub[@]}"
+      echo "        </publish>"
+    fi
     echo "        <subscribe>"
     topics_xml "${sub[@]}"
     cat << EOF
