@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <queue>
 
 #include "c2g/costtogo/dijkstra.hpp"
 #include "test_support.hpp"
@@ -58,24 +61,66 @@ INSTANTIATE_TEST_SUITE_P(Planners, EveryClassicalPlanner,
                            return n;
                          });
 
+// Shortest path over the C-map graph whose edges (straight segments between free cell centres) all pass the exact
+// checker, in double precision: the graph the lazy grid searches converge to.
+std::vector<double> dijkstra_over_checked_edges(PlanningScene& scene, std::size_t goal) {
+  const CMap& m = scene.cmap();
+  const GridNeighbours neighbours(m);
+  std::vector<double> g(m.total(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  g[goal] = 0;
+  open.push({0.0, goal});
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > g[u]) continue;
+    neighbours.for_each(u, [&](std::size_t v, float) {
+      if (m.blocked(v)) return;
+      const double nd = d + (m.center(v) - m.center(u)).norm();
+      if (nd < g[v] && scene.checker().segment_free(m.center(u), m.center(v))) {
+        g[v] = nd;
+        open.push({nd, v});
+      }
+    });
+  }
+  return g;
+}
+
+// An unsmoothed grid path is start -> its snapped cell -> grid edges -> the goal's cell -> goal. Lazy edge removal
+// drops only edges that fail the checker, so its length is the optimum over the checked-edge graph plus the two
+// snaps: never longer (the upper bound), and never shorter than the C-map optimum, which ignores edge checks.
 TEST(Planners, GridPathIsNoLongerThanDijkstraOptimumPlusSnaps) {
-  auto scene = test::random_scene("planar2", 104);
-  std::mt19937_64 rng(5);
-  PlanRequest req;
-  req.start = test::random_free_config(*scene, rng);
-  req.goal = test::random_free_config(*scene, rng, req.start);
-  req.planner = "dijkstra";
-  req.options.smooth = false;
-  const PlanResult r = scene->plan(req);
-  ASSERT_EQ(r.status, Status::kOk) << r.message;
-  const CMap& m = scene->cmap();
-  const long g = scene->snap_to_free_cell(req.goal), s = scene->snap_to_free_cell(req.start);
-  const CostField f = dijkstra(m, static_cast<std::size_t>(g));
-  const double grid = f.cost[static_cast<std::size_t>(s)];
-  const double snaps = (req.start - m.center(static_cast<std::size_t>(s))).norm() +
-                       (req.goal - m.center(static_cast<std::size_t>(g))).norm();
-  // Lazy edge removal can only lengthen the path; with no removals it is the Dijkstra optimum plus the snaps.
-  EXPECT_GE(r.length, grid + snaps - 1e-3 - 2 * m.step(0));
+  int longer_than_cmap_optimum = 0;
+  for (const std::uint64_t seed : {104, 111, 129}) {  // 111 and 129 have queries whose edge checks cut the path
+    auto scene = test::random_scene("planar2", seed);
+    std::mt19937_64 rng(seed);
+    const CMap& m = scene->cmap();
+    for (int k = 0; k < 4; ++k) {
+      PlanRequest req;
+      req.start = test::random_free_config(*scene, rng);
+      req.goal = test::random_free_config(*scene, rng, req.start);
+      req.options.smooth = false;
+      const long g = scene->snap_to_free_cell(req.goal), s = scene->snap_to_free_cell(req.start);
+      ASSERT_GE(g, 0);
+      ASSERT_GE(s, 0);
+      const double snaps = (req.start - m.center(static_cast<std::size_t>(s))).norm() +
+                           (req.goal - m.center(static_cast<std::size_t>(g))).norm();
+      const double cmap_optimum = dijkstra(m, static_cast<std::size_t>(g)).cost[static_cast<std::size_t>(s)];
+      const double checked_optimum = dijkstra_over_checked_edges(*scene, static_cast<std::size_t>(g))[s];
+      ASSERT_TRUE(std::isfinite(checked_optimum)) << "seed " << seed << " query " << k;
+      for (const std::string planner : {"dijkstra", "astar"}) {
+        req.planner = planner;
+        const PlanResult r = scene->plan(req);
+        ASSERT_EQ(r.status, Status::kOk) << planner << ": " << r.message;
+        EXPECT_LE(r.length, checked_optimum + snaps + 1e-4) << planner << " seed " << seed << " query " << k;
+        EXPECT_GE(r.length, cmap_optimum + snaps - 1e-4) << planner << " seed " << seed << " query " << k;
+      }
+      longer_than_cmap_optimum += checked_optimum > cmap_optimum + 1e-4;
+    }
+  }
+  // Otherwise both bounds are the same number and the upper one says nothing new.
+  EXPECT_GE(longer_than_cmap_optimum, 2) << "no query where edge checks lengthen the grid path";
 }
 
 TEST(Verification, PlantedTrajectoryThroughAnObstacleIsRejected) {
