@@ -1,10 +1,16 @@
-// Workspace sources: image frame and threshold, OctoMap .bt/.ot, depth images, and refusal of bad input.
+// Workspace sources: image frame and threshold, OctoMap .bt/.ot, overhead depth images (table, frame, missing and
+// far readings, C-map against the extruded image), and refusal of bad input.
 #include <gtest/gtest.h>
 #include <octomap/octomap.h>
 
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "test_support.hpp"
@@ -46,13 +52,55 @@ TEST(ImageSource, Arm3NeedsExtrusionAndUsesTheTable) {
   cv::Mat img(4, 4, CV_8UC1, cv::Scalar(0));
   ImageOptions opt;
   opt.mpp = 0.1;
-  EXPECT_THROW(workspace_from_image(png_of(img), *robot, opt), InputError);
+  try {
+    workspace_from_image(png_of(img), *robot, opt);
+    FAIL() << "no extrusion height accepted";
+  } catch (const InputError& e) {
+    // Field terms, not command-line flags: DDS clients receive this message too.
+    EXPECT_NE(std::string(e.what()).find("extrusion height"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
   opt.extrude = 0.2;
   Workspace ws = workspace_from_image(png_of(img), *robot, opt);
   Eigen::Vector3d lo, hi;
   ws.box(0, 0, 0, &lo, &hi);
   EXPECT_DOUBLE_EQ(lo.z(), 0.0);
   EXPECT_DOUBLE_EQ(hi.z(), 0.2);
+}
+
+// A robot on a table that is not Arm3: the image source reads the table from the RobotModel interface.
+class TableRobot : public RobotModel {
+ public:
+  TableRobot() {
+    limits_ = {{-1, 1}};
+    cells_ = {8};
+  }
+  std::string kind() const override { return "table-robot"; }
+  std::vector<Capsule> bodies(const Config&) const override { return {}; }
+  std::vector<int> body_joint_prefix() const override { return {}; }
+  bool self_or_table_collision(const Config&) const override { return false; }
+  std::vector<double> lever_arms() const override { return {0.0}; }
+  void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override {
+    *lo = Eigen::Vector3d::Zero();
+    *hi = Eigen::Vector3d::Ones();
+  }
+  Eigen::Vector3d base() const override { return Eigen::Vector3d::Zero(); }
+  void set_base(const Eigen::Vector3d&) override {}
+  double table_z() const override { return 0.3; }
+};
+
+TEST(ImageSource, AnyRobotWithATablePutsTheBoxesOnIt) {
+  const TableRobot robot;
+  ImageOptions opt;
+  opt.mpp = 0.1;
+  opt.extrude = 0.25;
+  const Workspace ws = workspace_from_image(png_of(cv::Mat(2, 2, CV_8UC1, cv::Scalar(0))), robot, opt);
+  Eigen::Vector3d lo, hi;
+  ws.box(0, 0, 0, &lo, &hi);
+  EXPECT_DOUBLE_EQ(lo.z(), 0.3);
+  EXPECT_DOUBLE_EQ(hi.z(), 0.55);
+  EXPECT_TRUE(std::isnan(test::shipped_robot("planar2")->table_z()));
+  EXPECT_DOUBLE_EQ(test::shipped_robot("arm3")->table_z(), 0.0);
 }
 
 TEST(ImageSource, RefusesCorruptEmptyAndHugeImages) {
@@ -115,46 +163,221 @@ TEST(OctomapSource, RealScanGeb079) {
   const std::string path = test::source_path("../shared/data/geb079.bt");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared/data/geb079.bt not present";
   auto robot = test::shipped_robot("arm3");
-  // Stand the arm in the corridor, on the floor of the scan.
-  robot->set_base(Eigen::Vector3d(0.0, 0.0, -1.0));
+  // Stand the arm in the corridor on the floor of the scan, whose top is z = 0 at the origin (the scan spans
+  // z -0.32 .. 2.8 m; the floor voxels there are [-0.08, 0)).
+  robot->set_base(Eigen::Vector3d(0.0, 0.0, 0.0));
   Workspace ws = workspace_from_octomap(read_file_bytes(path), *robot, "geb079");
   EXPECT_NEAR(ws.voxel.x(), 0.08, 1e-6);
-  EXPECT_GT(ws.size.x(), 5);
-  EXPECT_LE(ws.occupied.size(), kMaxWorkspaceVoxels);
+  // The crop is the reach box (base +- (0.45 m of links + 0.03 m radius); z from the base - 0.03 m to the shoulder
+  // + 0.48 m) on multiples of 0.08 m: x, y in [-0.48, 0.48), z in [-0.08, 0.64).
+  EXPECT_EQ(ws.size, Eigen::Vector3i(12, 12, 9));
+  EXPECT_NEAR(ws.origin.x(), -0.48, 1e-9);
+  EXPECT_NEAR(ws.origin.z(), -0.08, 1e-9);
+  // Every voxel is what OctoMap itself says at its centre.
+  octomap::OcTree tree(path);
+  std::size_t mismatches = 0;
+  for (int z = 0; z < ws.size.z(); ++z)
+    for (int y = 0; y < ws.size.y(); ++y)
+      for (int x = 0; x < ws.size.x(); ++x) {
+        Eigen::Vector3d lo, hi;
+        ws.box(x, y, z, &lo, &hi);
+        const Eigen::Vector3d c = (lo + hi) / 2;
+        const octomap::OcTreeNode* node = tree.search(c.x(), c.y(), c.z());
+        if ((node != nullptr && tree.isNodeOccupied(node)) != ws.occ(x, y, z)) ++mismatches;
+      }
+  EXPECT_EQ(mismatches, 0u);
+  // Here the scan holds the floor under the robot (the whole bottom layer) and nothing above it.
+  EXPECT_EQ(ws.occupied_count(), 12u * 12u);
+  for (int y = 0; y < ws.size.y(); ++y)
+    for (int x = 0; x < ws.size.x(); ++x) EXPECT_TRUE(ws.occ(x, y, 0));
 }
 
-TEST(DepthSource, FlatFloorWithABoxBecomesOccupiedVoxels) {
-  auto robot = test::shipped_robot("arm3");
-  // Camera 1 m above the table looking straight down; the floor is 1000 mm away, a box top at 800 mm.
-  cv::Mat depth(60, 80, CV_16UC1, cv::Scalar(1000));
-  depth(cv::Rect(50, 20, 10, 10)).setTo(800);
-  depth.at<uint16_t>(0, 0) = 0;  // a missing reading is skipped
-  std::vector<uint8_t> png;
-  cv::imencode(".png", depth, png);
+// A synthetic depth camera for the tests: ray-casts the table plane and axis-aligned boxes (workspace frame) with
+// the pinhole model of DepthOptions and writes millimetres along the optical axis.
+struct Box {
+  Eigen::Vector3d lo, hi;
+};
+
+cv::Mat render_depth(const DepthOptions& cam, int rows, int cols, double table_z, const std::vector<Box>& boxes) {
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(cam.cam_rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(cam.cam_rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(cam.cam_rpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+  const Eigen::Vector3d o = cam.cam_pos;
+  cv::Mat depth(rows, cols, CV_16UC1, cv::Scalar(0));
+  for (int v = 0; v < rows; ++v)
+    for (int u = 0; u < cols; ++u) {
+      // Ray parameter t = depth along the optical axis (the camera-frame direction has z = 1).
+      const Eigen::Vector3d d = rot * Eigen::Vector3d((u + 0.5 - cam.cx) / cam.fx, (v + 0.5 - cam.cy) / cam.fy, 1);
+      double best = d.z() < 0 ? (table_z - o.z()) / d.z() : std::numeric_limits<double>::infinity();
+      for (const Box& b : boxes) {
+        double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < 3 && t0 <= t1; ++a) {
+          if (std::abs(d[a]) < 1e-12) {
+            if (o[a] < b.lo[a] || o[a] > b.hi[a]) t0 = t1 + 1;
+            continue;
+          }
+          const double ta = (b.lo[a] - o[a]) / d[a], tb = (b.hi[a] - o[a]) / d[a];
+          t0 = std::max(t0, std::min(ta, tb));
+          t1 = std::min(t1, std::max(ta, tb));
+        }
+        if (t0 <= t1) best = std::min(best, t0);
+      }
+      if (std::isfinite(best)) depth.at<uint16_t>(v, u) = static_cast<uint16_t>(std::lround(best * 1000));
+    }
+  return depth;
+}
+
+// Camera 1 m above the table's centre looking straight down, 400 x 400 px, 2.5 mm per pixel at the table.
+DepthOptions overhead_camera() {
   DepthOptions opt;
-  opt.fx = opt.fy = 80;
-  opt.cx = 40;
-  opt.cy = 30;
+  opt.fx = opt.fy = 400;
+  opt.cx = opt.cy = 200;
   opt.cam_pos = Eigen::Vector3d(0.5, 0.5, 1.0);
   opt.resolution = 0.02;
-  Workspace ws = workspace_from_depth(png, *robot, opt);
-  // Top of the box: z = 0.2 m. Image column u maps to x = 0.5 + (u + 0.5 - 40) * z / 80, rows to -y (camera down).
+  return opt;
+}
+
+double agreement(const CMap& a, const CMap& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.total(); ++i) same += a.cells[i] == b.cells[i];
+  return static_cast<double>(same) / static_cast<double>(a.total());
+}
+
+TEST(DepthSource, TableWithTwoBoxesGivesTheCMapOfTheExtrudedImage) {
+  auto robot = test::shipped_robot("arm3");
+  // Two boxes 0.19 m tall on the 2 cm grid (inset by 2 mm, so that no reading lies on a voxel boundary):
+  // A covers x [0.70, 0.80], y [0.30, 0.42]; B covers x [0.22, 0.32], y [0.60, 0.70]. Both top out in the voxel
+  // layer [0.18, 0.20), so the depth map is the image's boxes extruded by 0.20 m.
+  const double in = 0.002;
+  const std::vector<std::array<int, 4>> cells = {{35, 40, 15, 21}, {11, 16, 30, 35}};  // x0, x1, y0, y1 (2 cm)
+  std::vector<Box> boxes;
+  cv::Mat overhead(50, 50, CV_8UC1, cv::Scalar(255));
+  for (const auto& c : cells) {
+    boxes.push_back({Eigen::Vector3d(c[0] * 0.02 + in, c[2] * 0.02 + in, 0.0),
+                     Eigen::Vector3d(c[1] * 0.02 - in, c[3] * 0.02 - in, 0.19)});
+    for (int y = c[2]; y < c[3]; ++y)
+      for (int x = c[0]; x < c[1]; ++x) overhead.at<uint8_t>(49 - y, x) = 0;  // row 0 is the top (y = 1 m)
+  }
+  const DepthOptions cam = overhead_camera();
+  const Workspace from_depth = workspace_from_depth(png_of(render_depth(cam, 400, 400, 0.0, boxes)), *robot, cam);
+  ImageOptions image;
+  image.mpp = 0.02;
+  image.extrude = 0.20;
+  const Workspace from_image = workspace_from_image(png_of(overhead), *robot, image);
+  // Voxels: A is 5 x 6 columns, B 5 x 5, each 10 layers of 2 cm; the table adds none.
+  EXPECT_EQ(from_depth.occupied_count(), (5u * 6u + 5u * 5u) * 10u);
+  const CMap a = build_cmap_fast(*robot, from_depth), b = build_cmap_fast(*robot, from_image);
+  EXPECT_GE(agreement(a, b), 0.999);
+  // The boxes matter: the image's C-map is not the empty table's.
+  Workspace empty = from_image;
+  std::fill(empty.occupied.begin(), empty.occupied.end(), 0);
+  EXPECT_LT(agreement(b, build_cmap_fast(*robot, empty)), 0.99);
+  EXPECT_GT(a.free_fraction(), 0.3);
+}
+
+TEST(DepthSource, RowZeroIsTheTopOfThePicture) {
+  auto robot = test::shipped_robot("arm3");
+  // A 20 cm box (reading 800 mm) in the top-left of the picture: rows and columns [40, 80). With z = 0.8 m and
+  // f = 400 px, pixel centres of columns go to x = 0.5 + (u - 199.5) 0.002 in [0.181, 0.259] and, row 0 being
+  // the top (+y), rows to y = 0.5 - (v - 199.5) 0.002 in [0.741, 0.819]: the box stands at x < 0.5, y > 0.5, in
+  // the voxel columns x [0.18, 0.26) x y [0.74, 0.82).
+  cv::Mat depth(400, 400, CV_16UC1, cv::Scalar(1000));
+  depth(cv::Rect(40, 40, 40, 40)).setTo(800);
+  const DepthOptions cam = overhead_camera();
+  const Workspace ws = workspace_from_depth(png_of(depth), *robot, cam);
   int high = 0;
   ws.for_each_occupied([&](int x, int y, int z) {
     Eigen::Vector3d lo, hi;
     ws.box(x, y, z, &lo, &hi);
-    if (lo.z() > 0.1) {
-      ++high;
-      EXPECT_GT(lo.x(), 0.5);  // the box is right of the image centre
-    }
+    if (lo.z() < 0.05) return;  // only the box reaches up here (the old code also put the table lower down)
+    ++high;
+    EXPECT_GE(lo.x(), 0.18 - 1e-9);
+    EXPECT_LE(hi.x(), 0.26 + 1e-9);
+    EXPECT_GE(lo.y(), 0.74 - 1e-9);
+    EXPECT_LE(hi.y(), 0.82 + 1e-9);
   });
   EXPECT_GT(high, 0);
+  // The overhead image of the same footprint (row 0 on top there too: rows 9..12 are y [0.74, 0.82)) has the same
+  // occupied columns.
+  cv::Mat overhead(50, 50, CV_8UC1, cv::Scalar(255));
+  overhead(cv::Rect(9, 9, 4, 4)).setTo(0);
+  ImageOptions image;
+  image.mpp = 0.02;
+  image.extrude = 0.2;
+  const Workspace flat = workspace_from_image(png_of(overhead), *robot, image);
+  std::size_t columns = 0;
+  for (int y = 0; y < ws.size.y(); ++y)
+    for (int x = 0; x < ws.size.x(); ++x) {
+      Eigen::Vector3d lo, hi;
+      ws.box(x, y, 0, &lo, &hi);
+      bool any = false;
+      for (int z = 0; z < ws.size.z(); ++z) any = any || ws.occ(x, y, z);
+      columns += any;
+      const int ix = static_cast<int>(std::lround(lo.x() / 0.02)), iy = static_cast<int>(std::lround(lo.y() / 0.02));
+      EXPECT_EQ(any, flat.occ(ix, iy, 0)) << "column at x " << lo.x() << ", y " << lo.y();
+    }
+  EXPECT_EQ(columns, 16u);
+}
+
+TEST(DepthSource, ZeroAndFarReadingsAddNoVoxel) {
+  auto robot = test::shipped_robot("arm3");
+  // The camera inside the robot's reach (0.5 m above the table), so that a zero reading taken as a point at the
+  // camera would land in the grid.
+  DepthOptions cam = overhead_camera();
+  cam.cam_pos = Eigen::Vector3d(0.5, 0.5, 0.5);
+  cv::Mat depth(400, 400, CV_16UC1, cv::Scalar(0));
+  EXPECT_THROW(workspace_from_depth(png_of(depth), *robot, cam), InputError);  // no reading at all
+  // One box top (310 mm: z = 0.19 m) at the image centre, 20 x 20 px: pixel centres at x, y = 0.5 +- 0.0071 m,
+  // columns [0.48, 0.50) and [0.50, 0.52) in x and y, 10 layers each (0 to 0.20 m). No other pixel has a reading.
+  depth(cv::Rect(190, 190, 20, 20)).setTo(310);
+  Workspace ws = workspace_from_depth(png_of(depth), *robot, cam);
+  EXPECT_EQ(ws.occupied_count(), 2u * 2u * 10u);
+  // A second box top at 450 mm (z = 0.05 m), beyond a max_range of 0.4 m: skipped.
+  depth(cv::Rect(20, 20, 40, 40)).setTo(450);
+  cam.max_range = 0.4;
+  EXPECT_EQ(workspace_from_depth(png_of(depth), *robot, cam).occupied_count(), 2u * 2u * 10u);
+  cam.max_range = 5.0;
+  EXPECT_GT(workspace_from_depth(png_of(depth), *robot, cam).occupied_count(), 2u * 2u * 10u);
+}
+
+TEST(DepthSource, FlatTableWithOneBoxLeavesFreeSpace) {
+  auto robot = test::shipped_robot("arm3");
+  // The case: camera at (0.5, 0.5, 1.0), every pixel 1000 mm (the table), then one 20 cm box.
+  DepthOptions cam;
+  cam.fx = cam.fy = 200;
+  cam.cx = cam.cy = 100;
+  cam.cam_pos = Eigen::Vector3d(0.5, 0.5, 1.0);
+  cv::Mat depth(200, 200, CV_16UC1, cv::Scalar(1000));
+  const Workspace table = workspace_from_depth(png_of(depth), *robot, cam);
+  EXPECT_EQ(table.occupied_count(), 0u);
+  const double empty_free = build_cmap_fast(*robot, table).free_fraction();
+  EXPECT_GT(empty_free, 0.5);                   // the table and the column alone (self-collision) block under half
+  depth(cv::Rect(130, 40, 30, 30)).setTo(800);  // pixel centres at x, y in [0.622, 0.738]
+  const Workspace ws = workspace_from_depth(png_of(depth), *robot, cam);
+  EXPECT_GT(ws.occupied_count(), 0u);
+  const double free = build_cmap_fast(*robot, ws).free_fraction();
+  EXPECT_LT(free, empty_free);
+  EXPECT_GT(free, 0.8 * empty_free);
+}
+
+TEST(DepthSource, RefusesEightBitImagesAndMissingIntrinsics) {
+  auto robot = test::shipped_robot("arm3");
+  const DepthOptions opt = overhead_camera();
   cv::Mat eight(4, 4, CV_8UC1, cv::Scalar(10));
-  std::vector<uint8_t> wrong;
-  cv::imencode(".png", eight, wrong);
-  EXPECT_THROW(workspace_from_depth(wrong, *robot, opt), InputError);  // not 16-bit
-  DepthOptions no_intrinsics;
-  EXPECT_THROW(workspace_from_depth(png, *robot, no_intrinsics), InputError);
+  EXPECT_THROW(workspace_from_depth(png_of(eight), *robot, opt), InputError);  // not 16-bit
+  const auto png = png_of(cv::Mat(4, 4, CV_16UC1, cv::Scalar(1000)));
+  try {
+    workspace_from_depth(png, *robot, DepthOptions());
+    FAIL() << "no intrinsics accepted";
+  } catch (const InputError& e) {
+    // Field terms, not command-line flags: DDS clients receive this message too.
+    EXPECT_NE(std::string(e.what()).find("focal lengths"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
+  DepthOptions bad = opt;
+  bad.max_range = 0;
+  EXPECT_THROW(workspace_from_depth(png, *robot, bad), InputError);
 }
 
 }  // namespace

@@ -3,13 +3,40 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <utility>
 
+#include "c2g/common/status.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/robot/robot_files.hpp"
 
 namespace c2g::tool {
 
+namespace {
+
+// Engine messages name the fields; on the command line, also name the flag that sets each.
+std::string with_flags(const std::string& message) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"metres per pixel", "--mpp"},
+      {"grey threshold", "--threshold"},
+      {"extrusion height", "--extrude"},
+      {"focal lengths", "--fx, --fy"},
+      {"principal point", "--cx, --cy"},
+      {"camera position", "--cam-pos, --cam-rpy"},
+      {"depth map resolution", "--depth-resolution"},
+      {"maximum range", "--max-range"},
+  };
+  std::string flags;
+  for (const auto& [field, flag] : kFlags)
+    if (message.find(field) != std::string::npos) flags += (flags.empty() ? "" : ", ") + std::string(flag);
+  return flags.empty() ? message : message + " (set with " + flags + ")";
+}
+
+}  // namespace
+
 void SceneOptions::add(CLI::App* app, bool with_model) {
-  app->add_option("--robot", robot, "robot description (models/robots/*.yaml)")->required();
+  app->add_option("--robot", robot, "robot file, or a shipped robot's name: planar2 | arm3 (models/robots/<name>.yaml)")
+      ->required();
   app->add_option("--workspace", workspace,
                   "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
       ->required();
@@ -26,8 +53,20 @@ void SceneOptions::add(CLI::App* app, bool with_model) {
   app->add_option("--cam-pos", cam_pos, "depth: camera position x,y,z (m)")->delimiter(',');
   app->add_option("--cam-rpy", cam_rpy, "depth: camera roll,pitch,yaw (rad; default pi,0,0 looks down)")
       ->delimiter(',');
-  app->add_option("--depth-resolution", spec.depth.resolution, "depth: OctoMap resolution (m)")->capture_default_str();
-  if (with_model) app->add_option("--model", model, "trained model directory (models/planar2, models/arm3)");
+  app->add_option("--depth-resolution", spec.depth.resolution, "depth: voxel edge of the built map (m)")
+      ->capture_default_str();
+  app->add_option("--max-range", spec.depth.max_range, "depth: readings farther than this are skipped (m)")
+      ->capture_default_str();
+  if (with_model)
+    model_opt_ = app->add_option("--model", model,
+                                 "trained model directory (default: the robot's shipped model, e.g. models/planar2)");
+}
+
+void SceneOptions::resolve() {
+  if (resolved_) return;
+  robot = resolve_robot_file(robot);
+  if (model_opt_ != nullptr && !model_given() && use_default_model) model = default_model_dir(robot);
+  resolved_ = true;
 }
 
 WorkspaceSpec SceneOptions::resolved_spec() {
@@ -51,9 +90,15 @@ WorkspaceSpec SceneOptions::resolved_spec() {
 }
 
 std::shared_ptr<PlanningScene> SceneOptions::load() {
+  resolve();
   robot_model = load_robot(robot);
   bytes = read_file_bytes(workspace);
-  Workspace ws = load_workspace(bytes, *robot_model, resolved_spec());
+  Workspace ws;
+  try {
+    ws = load_workspace(bytes, *robot_model, resolved_spec());
+  } catch (const InputError& e) {
+    throw InputError(with_flags(e.what()));
+  }
   auto scene = std::make_shared<PlanningScene>(robot_model, std::move(ws));
   if (!model.empty()) scene->set_model(LearnedModel::load(model, *robot_model));
   return scene;

@@ -1,17 +1,18 @@
 // Overhead images: pixel (r, c) is the square centred at x = (c + 0.5) mpp, y = (rows - r - 0.5) mpp.
+// Messages name the fields (metres per pixel, extrusion height), not CLI flags: DDS clients receive them too.
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "c2g/common/status.hpp"
-#include "c2g/robot/arms.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
 
 Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int cols, const RobotModel& robot,
                               const ImageOptions& opt, const std::string& name) {
-  if (!(opt.mpp > 0) || !std::isfinite(opt.mpp)) throw InputError(name + ": --mpp must be a positive number");
-  if (opt.threshold < 1 || opt.threshold > 255) throw InputError(name + ": threshold must be in [1, 255]");
+  if (!(opt.mpp > 0) || !std::isfinite(opt.mpp))
+    throw InputError(name + ": metres per pixel must be a positive number");
+  if (opt.threshold < 1 || opt.threshold > 255) throw InputError(name + ": grey threshold must be in [1, 255]");
   if (rows <= 0 || cols <= 0) throw InputError(name + ": image has no pixels");
   if (rows > kMaxImageSide || cols > kMaxImageSide)
     throw InputError(name + ": image is " + std::to_string(cols) + "x" + std::to_string(rows) +
@@ -19,10 +20,11 @@ Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int co
   Workspace ws;
   ws.description = name;
   ws.size = Eigen::Vector3i(cols, rows, 1);
-  if (const auto* arm = dynamic_cast<const Arm3*>(&robot)) {
+  if (robot.has_table()) {
     if (!(opt.extrude > 0) || !std::isfinite(opt.extrude))
-      throw InputError(name + ": an overhead image under arm3 needs --extrude HEIGHT > 0 (obstacle height in metres)");
-    ws.origin = Eigen::Vector3d(0, 0, arm->table_z());
+      throw InputError(name + ": an overhead image under a robot on a table (" + robot.kind() +
+                       ") needs an extrusion height > 0 (obstacle height above the table, metres)");
+    ws.origin = Eigen::Vector3d(0, 0, robot.table_z());
     ws.voxel = Eigen::Vector3d(opt.mpp, opt.mpp, opt.extrude);
   } else {
     // The planar arm moves in z = 0; obstacles are slabs through that plane.

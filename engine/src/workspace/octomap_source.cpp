@@ -1,16 +1,15 @@
-// OctoMap (.bt / .ot) and depth images (via an OctoMap). The map is cropped to the robot's reach and expanded to
-// its finest voxels, which keeps the geometry exact (a pruned leaf is the union of its children).
+// OctoMap (.bt / .ot) files. The map is cropped to the robot's reach and expanded to its finest voxels, which keeps
+// the geometry exact (a pruned leaf is the union of its children).
 #include <octomap/octomap.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "c2g/common/status.hpp"
 #include "c2g/workspace/workspace_source.hpp"
+#include "reach_grid.hpp"
 
 namespace c2g {
 
@@ -50,25 +49,7 @@ std::unique_ptr<octomap::OcTree> parse_octree(const std::vector<uint8_t>& bytes,
 Workspace workspace_from_octree(const octomap::OcTree& tree, const RobotModel& robot, const std::string& name) {
   const double res = tree.getResolution();
   if (!(res > 0) || !std::isfinite(res)) throw InputError(name + ": OctoMap resolution is not positive");
-  Eigen::Vector3d lo, hi;
-  robot.reach_box(&lo, &hi);
-  Workspace ws;
-  ws.description = name;
-  ws.voxel = Eigen::Vector3d::Constant(res);
-  // Align the crop to OctoMap's voxel boundaries (multiples of the resolution), so voxels map one to one.
-  for (int a = 0; a < 3; ++a) {
-    ws.origin[a] = std::floor(lo[a] / res) * res;
-    const double n = std::ceil((hi[a] - ws.origin[a]) / res);
-    if (n * n > static_cast<double>(kMaxWorkspaceVoxels))
-      throw InputError(name + ": resolution " + std::to_string(res) + " m is too fine for the robot's reach");
-    ws.size[a] = static_cast<int>(n);
-  }
-  const double total = static_cast<double>(ws.size.x()) * ws.size.y() * ws.size.z();
-  if (total > static_cast<double>(kMaxWorkspaceVoxels))
-    throw InputError(name + ": the robot's reach covers " + std::to_string(static_cast<long>(total)) +
-                     " voxels at resolution " + std::to_string(res) + " m, above the limit of " +
-                     std::to_string(kMaxWorkspaceVoxels));
-  ws.occupied.assign(static_cast<std::size_t>(total), 0);
+  Workspace ws = reach_grid(robot, res, name);
   const Eigen::Vector3d top = ws.origin + ws.size.cast<double>().cwiseProduct(ws.voxel);
   const octomap::point3d bmin(static_cast<float>(ws.origin.x()), static_cast<float>(ws.origin.y()),
                               static_cast<float>(ws.origin.z()));
@@ -89,12 +70,6 @@ Workspace workspace_from_octree(const octomap::OcTree& tree, const RobotModel& r
   return ws;
 }
 
-Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 }  // namespace
 
 Workspace workspace_from_octomap(const std::vector<uint8_t>& bytes, const RobotModel& robot, const std::string& name) {
@@ -102,37 +77,6 @@ Workspace workspace_from_octomap(const std::vector<uint8_t>& bytes, const RobotM
   const auto tree = parse_octree(bytes, name);
   if (tree->size() == 0) throw InputError(name + ": the OctoMap has no nodes");
   return workspace_from_octree(*tree, robot, name);
-}
-
-Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
-                               const std::string& name) {
-  if (bytes.empty()) throw InputError(name + ": empty depth image");
-  if (!(opt.fx > 0 && opt.fy > 0)) throw InputError(name + ": depth images need intrinsics --fx and --fy > 0");
-  if (!(opt.resolution > 0)) throw InputError(name + ": depth map resolution must be positive");
-  cv::Mat img;
-  try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data())),
-                       cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    throw InputError(name + ": cannot decode depth image: " + e.what());
-  }
-  if (img.empty()) throw InputError(name + ": not an image OpenCV can decode (corrupt or unknown format)");
-  if (img.type() != CV_16UC1) throw InputError(name + ": a depth image must be 16-bit single-channel millimetres");
-  if (img.rows > kMaxImageSide || img.cols > kMaxImageSide) throw InputError(name + ": depth image too large");
-  const Eigen::Matrix3d rot = rpy_matrix(opt.cam_rpy);
-  octomap::OcTree tree(opt.resolution);
-  for (int v = 0; v < img.rows; ++v) {
-    for (int u = 0; u < img.cols; ++u) {
-      const double z = img.at<uint16_t>(v, u) / 1000.0;
-      if (z <= 0 || z > opt.max_range) continue;
-      const Eigen::Vector3d p_cam((u + 0.5 - opt.cx) * z / opt.fx, (v + 0.5 - opt.cy) * z / opt.fy, z);
-      const Eigen::Vector3d p = rot * p_cam + opt.cam_pos;
-      tree.updateNode(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())),
-                      true);
-    }
-  }
-  if (tree.size() == 0) throw InputError(name + ": no valid depth readings within range");
-  return workspace_from_octree(tree, robot, name);
 }
 
 }  // namespace c2g

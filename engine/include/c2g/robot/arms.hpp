@@ -42,7 +42,7 @@ class Arm3 : public RobotModel {
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
   Eigen::Vector3d base() const override { return base_; }
   void set_base(const Eigen::Vector3d& b) override { base_ = b; }
-  double table_z() const { return table_z_; }
+  double table_z() const override { return table_z_; }
 
  private:
   Eigen::Vector3d base_;

@@ -1,6 +1,8 @@
 #pragma once
 // A robot as the planner sees it: joint limits, a C-map resolution and capsule bodies from forward kinematics.
 #include <Eigen/Core>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +42,10 @@ class RobotModel {
   // Base position; workspace sources may override it (robot standing elsewhere in a scan).
   virtual Eigen::Vector3d base() const = 0;
   virtual void set_base(const Eigen::Vector3d& base) = 0;
+  // Height of the table plane the robot stands on (metres), NaN for a robot without one. Workspace sources put
+  // obstacles on it and do not count the table itself as one.
+  virtual double table_z() const { return std::numeric_limits<double>::quiet_NaN(); }
+  bool has_table() const { return !std::isnan(table_z()); }
 
   // Within joint limits and finite, with the right joint count.
   bool within_limits(const Config& q) const;

@@ -17,12 +17,16 @@ struct ImageOptions {
   double extrude = 0.0;      // arm3: obstacle height above the table (0 = refuse for arm3)
 };
 
+// A pinhole camera (docs/depth_camera.md): pixel (row v, column u) with reading d metres is the point
+// ((u + 0.5 - cx) d / fx, (v + 0.5 - cy) d / fy, d) in the camera frame (x right, y down, z along the optical
+// axis), placed in the workspace by cam_pos and R = Rz(yaw) Ry(pitch) Rx(roll). The default roll pi looks
+// straight down with row 0 toward +y, as the overhead image's frame.
 struct DepthOptions {
   double fx = 0, fy = 0, cx = 0, cy = 0;                  // pinhole intrinsics (pixels)
   Eigen::Vector3d cam_pos = Eigen::Vector3d(0, 0, 1);     // camera position in the workspace frame
   Eigen::Vector3d cam_rpy = Eigen::Vector3d(M_PI, 0, 0);  // roll, pitch, yaw of the camera (optical z forward)
-  double resolution = 0.02;                               // OctoMap resolution of the built map
-  double max_range = 5.0;                                 // metres; farther or zero readings are ignored
+  double resolution = 0.02;                               // voxel edge of the built map (metres)
+  double max_range = 5.0;                                 // metres; farther readings and zero readings are skipped
 };
 
 // Largest image side we accept (pixels), and largest file (bytes).
@@ -37,7 +41,9 @@ Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int co
 // OctoMap .bt (binary) or .ot (full) bytes, cropped to the robot's reach.
 Workspace workspace_from_octomap(const std::vector<uint8_t>& bytes, const RobotModel& robot,
                                  const std::string& name = "octomap");
-// 16-bit millimetre depth image -> points -> OctoMap -> workspace.
+// 16-bit millimetre depth image -> points -> voxels on the robot's reach grid. For a robot on a table, readings
+// within one voxel above the table plane (or below it) are the table, and each reading above fills its voxel
+// column down to the table; zero readings and readings beyond max_range add nothing.
 Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
                                const std::string& name = "depth");
 

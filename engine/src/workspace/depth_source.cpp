@@ -1,0 +1,110 @@
+// Overhead depth images: 16-bit millimetre readings -> points in the workspace frame -> voxels on the robot's grid
+// (the grid the OctoMap source uses: the robot's reach at the map resolution, aligned to multiples of it).
+// docs/depth_camera.md draws the camera parameters and the rules below.
+//
+// Under a robot on a table (arm3) a camera above the table sees the tops of things, and the table is part of the
+// robot model, so: a reading at most one voxel above the table plane (or below it) is the table and no obstacle,
+// and a reading above that fills its voxel column from the table up to it (what lies under a surface seen from
+// above is taken as solid). An overhead image with extrusion and a depth image of the same boxes thus give the
+// same workspace. A robot without a table (planar) gets each reading's voxel, nothing more.
+// Everywhere, a zero reading (no return) and a reading beyond max_range add nothing.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "c2g/common/status.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+#include "reach_grid.hpp"
+
+namespace c2g {
+
+namespace {
+
+Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+void check_options(const DepthOptions& opt, const std::string& name) {
+  if (!(opt.fx > 0 && opt.fy > 0) || !std::isfinite(opt.fx) || !std::isfinite(opt.fy))
+    throw InputError(name + ": a depth image needs focal lengths fx and fy > 0 (pixels)");
+  if (!std::isfinite(opt.cx) || !std::isfinite(opt.cy))
+    throw InputError(name + ": the principal point cx, cy must be finite (pixels)");
+  if (!opt.cam_pos.allFinite() || !opt.cam_rpy.allFinite())
+    throw InputError(name + ": the camera position and roll, pitch, yaw must be finite");
+  if (!(opt.resolution > 0) || !std::isfinite(opt.resolution))
+    throw InputError(name + ": the depth map resolution must be a positive number of metres");
+  if (!(opt.max_range > 0) || !std::isfinite(opt.max_range))
+    throw InputError(name + ": the maximum range must be a positive number of metres");
+}
+
+cv::Mat decode_depth(const std::vector<uint8_t>& bytes, const std::string& name) {
+  if (bytes.empty()) throw InputError(name + ": empty depth image");
+  if (bytes.size() > kMaxInputBytes) throw InputError(name + ": depth image file above the size limit");
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data())),
+                       cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot decode depth image: " + e.what());
+  }
+  if (img.empty()) throw InputError(name + ": not an image OpenCV can decode (corrupt or unknown format)");
+  if (img.type() != CV_16UC1) throw InputError(name + ": a depth image must be 16-bit single-channel millimetres");
+  if (img.rows > kMaxImageSide || img.cols > kMaxImageSide)
+    throw InputError(name + ": depth image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                     " pixels, above the limit of " + std::to_string(kMaxImageSide) + " per side");
+  return img;
+}
+
+}  // namespace
+
+Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
+                               const std::string& name) {
+  check_options(opt, name);
+  const cv::Mat img = decode_depth(bytes, name);
+  Workspace ws = reach_grid(robot, opt.resolution, name);
+  const double res = opt.resolution;
+  const bool on_table = robot.has_table();
+  const double table_top = on_table ? robot.table_z() + res : 0;  // readings at or below this are the table
+  // The lowest voxel layer above the table: the first whose centre lies above the plane.
+  const int z_floor =
+      on_table ? std::max(0, static_cast<int>(std::floor((robot.table_z() - ws.origin.z()) / res - 0.5)) + 1) : 0;
+  std::vector<int> column_top(static_cast<std::size_t>(ws.size.x()) * ws.size.y(), -1);
+  const Eigen::Matrix3d rot = rpy_matrix(opt.cam_rpy);
+  std::size_t readings = 0;
+  for (int v = 0; v < img.rows; ++v) {
+    for (int u = 0; u < img.cols; ++u) {
+      const uint16_t mm = img.at<uint16_t>(v, u);
+      const double z = mm / 1000.0;
+      if (mm == 0 || z > opt.max_range) continue;
+      ++readings;
+      // Pixel centres; optical z forward, image x right, image y down (row 0 is the top of the picture).
+      const Eigen::Vector3d p =
+          rot * Eigen::Vector3d((u + 0.5 - opt.cx) * z / opt.fx, (v + 0.5 - opt.cy) * z / opt.fy, z) + opt.cam_pos;
+      if (on_table && p.z() <= table_top) continue;
+      const Eigen::Vector3d g = (p - ws.origin) / res;
+      const int x = static_cast<int>(std::floor(g.x())), y = static_cast<int>(std::floor(g.y()));
+      if (x < 0 || y < 0 || x >= ws.size.x() || y >= ws.size.y()) continue;
+      const double gz = std::floor(g.z());
+      if (on_table) {
+        // Taller than the grid: the whole column is blocked.
+        int& top = column_top[static_cast<std::size_t>(y) * ws.size.x() + x];
+        top = std::max(top, static_cast<int>(std::min<double>(gz, ws.size.z() - 1)));
+      } else if (gz >= 0 && gz < ws.size.z()) {
+        ws.occupied[ws.index(x, y, static_cast<int>(gz))] = 1;
+      }
+    }
+  }
+  if (readings == 0)
+    throw InputError(name + ": no depth readings above zero and within the maximum range of " +
+                     std::to_string(opt.max_range) + " m");
+  for (int y = 0; y < ws.size.y(); ++y)
+    for (int x = 0; x < ws.size.x(); ++x)
+      for (int z = z_floor; z <= column_top[static_cast<std::size_t>(y) * ws.size.x() + x]; ++z)
+        ws.occupied[ws.index(x, y, z)] = 1;
+  return ws;
+}
+
+}  // namespace c2g
