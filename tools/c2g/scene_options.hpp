@@ -14,12 +14,24 @@ struct SceneOptions {
   std::string robot, workspace, kind, model;
   WorkspaceSpec spec;
   std::vector<double> base, cam_pos, cam_rpy;
+  // Without --model, load() attaches the robot's shipped model when this is set (plan sets it for the learned
+  // planners only: loading a model costs about 0.4 s).
+  bool use_default_model = true;
   void add(CLI::App* app, bool with_model);
+  // --robot as a file (a shipped name such as `planar2` is looked up, robot_files.hpp) and, without --model,
+  // the robot's shipped model as `model`. Idempotent; throws InputError naming what is missing.
+  void resolve();
+  // True when --model was given on the command line (only this process has that model; a server has its own).
+  bool model_given() const { return model_opt_ != nullptr && model_opt_->count() > 0; }
   // Loads the robot, reads and converts the workspace; throws InputError with the problem named.
   std::shared_ptr<PlanningScene> load();
   std::shared_ptr<RobotModel> robot_model;
   std::vector<uint8_t> bytes;
   WorkspaceSpec resolved_spec();
+
+ private:
+  CLI::Option* model_opt_ = nullptr;
+  bool resolved_ = false;
 };
 
 // "a,b,c" -> configuration; throws InputError naming the option on a malformed list.

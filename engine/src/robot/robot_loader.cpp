@@ -7,6 +7,7 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/robot/arms.hpp"
+#include "c2g/robot/robot_files.hpp"
 
 namespace c2g {
 
@@ -117,7 +118,8 @@ std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std:
                                 table_z, limits, cells);
 }
 
-std::shared_ptr<RobotModel> load_robot(const std::string& path) {
+std::shared_ptr<RobotModel> load_robot(const std::string& name_or_path) {
+  const std::string path = resolve_robot_file(name_or_path);  // a shipped name such as "planar2" is looked up
   std::ifstream in(path);
   if (!in) throw InputError("cannot open robot file " + path);
   std::stringstream ss;

@@ -1,0 +1,27 @@
+#pragma once
+// Where the shipped robots and trained models are, so that a user can say `--robot planar2` and need no --model.
+//
+// A robot argument is a file path when such a file exists; otherwise it is a shipped robot's name ("planar2" or
+// "planar2.yaml"), looked up as <models>/robots/<name>.yaml in each folder of models_search_path(), in order:
+//   1. $C2G_MODELS_DIR (when set);
+//   2. from the folder of the binary that holds this code (the `c2g` tool or the Python module) and up to five
+//      folders above it: <folder>/share/c2g/models (an install prefix) and <folder>/models (a source tree with
+//      build/bin/c2g or build/python/c2g in it).
+#include <string>
+#include <vector>
+
+namespace c2g {
+
+// Existing folders that hold robots/, in search order (see above).
+std::vector<std::string> models_search_path();
+
+// The robot file for a path or a shipped name; throws InputError listing the folders searched.
+std::string resolve_robot_file(const std::string& name_or_path);
+
+// The trained model that belongs to a robot file, "" when there is none: the file's `model:` key (a folder,
+// relative to the robot file's folder unless absolute), else <robot folder>/../<file stem>/ when that holds
+// model.yaml (models/robots/planar2.yaml -> models/planar2). Throws InputError when `model:` names a folder
+// without model.yaml.
+std::string default_model_dir(const std::string& robot_file);
+
+}  // namespace c2g
