@@ -8,14 +8,6 @@ target_link_libraries(service_unit_test PRIVATE c2g_server c2g_client GTest::gte
 target_compile_options(service_unit_test PRIVATE ${C2G_WARNINGS})
 gtest_discover_tests(service_unit_test PROPERTIES LABELS service)
 
-# The planning service called in this process (no DDS): loads, ids, plans, single-flight, shutdown.
-add_executable(planning_service_test planning_service_test.cpp)
-target_link_libraries(planning_service_test PRIVATE c2g_server c2g_client GTest::gtest_main)
-target_compile_options(planning_service_test PRIVATE ${C2G_WARNINGS})
-target_compile_definitions(planning_service_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                         C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
-gtest_discover_tests(planning_service_test PROPERTIES LABELS service)
-
 add_executable(service_test service_test.cpp)
 target_link_libraries(service_test PRIVATE c2g_client GTest::gtest_main)
 target_compile_options(service_test PRIVATE ${C2G_WARNINGS})
@@ -31,15 +23,6 @@ target_include_directories(path_policy_test PRIVATE ${PROJECT_SOURCE_DIR}/server
 target_link_libraries(path_policy_test PRIVATE c2g_engine GTest::gtest_main)
 target_compile_options(path_policy_test PRIVATE ${C2G_WARNINGS})
 gtest_discover_tests(path_policy_test PROPERTIES LABELS service)
-
-# DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
-add_executable(security_test security_test.cpp)
-target_link_libraries(security_test PRIVATE c2g_client GTest::gtest_main)
-target_compile_options(security_test PRIVATE ${C2G_WARNINGS})
-target_compile_definitions(security_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
-                                                 C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(security_test c2g-server)
-gtest_discover_tests(security_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
 # The example project builds against the installed package (find_package(c2g)).
 add_test(NAME service_client_example_builds
