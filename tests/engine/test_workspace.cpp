@@ -265,8 +265,18 @@ TEST(DepthSource, TableWithTwoBoxesGivesTheCMapOfTheExtrudedImage) {
   image.mpp = 0.02;
   image.extrude = 0.20;
   const Workspace from_image = workspace_from_image(png_of(overhead), *robot, image);
-  // Voxels: A is 5 x 6 columns, B 5 x 5, each 10 layers of 2 cm; the table adds none.
+  // Voxels: A is 5 x 6 columns, B 5 x 5, each 10 layers of 2 cm; the table adds none. Each is where the image's
+  // box is: under a dark pixel, between the table and 0.20 m.
   EXPECT_EQ(from_depth.occupied_count(), (5u * 6u + 5u * 5u) * 10u);
+  std::size_t misplaced = 0;
+  from_depth.for_each_occupied([&](int x, int y, int z) {
+    Eigen::Vector3d lo, hi;
+    from_depth.box(x, y, z, &lo, &hi);
+    const Eigen::Vector3d c = (lo + hi) / 2;
+    misplaced += !(c.z() > 0 && c.z() < 0.2 &&
+                   from_image.occ(static_cast<int>(c.x() / 0.02), static_cast<int>(c.y() / 0.02), 0));
+  });
+  EXPECT_EQ(misplaced, 0u);
   const CMap a = build_cmap_fast(*robot, from_depth), b = build_cmap_fast(*robot, from_image);
   EXPECT_GE(agreement(a, b), 0.999);
   // The boxes matter: the image's C-map is not the empty table's.
