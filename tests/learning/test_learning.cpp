@@ -1,14 +1,19 @@
 // The learned cost-to-go: the Eigen evaluator against LibTorch autograd, a tiny model that overfits one workspace
 // and then plans through it, dataset determinism, and refusal of corrupt or mismatched model files.
 #include <gtest/gtest.h>
+#include <octomap/octomap.h>
 
+#include <atomic>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "c2g/common/status.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/learning/hof_training.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/workspace/workspace_source.hpp"
 #include "hof_torch.hpp"
 #include "test_support.hpp"
 
@@ -87,6 +92,40 @@ TEST(Evaluator, MatchesLibTorchValueAndAutogradGradient) {
   for (int k = 0; k < 20; ++k) EXPECT_NEAR(vals[k], fn->value(batch.col(k)), 1e-4 * (1 + std::abs(vals[k])));
 }
 
+// Plans each query with c2g-raw and c2g on `scene`. The two share the descent, so c2g needs no repair exactly when
+// c2g-raw reaches the goal; the counts are what the repair would otherwise hide.
+struct Query {
+  Config start, goal;
+};
+struct LearnedQuality {
+  int raw_ok = 0, c2g_ok = 0, unrepaired = 0;
+};
+LearnedQuality learned_quality(PlanningScene& scene, const std::vector<Query>& queries) {
+  LearnedQuality out;
+  for (const Query& q : queries) {
+    PlanRequest req;
+    req.start = q.start;
+    req.goal = q.goal;
+    req.planner = "c2g-raw";
+    const PlanResult raw = scene.plan(req);
+    req.planner = "c2g";
+    const PlanResult full = scene.plan(req);
+    EXPECT_EQ(full.status, Status::kOk) << full.message;
+    EXPECT_TRUE(full.verified);
+    if (raw.status == Status::kOk) {
+      EXPECT_TRUE(raw.verified);
+      EXPECT_FALSE(raw.repaired);
+      EXPECT_EQ(raw.trajectory.front(), q.start);
+      EXPECT_EQ(raw.trajectory.back(), q.goal);
+    }
+    EXPECT_EQ(full.repaired, raw.status != Status::kOk) << "c2g repaired a descent that c2g-raw completed, or not";
+    out.raw_ok += raw.status == Status::kOk;
+    out.c2g_ok += full.status == Status::kOk;
+    out.unrepaired += full.status == Status::kOk && !full.repaired;
+  }
+  return out;
+}
+
 TEST(Training, TinyModelOverfitsOneWorkspaceAndPlansThroughIt) {
   TrainOptions opt;
   opt.robot_path = test::source_path("models/robots/planar2.yaml");
@@ -116,23 +155,16 @@ TEST(Training, TinyModelOverfitsOneWorkspaceAndPlansThroughIt) {
   auto scene = std::make_shared<PlanningScene>(robot, ws);
   scene->set_model(LearnedModel::load(opt.out_dir, *robot));
   std::mt19937_64 rng(9);
-  int raw_ok = 0, repaired_ok = 0;
   const int n = 10;
   const long comp = scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(s.goal))];
-  for (int k = 0; k < n; ++k) {
-    PlanRequest req;
-    req.start = random_free_config(*scene, rng, comp);
-    req.goal = s.goal;
-    req.planner = "c2g-raw";
-    raw_ok += scene->plan(req).status == Status::kOk;
-    req.planner = "c2g";
-    const PlanResult full = scene->plan(req);
-    EXPECT_EQ(full.status, Status::kOk) << full.message;
-    EXPECT_TRUE(full.verified);
-    repaired_ok += full.status == Status::kOk;
-  }
-  EXPECT_EQ(repaired_ok, n);
-  EXPECT_GE(raw_ok, n / 2) << "gradient following of the overfitted cost-to-go should mostly reach the goal";
+  std::vector<Query> queries;
+  for (int k = 0; k < n; ++k) queries.push_back({random_free_config(*scene, rng, comp), s.goal});
+  const LearnedQuality q = learned_quality(*scene, queries);
+  std::printf("overfitted: c2g ok %d, unrepaired %d, c2g-raw ok %d of %d\n", q.c2g_ok, q.unrepaired, q.raw_ok, n);
+  EXPECT_EQ(q.c2g_ok, n);  // A* repairs whatever the descent misses
+  // The repair hides an untrained network: the descent alone must mostly reach the goal.
+  EXPECT_GE(q.raw_ok, n / 2) << "gradient following of the overfitted cost-to-go should mostly reach the goal";
+  EXPECT_GE(q.unrepaired, n / 2) << "most c2g answers should need no A* repair";
 
   // Resume continues from the checkpoint.
   opt.resume = true;
@@ -184,6 +216,8 @@ std::shared_ptr<LearnedModel> shipped_model(const std::string& name) {
   return LearnedModel::load(dir, *test::shipped_robot(name));
 }
 
+// Each shipped model plans on a random workspace: every c2g answer is ok and verified, and most of them come from
+// the network alone (c2g-raw succeeds, c2g needs no repair). A model trained one step passes the first part only.
 TEST(ShippedModels, LoadAndPlanWhenPresent) {
   for (const std::string name : {"planar2", "arm3"}) {
     auto model = shipped_model(name);
@@ -191,15 +225,17 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
     auto scene = test::random_scene(name, 77);
     scene->set_model(model);
     std::mt19937_64 rng(10);
-    for (int k = 0; k < 3; ++k) {
-      PlanRequest req;
-      req.start = test::random_free_config(*scene, rng);
-      req.goal = test::random_free_config(*scene, rng, req.start);
-      req.planner = "c2g";
-      const PlanResult r = scene->plan(req);
-      EXPECT_EQ(r.status, Status::kOk) << name << ": " << r.message;
-      EXPECT_TRUE(r.verified);
+    std::vector<Query> queries;
+    for (int k = 0; k < 10; ++k) {
+      const Config start = test::random_free_config(*scene, rng);
+      queries.push_back({start, test::random_free_config(*scene, rng, start)});
     }
+    const LearnedQuality q = learned_quality(*scene, queries);
+    std::printf("%s: c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", name.c_str(), q.c2g_ok, q.unrepaired, q.raw_ok);
+    EXPECT_EQ(q.c2g_ok, 10) << name;
+    // The shipped models reach about 96% with c2g-raw on held-out workspaces (models/*/MODEL_CARD.md).
+    EXPECT_GE(q.raw_ok, 7) << name;
+    EXPECT_GE(q.unrepaired, 7) << name;
   }
 }
 
@@ -228,6 +264,109 @@ TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
     }
     EXPECT_GE(ok, n * 8 / 10) << name << ": c2g-raw reached " << ok << " of " << n << " goals";
   }
+}
+
+// The learned planner on an OctoMap workspace: boxes of the training kind (random_workspace's boxes of random heights
+// on the table) resampled at 2 cm into an OcTree and written as a real .bt file, loaded like `--workspace scan.bt`.
+TEST(ShippedModels, LearnedPlannerOnAnOctomapWorkspace) {
+  auto model = shipped_model("arm3");
+  if (!model) return;
+  auto robot = test::shipped_robot("arm3");
+  std::mt19937_64 rng(21);
+  const Workspace boxes = random_workspace(*robot, DatasetOptions(), rng);
+  constexpr double kRes = 0.02;
+  octomap::OcTree tree(kRes);
+  int occupied = 0;
+  const Eigen::Vector3d extent = boxes.voxel.cwiseProduct(boxes.size.cast<double>());
+  for (double z = kRes / 2; z < extent.z(); z += kRes) {
+    for (double y = kRes / 2; y < extent.y(); y += kRes) {
+      for (double x = kRes / 2; x < extent.x(); x += kRes) {
+        const Eigen::Vector3d v = Eigen::Vector3d(x, y, z).cwiseQuotient(boxes.voxel);
+        if (!boxes.occ(static_cast<int>(v.x()), static_cast<int>(v.y()), static_cast<int>(v.z()))) continue;
+        const Eigen::Vector3d p = boxes.origin + Eigen::Vector3d(x, y, z);
+        tree.updateNode(
+            octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), true);
+        ++occupied;
+      }
+    }
+  }
+  ASSERT_GT(occupied, 0);
+  const std::string path = test::temp_dir() + "/boxes.bt";
+  ASSERT_TRUE(tree.writeBinary(path));
+  WorkspaceSpec spec;
+  spec.name = path;
+  spec.kind = guess_workspace_kind(path);
+  ASSERT_EQ(spec.kind, "octomap");
+  auto scene = std::make_shared<PlanningScene>(robot, load_workspace(read_file_bytes(path), *robot, spec));
+  const double free_share = scene->cmap().free_fraction();
+  EXPECT_GT(free_share, 0.3);
+  EXPECT_LT(free_share, 0.95) << "the boxes should block part of the C-map";
+  scene->set_model(model);
+  std::mt19937_64 qrng(22);
+  std::vector<Query> queries;
+  for (int k = 0; k < 10; ++k) {
+    const Config start = test::random_free_config(*scene, qrng);
+    queries.push_back({start, test::random_free_config(*scene, qrng, start)});
+  }
+  const LearnedQuality q = learned_quality(*scene, queries);
+  std::printf("arm3 on an OctoMap (%.0f%% free): c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", 100 * free_share,
+              q.c2g_ok, q.unrepaired, q.raw_ok);
+  EXPECT_EQ(q.c2g_ok, 10);
+  EXPECT_GE(q.raw_ok, 7);
+}
+
+// PlanningScene promises that plan() may run on several threads at once. Threads start together on a fresh scene
+// (C-map, components, encoding and the goal cache are built while they race; more goals than the cache keeps) and
+// must get exactly the answers that the same queries get one after another on an identical scene.
+TEST(PlanningSceneThreads, ConcurrentPlansMatchSequentialOnes) {
+  auto model = shipped_model("planar2");
+  if (!model) return;
+  auto concurrent = test::random_scene("planar2", 31), sequential = test::random_scene("planar2", 31);
+  concurrent->set_model(model);
+  sequential->set_model(model);
+  std::mt19937_64 rng(32);
+  std::vector<PlanRequest> requests;
+  const char* planners[] = {"c2g", "c2g-raw", "astar", "dijkstra"};
+  for (int k = 0; k < 48; ++k) {
+    PlanRequest req;
+    req.start = test::random_free_config(*sequential, rng);
+    req.goal = test::random_free_config(*sequential, rng, req.start);
+    req.planner = planners[k % 4];
+    requests.push_back(req);
+  }
+  std::vector<PlanResult> expected;
+  for (const auto& req : requests) expected.push_back(sequential->plan(req));
+
+  constexpr int kThreads = 6;
+  std::vector<PlanResult> got(requests.size());
+  std::atomic<int> ready{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      ++ready;
+      while (ready.load() < kThreads) std::this_thread::yield();
+      // Each thread walks the requests from its own offset, so that several threads ask for the same goal at once.
+      for (std::size_t i = 0; i < requests.size(); ++i) {
+        const std::size_t k = (i + static_cast<std::size_t>(t) * 8) % requests.size();
+        if (k % kThreads != static_cast<std::size_t>(t) && i % 3 != 0) continue;
+        PlanResult r = concurrent->plan(requests[k]);
+        if (k % kThreads == static_cast<std::size_t>(t)) got[k] = std::move(r);
+        concurrent->memory_bytes();  // the server calls it between plans
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    EXPECT_EQ(got[k].status, expected[k].status) << k << " " << requests[k].planner << ": " << got[k].message;
+    EXPECT_EQ(got[k].repaired, expected[k].repaired) << k;
+    EXPECT_EQ(got[k].verified, expected[k].verified) << k;
+    ASSERT_EQ(got[k].trajectory.size(), expected[k].trajectory.size()) << k << " " << requests[k].planner;
+    for (std::size_t i = 0; i < got[k].trajectory.size(); ++i)
+      EXPECT_EQ(got[k].trajectory[i], expected[k].trajectory[i]) << k << " waypoint " << i;
+  }
+  int ok = 0;
+  for (const auto& r : expected) ok += r.status == Status::kOk;
+  EXPECT_GE(ok, 40) << "most queries should plan, or the comparison says little";
 }
 
 }  // namespace
