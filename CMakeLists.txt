@@ -11,12 +11,21 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+option(C2G_BUILD_ENGINE "Build the planning engine, the server, the tool, tests and benchmarks (OFF: the client only)" ON)
 option(C2G_BUILD_TESTS "Build the tests" ON)
 option(C2G_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(C2G_BUILD_SERVICE "Build the DDS service, client and tool" ON)
 
 # Warnings as errors for the project's own code only (applied per target).
 set(C2G_WARNINGS -Wall -Wextra -Werror -Wno-unused-parameter)
+find_package(Threads REQUIRED)
+
+# The client alone (-DC2G_BUILD_ENGINE=OFF) needs Fast DDS, fastddsgen and OpenSSL's libcrypto, nothing else.
+if(NOT C2G_BUILD_ENGINE)
+  add_subdirectory(protocol)
+  add_subdirectory(client)
+  return()
+endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
@@ -27,11 +36,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Torch 1.13 REQUIRED)
-find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 if(C2G_BUILD_SERVICE)
-  foreach(dir idl server client)
+  foreach(dir protocol server client)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

@@ -1,10 +1,11 @@
-# c2g::client: the C++ client library of the planning service. Depends on Fast DDS and the wire types only (no
-# engine), and is installed with CMake package files: find_package(c2g) then link c2g::client.
-add_library(c2g_client SHARED src/client.cpp src/dds.cpp src/security.cpp src/sha256.cpp)
+# c2g::client: the C++ client library of the planning service. Depends on the protocol library (wire types,
+# Fast DDS set-up, content hashes) only, no engine, and is installed with CMake package files:
+# find_package(c2g) then link c2g::client.
+add_library(c2g_client SHARED src/client.cpp)
 add_library(c2g::client ALIAS c2g_client)
 target_include_directories(c2g_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)
-target_link_libraries(c2g_client PUBLIC c2g_idl fastrtps fastcdr Threads::Threads)
+target_link_libraries(c2g_client PUBLIC c2g_protocol Threads::Threads)
 target_compile_options(c2g_client PRIVATE ${C2G_WARNINGS})
 set_target_properties(c2g_client PROPERTIES EXPORT_NAME client VERSION ${PROJECT_VERSION}
                                             SOVERSION ${PROJECT_VERSION_MAJOR})

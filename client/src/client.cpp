@@ -1,3 +1,5 @@
+// The client: DDS entities, request/reply correlation with resends, routing over the servers on the status topic.
+// What goes on the wire is converted by the protocol library (c2g/protocol/wire.hpp).
 #include "c2g/client/client.hpp"
 
 #include <unistd.h>
@@ -14,16 +16,19 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
 
-#include "c2g/client/sha256.hpp"
 #include "c2g/msg/c2gPubSubTypes.h"
+#include "c2g/protocol/dds.hpp"
+#include "c2g/protocol/wire.hpp"
 
 namespace c2g {
 
@@ -32,35 +37,10 @@ using Clock = std::chrono::steady_clock;
 using msg::Reply;
 using msg::Request;
 
-const char* wire_status_name(WireStatus s) {
-  switch (s) {
-    case WireStatus::STATUS_OK:
-      return "ok";
-    case WireStatus::STATUS_START_IN_COLLISION:
-      return "start_in_collision";
-    case WireStatus::STATUS_GOAL_IN_COLLISION:
-      return "goal_in_collision";
-    case WireStatus::STATUS_OUT_OF_LIMITS:
-      return "out_of_limits";
-    case WireStatus::STATUS_UNREACHABLE:
-      return "unreachable";
-    case WireStatus::STATUS_NO_SOLUTION:
-      return "no_solution";
-    case WireStatus::STATUS_BAD_REQUEST:
-      return "bad_request";
-    case WireStatus::STATUS_UNKNOWN_WORKSPACE:
-      return "unknown_workspace";
-    case WireStatus::STATUS_TIMEOUT:
-      return "timeout";
-    case WireStatus::STATUS_INTERNAL_ERROR:
-      return "internal_error";
-  }
-  return "internal_error";
-}
-
 namespace {
 
-constexpr double kServerStaleS = 3.0;  // servers publish their status every second
+constexpr double kServerStaleS = 3.0;      // servers publish their status every second
+constexpr double kResendBytesPerS = 20e6;  // a large request's first resend waits for its bytes to arrive
 
 std::string random_id() {
   std::random_device rd;
@@ -73,42 +53,43 @@ std::string random_id() {
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-void hash_double(Sha256& h, double v) { h.update(&v, sizeof v); }
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+std::size_t request_bytes(const Request& req) {
+  std::size_t n = req.source().data().size() + req.robot_yaml().size();
+  for (const auto& g : req.goals()) n += g.v().size() * sizeof(double);
+  return n;
+}
+
+LoadReply to_load_reply(const Reply& r, double rt_ms) {
+  LoadReply out;
+  out.status = wire::from_wire(r.status());
+  out.message = r.message();
+  out.workspace_id = r.workspace_id();
+  out.server_id = r.server_id();
+  out.cache_hit = r.cache_hit();
+  out.load_ms = r.load_ms();
+  out.server_ms = r.server_ms();
+  out.round_trip_ms = rt_ms;
+  return out;
+}
 
 }  // namespace
 
-std::string upload_key(const WorkspaceUpload& up) {
-  Sha256 h;
-  h.update("c2g-upload-v1");
-  for (const std::string* s : {&up.robot, &up.robot_yaml, &up.kind, &up.name, &up.path}) {
-    uint64_t n = s->size();
-    h.update(&n, sizeof n);
-    h.update(*s);
-  }
-  for (double v : {up.mpp, double(up.threshold), up.extrude, up.fx, up.fy, up.cx, up.cy, up.depth_resolution,
-                   up.max_range, double(up.has_base)}) {
-    hash_double(h, v);
-  }
-  for (int i = 0; i < 3; ++i) {
-    hash_double(h, up.cam_pos[i]);
-    hash_double(h, up.cam_rpy[i]);
-    hash_double(h, up.base[i]);
-  }
-  h.update(up.data.data(), up.data.size());
-  return "up-" + h.hex_digest().substr(0, 32);
-}
-
 struct Client::Impl {
+  const ClientOptions* opt = nullptr;
   fdds::DomainParticipant* participant = nullptr;
   fdds::Topic* req_topic = nullptr;
   fdds::Topic* rep_topic = nullptr;
   fdds::Topic* status_topic = nullptr;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
+  fdds::Subscriber* reply_sub = nullptr;  // partition c2g.client.<client_id>
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reply_reader = nullptr;
   fdds::DataReader* status_reader = nullptr;
-  std::string client_id;
 
   struct WriterListener : public fdds::DataWriterListener {
     Impl* impl;
@@ -166,8 +147,8 @@ struct Client::Impl {
     fdds::SampleInfo info;
     Reply rep;
     while (r->take_next_sample(&rep, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && rep.client_id() != client_id) ++foreign;
-      if (info.valid_data && rep.client_id() == client_id) {
+      if (info.valid_data && rep.client_id() != opt->client_id) ++foreign;
+      if (info.valid_data && rep.client_id() == opt->client_id) {
         std::lock_guard<std::mutex> lk(mu);
         auto it = pending.find(rep.request_id());
         if (it != pending.end() && !it->second) {
@@ -186,7 +167,7 @@ struct Client::Impl {
       std::lock_guard<std::mutex> lk(mu);
       if (info.valid_data && st.accepting()) {
         server_by_handle[info.instance_handle] = st.server_id();
-        servers[st.server_id()] = ServerInfo{st, Clock::now()};
+        servers[st.server_id()] = ServerInfo{wire::from_wire(st), Clock::now()};
       } else {
         // Disposed, writer gone, or shutting down: stop routing to it.
         std::string id = info.valid_data ? st.server_id() : server_by_handle[info.instance_handle];
@@ -194,6 +175,47 @@ struct Client::Impl {
       }
       cv.notify_all();
     }
+  }
+
+  bool create_entities(std::string* error) {
+    if (!dds::valid_partition_id(opt->client_id)) {
+      *error = "client id '" + opt->client_id + "' must be non-empty and free of * ? [ ] (it names a DDS partition)";
+      return false;
+    }
+    dds::ParticipantOptions po = opt->dds;
+    if (po.name == "c2g") po.name = "c2g-client-" + opt->client_id;
+    participant = dds::create_participant(po, error);
+    if (!participant) return false;
+    fdds::TypeSupport treq(new msg::RequestPubSubType());
+    fdds::TypeSupport trep(new msg::ReplyPubSubType());
+    fdds::TypeSupport tst(new msg::ServerStatusPubSubType());
+    treq.register_type(participant);
+    trep.register_type(participant);
+    tst.register_type(participant);
+    req_topic = participant->create_topic(dds::kRequestTopic, treq.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    rep_topic = participant->create_topic(dds::kReplyTopic, trep.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    status_topic = participant->create_topic(dds::kStatusTopic, tst.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    // Our own partition: only the servers' writers for this client match, so no other client's reply reaches us.
+    // (No content filter: Fast DDS's SQL filter needs type objects, which other vendors reject, and Fast DDS 2.9's
+    // writer-side filtering lost fragmented samples, eProsima/Fast-DDS issue #6017; partitions filter at matching.)
+    fdds::SubscriberQos rq = fdds::SUBSCRIBER_QOS_DEFAULT;
+    rq.partition().push_back(dds::client_partition(opt->client_id).c_str());
+    reply_sub = participant->create_subscriber(rq);
+    if (!req_topic || !rep_topic || !status_topic || !pub || !sub || !reply_sub) {
+      *error = "cannot create DDS topics";
+      return false;
+    }
+    // Reply reader before the request writer: a server only answers once it has matched our reader.
+    reply_reader = reply_sub->create_datareader(rep_topic, dds::rpc_reader_qos(), &reply_listener);
+    status_reader = sub->create_datareader(status_topic, dds::status_reader_qos(), &status_listener);
+    writer = pub->create_datawriter(req_topic, dds::rpc_writer_qos(), &writer_listener);
+    if (!reply_reader || !status_reader || !writer) {
+      *error = "cannot create DDS readers/writers";
+      return false;
+    }
+    return true;
   }
 
   // The writer for requests to `server_id` ("" = the default partition, read by every server), waiting (until
@@ -244,6 +266,64 @@ struct Client::Impl {
     return best;
   }
 
+  // Sends `req` (client_id and request_id filled in) and waits for its reply, re-sending it (first_resend_s, then
+  // doubling up to resend_interval_s); status STATUS_TIMEOUT when none came within timeout_s.
+  Reply call(Request req, double timeout_s, const std::string& route_key) {
+    Reply timeout_reply;
+    timeout_reply.client_id(opt->client_id);
+    timeout_reply.kind(req.kind());
+    if (writer == nullptr) {
+      timeout_reply.status(msg::Status::STATUS_INTERNAL_ERROR);
+      timeout_reply.message("client is not connected (call connect() first)");
+      return timeout_reply;
+    }
+    uint64_t rid;
+    {
+      std::lock_guard<std::mutex> lk(mu);
+      rid = next_request++;
+      pending.emplace(rid, std::nullopt);
+    }
+    req.client_id(opt->client_id);
+    req.request_id(rid);
+    timeout_reply.request_id(rid);
+    const auto deadline = Clock::now() + seconds(timeout_s);
+    double gap_s = opt->first_resend_s + static_cast<double>(request_bytes(req)) / kResendBytesPerS;
+    int sends = 0;
+    std::unique_lock<std::mutex> lk(mu);
+    while (true) {
+      req.server_id(opt->server_id.empty() ? route_locked(route_key) : opt->server_id);
+      const auto until = std::min(deadline, Clock::now() + seconds(gap_s));
+      fdds::DataWriter* w = writer_for_locked(req.server_id(), lk, until);
+      lk.unlock();
+      // write() copies the sample into the writer's history; it may block while the history is full.
+      const bool wrote = w->write(&req);
+      ++sends;
+      lk.lock();
+      if (cv.wait_until(lk, until, [&] { return pending[rid].has_value(); })) {
+        Reply r = std::move(*pending[rid]);
+        pending.erase(rid);
+        return r;
+      }
+      if (Clock::now() >= deadline) {
+        pending.erase(rid);
+        std::ostringstream os;
+        os << "no reply within " << timeout_s << " s (" << sends << " sends" << (wrote ? "" : ", last write failed")
+           << ", servers known: " << live_servers_locked().size() << ")";
+        timeout_reply.status(msg::Status::STATUS_TIMEOUT);
+        timeout_reply.message(os.str());
+        return timeout_reply;
+      }
+      gap_s = std::max(gap_s, std::min(2 * gap_s, opt->resend_interval_s));
+    }
+  }
+
+  std::optional<WorkspaceUpload> kept_upload(const std::string& workspace_id) {
+    std::lock_guard<std::mutex> lk(mu);
+    auto it = uploads.find(workspace_id);
+    if (it == uploads.end()) return std::nullopt;
+    return it->second;
+  }
+
   ~Impl() {
     if (participant) dds::delete_participant(participant);  // before `routed`: its listeners must outlive writers
   }
@@ -251,7 +331,7 @@ struct Client::Impl {
 
 Client::Client(ClientOptions opt) : opt_(std::move(opt)), impl_(std::make_unique<Impl>()) {
   if (opt_.client_id.empty()) opt_.client_id = random_id();
-  impl_->client_id = opt_.client_id;
+  impl_->opt = &opt_;
   impl_->writer_listener.impl = impl_.get();
   impl_->reply_listener.impl = impl_.get();
   impl_->status_listener.impl = impl_.get();
@@ -266,40 +346,7 @@ bool Client::connected() const {
 
 bool Client::connect(double timeout_s) {
   Impl& im = *impl_;
-  if (im.participant == nullptr) {
-    dds::ParticipantOptions po = opt_.dds;
-    if (po.name == "c2g") po.name = "c2g-client-" + opt_.client_id;
-    im.participant = dds::create_participant(po, &error_);
-    if (!im.participant) return false;
-    fdds::TypeSupport treq(new msg::RequestPubSubType());
-    fdds::TypeSupport trep(new msg::ReplyPubSubType());
-    fdds::TypeSupport tst(new msg::ServerStatusPubSubType());
-    treq.register_type(im.participant);
-    trep.register_type(im.participant);
-    tst.register_type(im.participant);
-    im.req_topic = im.participant->create_topic(dds::kRequestTopic, treq.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    im.rep_topic = im.participant->create_topic(dds::kReplyTopic, trep.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    im.status_topic = im.participant->create_topic(dds::kStatusTopic, tst.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    im.pub = im.participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    im.sub = im.participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!im.req_topic || !im.rep_topic || !im.status_topic || !im.pub || !im.sub) {
-      error_ = "cannot create DDS topics";
-      return false;
-    }
-    // Every client reads every reply and keeps its own (take_replies). No content filter: Fast DDS's SQL filter
-    // needs type objects (which other vendors reject), and with a filter of our own, Fast DDS 2.9's writer-side
-    // filtering lost fragmented samples (> 64 kB) whenever another matched reader filtered them out (measured
-    // here; eProsima/Fast-DDS issue #6017).
-    fdds::TopicDescription* rep_desc = im.rep_topic;
-    // Reply reader before the request writer: a server only answers once it has matched our reader.
-    im.reply_reader = im.sub->create_datareader(rep_desc, dds::rpc_reader_qos(), &im.reply_listener);
-    im.status_reader = im.sub->create_datareader(im.status_topic, dds::status_reader_qos(), &im.status_listener);
-    im.writer = im.pub->create_datawriter(im.req_topic, dds::rpc_writer_qos(), &im.writer_listener);
-    if (!im.reply_reader || !im.status_reader || !im.writer) {
-      error_ = "cannot create DDS readers/writers";
-      return false;
-    }
-  }
+  if (im.participant == nullptr && !im.create_entities(&error_)) return false;
   std::unique_lock<std::mutex> lk(im.mu);
   auto ready = [&] {
     if (im.writer_matched == 0 || im.reader_matched == 0) return false;
@@ -332,101 +379,12 @@ std::string Client::route(const std::string& key) const {
   return impl_->route_locked(key);
 }
 
-msg::Reply Client::call(msg::Request req, double timeout_s, const std::string& route_key) {
-  Impl& im = *impl_;
-  Reply timeout_reply;
-  timeout_reply.client_id(opt_.client_id);
-  timeout_reply.kind(req.kind());
-  if (im.writer == nullptr) {
-    timeout_reply.status(WireStatus::STATUS_INTERNAL_ERROR);
-    timeout_reply.message("client is not connected (call connect() first)");
-    return timeout_reply;
-  }
-  uint64_t rid;
-  {
-    std::lock_guard<std::mutex> lk(im.mu);
-    rid = im.next_request++;
-    im.pending.emplace(rid, std::nullopt);
-  }
-  req.client_id(opt_.client_id);
-  req.request_id(rid);
-  timeout_reply.request_id(rid);
-  auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.resend_interval_s));
-  int sends = 0;
-  std::unique_lock<std::mutex> lk(im.mu);
-  while (true) {
-    req.server_id(opt_.server_id.empty() ? im.route_locked(route_key) : opt_.server_id);
-    auto until = std::min(deadline, Clock::now() + resend);
-    fdds::DataWriter* w = im.writer_for_locked(req.server_id(), lk, until);
-    lk.unlock();
-    // write() copies the sample into the writer's history; it may block while the history is full.
-    bool wrote = w->write(&req);
-    ++sends;
-    lk.lock();
-    bool got = im.cv.wait_until(lk, until, [&] { return im.pending[rid].has_value(); });
-    if (got) {
-      Reply r = std::move(*im.pending[rid]);
-      im.pending.erase(rid);
-      return r;
-    }
-    if (Clock::now() >= deadline) {
-      im.pending.erase(rid);
-      std::ostringstream os;
-      os << "no reply within " << timeout_s << " s (" << sends << " sends" << (wrote ? "" : ", last write failed")
-         << ", servers known: " << im.live_servers_locked().size() << ")";
-      timeout_reply.status(WireStatus::STATUS_TIMEOUT);
-      timeout_reply.message(os.str());
-      return timeout_reply;
-    }
-  }
-}
-
-namespace {
-msg::WorkspaceSource to_wire(const WorkspaceUpload& up) {
-  msg::WorkspaceSource s;
-  s.kind(up.kind);
-  s.name(up.name);
-  s.data(up.data);
-  s.path(up.path);
-  s.mpp(up.mpp);
-  s.threshold(up.threshold);
-  s.extrude(up.extrude);
-  s.fx(up.fx);
-  s.fy(up.fy);
-  s.cx(up.cx);
-  s.cy(up.cy);
-  s.cam_pos(up.cam_pos);
-  s.cam_rpy(up.cam_rpy);
-  s.depth_resolution(up.depth_resolution);
-  s.max_range(up.max_range);
-  s.has_base(up.has_base);
-  s.base(up.base);
-  return s;
-}
-
-LoadReply to_load_reply(const Reply& r, double rt_ms) {
-  LoadReply out;
-  out.status = r.status();
-  out.message = r.message();
-  out.workspace_id = r.workspace_id();
-  out.server_id = r.server_id();
-  out.cache_hit = r.cache_hit();
-  out.load_ms = r.load_ms();
-  out.server_ms = r.server_ms();
-  out.round_trip_ms = rt_ms;
-  return out;
-}
-}  // namespace
-
 LoadReply Client::load_workspace(const WorkspaceUpload& up, double call_timeout_s) {
   auto t0 = Clock::now();
   Request req;
   req.kind(msg::RequestKind::KIND_LOAD_WORKSPACE);
-  req.robot(up.robot);
-  req.robot_yaml(up.robot_yaml);
-  req.source(to_wire(up));
-  Reply r = call(std::move(req), call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, upload_key(up));
+  wire::put_upload(up, &req);
+  Reply r = impl_->call(std::move(req), call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, upload_key(up));
   LoadReply out = to_load_reply(r, ms_since(t0));
   if (out.status == WireStatus::STATUS_OK) {
     std::lock_guard<std::mutex> lk(impl_->mu);
@@ -442,12 +400,8 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   Request req;
   req.kind(msg::RequestKind::KIND_PLAN);
   req.workspace_id(workspace_id);
-  req.start().v(start);
-  for (const auto& g : goals) {
-    msg::Vector v;
-    v.v(g);
-    req.goals().push_back(std::move(v));
-  }
+  req.start(wire::to_wire(start));
+  for (const auto& g : goals) req.goals().push_back(wire::to_wire(g));
   req.planner(params.planner);
   req.timeout_s(params.timeout_s);
   req.smooth(params.smooth);
@@ -456,45 +410,29 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   double per_goal = params.timeout_s > 0 ? params.timeout_s : 5.0;
   double budget = params.call_timeout_s > 0 ? params.call_timeout_s
                                             : std::max(opt_.request_timeout_s, goals.size() * per_goal + 10.0);
-  Reply r = call(req, budget, workspace_id);
+  Reply r = impl_->call(req, budget, workspace_id);
   bool reloaded = false;
-  if (r.status() == WireStatus::STATUS_UNKNOWN_WORKSPACE) {
-    std::optional<WorkspaceUpload> up;
-    {
-      std::lock_guard<std::mutex> lk(impl_->mu);
-      auto it = impl_->uploads.find(workspace_id);
-      if (it != impl_->uploads.end()) up = it->second;
-    }
+  if (r.status() == msg::Status::STATUS_UNKNOWN_WORKSPACE) {
+    auto up = impl_->kept_upload(workspace_id);
     double left = budget - ms_since(t0) / 1000.0;
     if (up && left > 0) {
       LoadReply lr = load_workspace(*up, left);
       if (lr.status == WireStatus::STATUS_OK && lr.workspace_id == workspace_id) {
         reloaded = true;
         left = budget - ms_since(t0) / 1000.0;
-        if (left > 0) r = call(req, left, workspace_id);
+        if (left > 0) r = impl_->call(req, left, workspace_id);
       }
     }
   }
   PlanReply out;
-  out.status = r.status();
+  out.status = wire::from_wire(r.status());
   out.message = r.message();
   out.server_id = r.server_id();
   out.cache_hit = r.cache_hit();
   out.reloaded = reloaded;
   out.server_ms = r.server_ms();
   out.round_trip_ms = ms_since(t0);
-  for (const auto& pr : r.results()) {
-    GoalResult g;
-    g.status = pr.status();
-    g.message = pr.message();
-    g.planner = pr.planner();
-    for (const auto& w : pr.trajectory()) g.trajectory.push_back(w.v());
-    g.length = pr.length();
-    g.verified = pr.verified();
-    g.repaired = pr.repaired();
-    for (const auto& t : pr.time_ms()) g.time_ms[t.name()] = t.ms();
-    out.results.push_back(std::move(g));
-  }
+  for (const auto& pr : r.results()) out.results.push_back(wire::from_wire(pr));
   return out;
 }
 
@@ -505,23 +443,18 @@ std::future<PlanReply> Client::plan_async(const std::string& workspace_id, const
 }
 
 CMapReply Client::cmap(const std::string& workspace_id, double call_timeout_s) {
+  const double budget = call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s;
   Request req;
   req.kind(msg::RequestKind::KIND_CMAP);
   req.workspace_id(workspace_id);
-  Reply r = call(req, call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, workspace_id);
-  if (r.status() == WireStatus::STATUS_UNKNOWN_WORKSPACE) {
-    std::optional<WorkspaceUpload> up;
-    {
-      std::lock_guard<std::mutex> lk(impl_->mu);
-      auto it = impl_->uploads.find(workspace_id);
-      if (it != impl_->uploads.end()) up = it->second;
-    }
-    if (up && load_workspace(*up, call_timeout_s).status == WireStatus::STATUS_OK) {
-      r = call(req, call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, workspace_id);
-    }
+  Reply r = impl_->call(req, budget, workspace_id);
+  if (r.status() == msg::Status::STATUS_UNKNOWN_WORKSPACE) {
+    auto up = impl_->kept_upload(workspace_id);
+    if (up && load_workspace(*up, call_timeout_s).status == WireStatus::STATUS_OK)
+      r = impl_->call(req, budget, workspace_id);
   }
   CMapReply out;
-  out.status = r.status();
+  out.status = wire::from_wire(r.status());
   out.message = r.message();
   out.shape.assign(r.cmap_shape().begin(), r.cmap_shape().end());
   out.cells = r.cmap_cells();
@@ -535,7 +468,7 @@ LoadReply Client::drop_workspace(const std::string& workspace_id, double call_ti
   Request req;
   req.kind(msg::RequestKind::KIND_DROP_WORKSPACE);
   req.workspace_id(workspace_id);
-  Reply r = call(req, call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, workspace_id);
+  Reply r = impl_->call(req, call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, workspace_id);
   std::lock_guard<std::mutex> lk(impl_->mu);
   impl_->uploads.erase(workspace_id);
   return to_load_reply(r, ms_since(t0));

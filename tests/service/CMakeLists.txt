@@ -8,6 +8,14 @@ target_link_libraries(service_unit_test PRIVATE c2g_server c2g_client GTest::gte
 target_compile_options(service_unit_test PRIVATE ${C2G_WARNINGS})
 gtest_discover_tests(service_unit_test PROPERTIES LABELS service)
 
+# The planning service called in this process (no DDS): loads, ids, plans, single-flight, shutdown.
+add_executable(planning_service_test planning_service_test.cpp)
+target_link_libraries(planning_service_test PRIVATE c2g_server c2g_client GTest::gtest_main)
+target_compile_options(planning_service_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(planning_service_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
+gtest_discover_tests(planning_service_test PROPERTIES LABELS service)
+
 add_executable(service_test service_test.cpp)
 target_link_libraries(service_test PRIVATE c2g_client GTest::gtest_main)
 target_compile_options(service_test PRIVATE ${C2G_WARNINGS})

@@ -92,7 +92,7 @@ TEST_F(Service, SameUploadIsOneCacheEntryAndStatusCountsIt) {
   bool seen = false;
   for (int i = 0; i < 50 && !seen; ++i) {
     for (const auto& s : late.servers()) {
-      if (s.status.cache().size() == 2 && s.status.cache_hits() >= 1 && s.status.cache_misses() >= 2) seen = true;
+      if (s.status.cache.size() == 2 && s.status.cache_hits >= 1 && s.status.cache_misses >= 2) seen = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -160,8 +160,8 @@ TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
   EXPECT_EQ(ok.load(), kClients * kRequests);
 }
 
-// A reply of a few hundred kB (fragmented) reaches its client while other clients' readers are matched too, and
-// they drop it (Fast DDS 2.9 lost such samples when its writers filtered them: no content filters).
+// A reply of a few hundred kB (fragmented) reaches its client while other clients are connected and planning, and
+// no client receives a reply addressed to another: each client's reply reader is in its own partition.
 TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   Client other1(client_options()), other2(client_options());
   ASSERT_TRUE(other1.connect(20.0)) << other1.last_error();
@@ -181,8 +181,14 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   for (const auto& g : r.results) waypoints += g.trajectory.size();
   EXPECT_GT(waypoints * 2 * sizeof(double), 100u * 1024u);  // the reply really was large
   EXPECT_EQ(r.results.back().trajectory.back(), goals.back());
-  // The other clients saw the reply and dropped it; their own calls are unaffected.
-  EXPECT_GE(other1.foreign_replies() + other2.foreign_replies(), 1u);
+  // The other clients' own calls are answered; none of them received the large reply (or any other's).
+  for (Client* c : {&other1, &other2}) {
+    auto mine = c->plan(ws.workspace_id, {0.1, 0.2}, {goals[0]}, p);
+    EXPECT_EQ(mine.status, S::STATUS_OK) << mine.message;
+  }
+  EXPECT_EQ(other1.foreign_replies(), 0u);
+  EXPECT_EQ(other2.foreign_replies(), 0u);
+  EXPECT_EQ(client_->foreign_replies(), 0u);
 }
 
 // Workspace loads run on their own worker: warm queries of another client keep their latency during a slow load.
@@ -383,12 +389,12 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::set<std::string> cached_a, cached_b;
   for (const auto& s : other.servers()) {
-    for (const auto& e : s.status.cache())
-      (s.status.server_id() == "srv-a" ? cached_a : cached_b).insert(e.workspace_id());
+    for (const auto& e : s.status.cache)
+      (s.status.server_id == "srv-a" ? cached_a : cached_b).insert(e.workspace_id);
   }
   EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
   // Requests travel in the chosen server's partition: the other one never receives them.
-  for (const auto& s : other.servers()) EXPECT_EQ(s.status.foreign(), 0u) << s.status.server_id();
+  for (const auto& s : other.servers()) EXPECT_EQ(s.status.foreign, 0u) << s.status.server_id;
   for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
 }
 

@@ -6,10 +6,11 @@
 #include <map>
 
 #include "c2g/client/client.hpp"
-#include "c2g/client/sha256.hpp"
 #include "c2g/common/status.hpp"
+#include "c2g/protocol/content_hash.hpp"
+#include "c2g/protocol/dds.hpp"
 #include "c2g/server/config.hpp"
-#include "c2g/server/wire_status.hpp"
+#include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/workspace_cache.hpp"
 
 namespace c2g {
@@ -60,25 +61,18 @@ TEST(WorkspaceCache, OversizedEntryIsKeptAloneAndResizeEvicts) {
 TEST(WireStatus, NamesMatchTheEngine) {
   for (int i = 0; i <= static_cast<int>(Status::kInternalError); ++i) {
     auto s = static_cast<Status>(i);
-    EXPECT_STREQ(to_string(s), wire_status_name(server::to_wire(s)));
+    EXPECT_STREQ(to_string(s), wire_status_name(server::to_wire_status(s)));
+    EXPECT_EQ(server::to_engine_status(server::to_wire_status(s)), s);
   }
 }
 
+// Known SHA-256 vectors (FIPS 180-2) through OpenSSL.
 TEST(Sha256, KnownVectors) {
-  Sha256 a;
-  EXPECT_EQ(a.hex_digest(), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  Sha256 b;
-  b.update("abc");
-  EXPECT_EQ(b.hex_digest(), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  Sha256 c;  // 1,000,000 x 'a' in uneven pieces (crosses block boundaries)
-  std::string chunk(997, 'a');
-  std::size_t left = 1000000;
-  while (left > 0) {
-    std::size_t n = std::min(left, chunk.size());
-    c.update(chunk.data(), n);
-    left -= n;
-  }
-  EXPECT_EQ(c.hex_digest(), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(sha256_hex("", 0), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc", 3), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  const std::string million(1000000, 'a');
+  EXPECT_EQ(sha256_hex(million.data(), million.size()),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
 TEST(Routing, RendezvousIsStableAndBalanced) {

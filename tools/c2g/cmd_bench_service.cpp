@@ -27,6 +27,7 @@
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/plot.hpp"
+#include "c2g/server/engine_protocol.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
 
@@ -90,12 +91,10 @@ Image random_image(const RobotModel& robot, int side, std::mt19937_64& rng) {
 
 WorkspaceUpload upload_of(const Image& im, const std::string& robot_name) {
   WorkspaceUpload up;
+  static_cast<WorkspaceParams&>(up) = server::to_params(im.spec);
   up.robot = robot_name;
-  up.kind = im.spec.kind;
   up.name = im.spec.name;
   up.data = im.bytes;
-  up.mpp = im.spec.image.mpp;
-  up.extrude = im.spec.image.extrude;
   return up;
 }
 

@@ -12,6 +12,7 @@
 #include "c2g/cmap/cmap.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/planning/planning_scene.hpp"
+#include "c2g/server/engine_protocol.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "scene_options.hpp"
 
@@ -82,29 +83,13 @@ inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   std::stringstream ss;
   ss << f.rdbuf();
   up.robot_yaml = ss.str();
-  WorkspaceSpec spec = so.resolved_spec();
-  up.kind = spec.kind;
+  static_cast<WorkspaceParams&>(up) = server::to_params(so.resolved_spec());
   up.name = so.workspace;
   if (send_path) {
     up.path = so.workspace;
   } else {
     up.data = read_file_bytes(so.workspace);
   }
-  up.mpp = spec.image.mpp;
-  up.threshold = spec.image.threshold;
-  up.extrude = spec.image.extrude;
-  up.fx = spec.depth.fx;
-  up.fy = spec.depth.fy;
-  up.cx = spec.depth.cx;
-  up.cy = spec.depth.cy;
-  for (int i = 0; i < 3; ++i) {
-    up.cam_pos[i] = spec.depth.cam_pos[i];
-    up.cam_rpy[i] = spec.depth.cam_rpy[i];
-    up.base[i] = spec.base[i];
-  }
-  up.depth_resolution = spec.depth.resolution;
-  up.max_range = spec.depth.max_range;
-  up.has_base = spec.has_base;
   return up;
 }
 
@@ -121,20 +106,13 @@ inline std::string remote_load(Client& client, SceneOptions& so, const RemoteOpt
 // A server's answer to one plan, as the engine's result type (so that the tool prints it the same way).
 inline PlanResult to_plan_result(const PlanReply& r, const std::string& planner) {
   PlanResult out;
-  const GoalResult* g = r.results.empty() ? nullptr : &r.results[0];
-  WireStatus ws = g ? g->status : r.status;
-  if (!status_from_string(wire_status_name(ws), &out.status)) out.status = Status::kInternalError;
-  out.message = g ? g->message : r.message;
-  if (out.message.empty() && !g) out.message = r.message;
-  out.planner = g && !g->planner.empty() ? g->planner : planner;
-  if (g) {
-    for (const auto& q : g->trajectory)
-      out.trajectory.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
-    out.length = g->length;
-    out.verified = g->verified;
-    out.repaired = g->repaired;
-    out.time_ms = g->time_ms;
+  if (!r.results.empty()) {
+    out = server::to_plan_result(r.results[0]);
+  } else {
+    out.status = server::to_engine_status(r.status);
+    out.message = r.message;
   }
+  if (out.planner.empty()) out.planner = planner;
   out.time_ms["round_trip"] = r.round_trip_ms;
   return out;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// c2g::Client: the C++ client of the c2g planning service (DDS request/reply, docs/service.md).
+// c2g::Client: the C++ client of the c2g planning service (DDS request/reply, docs/service.md). Its API speaks
+// plain C++ types only (c2g/protocol/types.hpp); no generated wire type or Fast DDS header is needed to use it.
 //
 //   c2g::Client client;                                 // domain from C2G_DOMAIN_ID, loopback only
 //   if (!client.connect(10.0)) { std::cerr << client.last_error(); }
@@ -11,51 +12,30 @@
 // included) with a message. Requests that get no reply are re-sent with the same request id (the server answers
 // a repeat idempotently); after a server restart, a plan on a workspace the server no longer knows triggers one
 // automatic re-upload of that workspace (kept by the client) and a retry.
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <future>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "c2g/client/dds.hpp"
-#include "c2g/msg/c2g.h"
+#include "c2g/protocol/content_hash.hpp"
+#include "c2g/protocol/dds_options.hpp"
+#include "c2g/protocol/types.hpp"
 
 namespace c2g {
 
-using WireStatus = c2g::msg::Status;
-// "ok", "start_in_collision", ... (the contract names of DESIGN.md section 2).
-const char* wire_status_name(WireStatus s);
-
 struct ClientOptions {
   dds::ParticipantOptions dds;
-  std::string client_id;            // "" = random UUID-like id
+  std::string client_id;            // "" = random 96-bit hex id; no * ? [ ] (it names a DDS partition)
   std::string server_id;            // "" = route by rendezvous hashing over the live servers
   double request_timeout_s = 30.0;  // default budget of one call, resends included
-  double resend_interval_s = 2.0;   // a request without reply is sent again after this long
-  bool keep_uploads = true;         // keep uploads to re-send them after a server restart
-};
-
-// What to load. Either inline bytes (`data`) or a `path` readable by the server.
-struct WorkspaceUpload {
-  std::string robot;       // robot file name on the server (e.g. "planar2"), or
-  std::string robot_yaml;  // the robot file's text
-  std::string kind;        // image | depth | octomap | "" (guess from name)
-  std::string name;        // file name
-  std::vector<uint8_t> data;
-  std::string path;
-  double mpp = 0;  // 0 = server default
-  int threshold = 0;
-  double extrude = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  std::array<double, 3> cam_pos{0, 0, 1};
-  std::array<double, 3> cam_rpy{3.14159265358979, 0, 0};
-  double depth_resolution = 0;
-  double max_range = 0;
-  bool has_base = false;
-  std::array<double, 3> base{0, 0, 0};
+  // A request without reply is sent again after first_resend_s (plus the time its bytes take at 20 MB/s), then
+  // after twice as long each time, at most resend_interval_s apart: a reply lost by a reader that just joined
+  // is recovered quickly.
+  double first_resend_s = 0.15;
+  double resend_interval_s = 2.0;
+  bool keep_uploads = true;  // keep uploads to re-send them after a server restart
 };
 
 struct LoadReply {
@@ -75,16 +55,6 @@ struct PlanParams {
   double call_timeout_s = 0;  // whole call (0 = ClientOptions::request_timeout_s)
 };
 
-struct GoalResult {
-  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
-  std::string message;
-  std::string planner;
-  std::vector<std::vector<double>> trajectory;
-  double length = 0;
-  bool verified = false, repaired = false;
-  std::map<std::string, double> time_ms;
-};
-
 struct PlanReply {
   WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
   std::string message;
@@ -98,13 +68,13 @@ struct PlanReply {
 struct CMapReply {
   WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
   std::string message;
-  std::vector<int> shape;
-  std::vector<uint8_t> cells;
+  std::vector<int> shape;      // cells per joint
+  std::vector<uint8_t> cells;  // 1 = collision, joint 0 slowest (C order)
   std::vector<double> min, max;
 };
 
 struct ServerInfo {
-  c2g::msg::ServerStatus status;
+  ServerStatus status;
   std::chrono::steady_clock::time_point seen;
 };
 
@@ -133,13 +103,10 @@ class Client {
 
   // Servers that announced themselves recently on the status topic (newest status of each).
   std::vector<ServerInfo> servers() const;
-  // Reply samples for other clients that reached this one (0 when the servers filter for us).
+  // Reply samples for other clients that reached this one (0: servers send replies in the asker's partition).
   uint64_t foreign_replies() const;
-  // The server a key (workspace id or upload key) is routed to; "" when no server is known.
+  // The server a key (workspace id or upload_key()) is routed to; "" when no server is known.
   std::string route(const std::string& key) const;
-  // Low level: sends `req` (client_id and request_id are filled in) and waits for its reply, re-sending it
-  // after resend_interval_s; status STATUS_TIMEOUT when none came within timeout_s.
-  c2g::msg::Reply call(c2g::msg::Request req, double timeout_s, const std::string& route_key);
 
  private:
   struct Impl;
@@ -147,9 +114,5 @@ class Client {
   std::string error_;
   std::unique_ptr<Impl> impl_;
 };
-
-// Routing key of an upload: the same upload (robot, parameters, bytes or path) gives the same key in every
-// client, so all clients send it to the same server.
-std::string upload_key(const WorkspaceUpload& up);
 
 }  // namespace c2g

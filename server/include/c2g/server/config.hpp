@@ -4,22 +4,17 @@
 #include <cstddef>
 #include <string>
 
-#include "c2g/client/dds.hpp"
+#include "c2g/protocol/dds_options.hpp"
+#include "c2g/server/planning_service.hpp"
 
 namespace c2g::server {
 
-struct ServerConfig {
-  std::string id;                            // "" = <hostname>-<pid>
-  dds::ParticipantOptions dds;               // domain, loopback-only switch, Fast DDS profile, buffers
-  int workers = 0;                           // plan/cmap threads; 0 = max(2, hardware threads)
-  int load_workers = 1;                      // workspace loads run apart so they never stall warm queries
-  std::size_t cache_bytes = 512u << 20;      // bound of the workspace cache (C-maps, encodings, geometry)
-  std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
-  std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
-  bool allow_paths = true;                   // loads may name a file on the server instead of sending bytes
-  std::string default_planner = "astar";     // for requests that name none
-  double default_timeout_s = 5.0;            // planner budget when the request gives none
-  double max_timeout_s = 60.0;
+// The service's own options (planning_service.hpp) and those of the DDS adapter around it.
+struct ServerConfig : ServiceOptions {
+  std::string id;               // "" = <hostname>-<pid>
+  dds::ParticipantOptions dds;  // domain, loopback-only switch, Fast DDS profile, buffers
+  int workers = 0;              // plan/cmap threads; 0 = max(2, hardware threads)
+  int load_workers = 1;         // workspace loads run apart so they never stall warm queries
   double status_period_s = 1.0;
   double match_wait_s = 5.0;       // how long a reply waits for the client's reply reader to match
   std::size_t reply_cache = 1024;  // replies kept to answer re-sent requests idempotently

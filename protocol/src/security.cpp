@@ -1,4 +1,4 @@
-#include "c2g/client/security.hpp"
+#include "c2g/protocol/security.hpp"
 
 #include <cstdlib>
 #include <filesystem>

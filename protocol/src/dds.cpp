@@ -1,4 +1,4 @@
-#include "c2g/client/dds.hpp"
+#include "c2g/protocol/dds.hpp"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -11,7 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "c2g/client/security.hpp"
+#include "c2g/protocol/security.hpp"
 
 namespace c2g {
 namespace dds {
@@ -19,6 +19,15 @@ namespace dds {
 using namespace eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::IPLocator;
 using eprosima::fastrtps::rtps::Locator_t;
+
+bool valid_partition_id(const std::string& id) { return !id.empty() && id.find_first_of("*?[]") == std::string::npos; }
+
+bool client_of_partition(const std::string& partition, std::string* client_id) {
+  static const std::string prefix = client_partition("");
+  if (partition.compare(0, prefix.size(), prefix) != 0) return false;
+  *client_id = partition.substr(prefix.size());
+  return valid_partition_id(*client_id);
+}
 
 int resolve_domain(int flag) {
   if (flag >= 0) return flag;
@@ -31,7 +40,8 @@ int resolve_domain(int flag) {
   return static_cast<int>(v);
 }
 
-DomainParticipant* create_participant(const ParticipantOptions& opt, std::string* error) {
+DomainParticipant* create_participant(const ParticipantOptions& opt, std::string* error,
+                                      DomainParticipantListener* listener) {
   int domain = 0;
   try {
     domain = resolve_domain(opt.domain);
@@ -103,7 +113,9 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
       return nullptr;
     }
   }
-  DomainParticipant* p = factory->create_participant(static_cast<DomainId_t>(domain), qos);
+  // The listener only gets discovery callbacks (they ignore the mask): entities have listeners of their own.
+  DomainParticipant* p =
+      factory->create_participant(static_cast<DomainId_t>(domain), qos, listener, StatusMask::none());
   if (p == nullptr && error) {
     *error = "cannot create a DDS participant on domain " + std::to_string(domain);
     if (!security.empty()) *error += " with security folder " + security + " (see the Fast DDS security errors above)";

@@ -3,9 +3,12 @@
 // this machine, and the QoS of every endpoint (docs/service.md documents them for other implementations).
 #include <cstdint>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <string>
+
+#include "c2g/protocol/dds_options.hpp"
 
 namespace c2g {
 namespace dds {
@@ -17,26 +20,19 @@ constexpr const char* kStatusTopic = "c2g/status";    // c2g::msg::ServerStatus,
 // Requests routed to one server travel in that server's partition, so that only it receives them (a 10 MB upload
 // is not delivered to every server). Partition names may hold wildcards: server ids must not contain * ? [ ].
 inline std::string server_partition(const std::string& server_id) { return "c2g.server." + server_id; }
+// A c2g client's reply reader is in its own partition, where each server has a writer for it: replies reach only
+// the client that asked (docs/service.md). Client ids must not contain * ? [ ] either.
+inline std::string client_partition(const std::string& client_id) { return "c2g.client." + client_id; }
+// The client id of a client partition's name; false for any other partition.
+bool client_of_partition(const std::string& partition, std::string* client_id);
+// Non-empty, without partition wildcards.
+bool valid_partition_id(const std::string& id);
 
-struct ParticipantOptions {
-  int domain = -1;  // < 0: C2G_DOMAIN_ID or 0
-  std::string name = "c2g";
-  // Loopback only (DESIGN.md section 2). Off when an XML profile is given here or in
-  // FASTRTPS_DEFAULT_PROFILES_FILE: the profile's default participant then applies unchanged.
-  bool localhost_only = true;
-  std::string profile_file;
-  uint32_t shm_segment_bytes = 32u << 20;   // the default 512 kB made a 2 MB sample take 54 ms
-  uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
-  bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
-  // DDS Security identity folder (security.hpp); "" = C2G_SECURITY_DIR, else no security.
-  std::string security_dir;
-};
-
-// --domain value if >= 0, else C2G_DOMAIN_ID, else 0. Throws std::invalid_argument for a bad variable.
-int resolve_domain(int flag);
-
-// Creates a participant as described above; nullptr (and *error) on failure.
-eprosima::fastdds::dds::DomainParticipant* create_participant(const ParticipantOptions& opt, std::string* error);
+// Creates a participant as described above, with `listener` (discovery callbacks only) when given; nullptr (and
+// *error) on failure.
+eprosima::fastdds::dds::DomainParticipant* create_participant(
+    const ParticipantOptions& opt, std::string* error,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 // Deletes the participant's entities and the participant.
 void delete_participant(eprosima::fastdds::dds::DomainParticipant* p);
 

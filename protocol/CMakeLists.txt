@@ -1,0 +1,40 @@
+# c2g_protocol: what the client and the server share, with no engine in it: the wire types (fastddsgen runs on
+# idl/c2g.idl at build time), the protocol's plain types and their conversions both ways, the content-hash recipe
+# of workspace ids and routing keys (SHA-256 from OpenSSL's libcrypto, which Fast DDS's security plugins use
+# already), the participant factory, QoS and topic names (dds.hpp), and DDS Security (security.hpp).
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+# -replace: otherwise fastddsgen silently keeps stale files; no -typeobject: other vendors reject Fast DDS's type
+# information.
+set(C2G_IDL ${PROJECT_SOURCE_DIR}/idl/c2g.idl)
+set(C2G_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/msg)
+set(C2G_IDL_GENERATED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.cxx
+                      ${C2G_IDL_OUT}/c2gPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${C2G_IDL_GENERATED}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${C2G_IDL_OUT}
+  COMMAND ${FASTDDSGEN} -replace -d ${C2G_IDL_OUT} ${C2G_IDL}
+  DEPENDS ${C2G_IDL}
+  COMMENT "fastddsgen c2g.idl"
+  VERBATIM)
+
+add_library(c2g_protocol SHARED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2gPubSubTypes.cxx src/types.cpp src/wire.cpp
+                                src/content_hash.cpp src/dds.cpp src/security.cpp)
+add_library(c2g::protocol ALIAS c2g_protocol)
+target_include_directories(c2g_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+                                               $<INSTALL_INTERFACE:include>)
+target_link_libraries(c2g_protocol PUBLIC fastcdr fastrtps PRIVATE OpenSSL::Crypto)
+set_source_files_properties(src/types.cpp src/wire.cpp src/content_hash.cpp src/dds.cpp src/security.cpp
+                            PROPERTIES COMPILE_OPTIONS "${C2G_WARNINGS}")
+set_target_properties(c2g_protocol PROPERTIES EXPORT_NAME protocol VERSION ${PROJECT_VERSION}
+                                              SOVERSION ${PROJECT_VERSION_MAJOR})
+
+install(TARGETS c2g_protocol EXPORT c2gTargets LIBRARY DESTINATION lib COMPONENT c2g_client
+        ARCHIVE DESTINATION lib COMPONENT c2g_client RUNTIME DESTINATION bin COMPONENT c2g_client)
+install(DIRECTORY include/ DESTINATION include COMPONENT c2g_client)
+install(FILES ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.h DESTINATION include/c2g/msg COMPONENT c2g_client)
+install(FILES ${C2G_IDL} DESTINATION share/c2g/idl COMPONENT c2g_client)

@@ -1,0 +1,40 @@
+#pragma once
+// The one content-hash recipe of the protocol: workspace ids (computed by the server) and the routing keys of
+// uploads (computed by every client) hash the same canonical form of an upload, written out in docs/service.md
+// ("Workspace ids and routing keys") so that a client of any DDS vendor computes the same keys.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "c2g/protocol/types.hpp"
+
+namespace c2g {
+
+// The defaults that a zero stands for (the engine's ImageOptions and DepthOptions; a test checks they agree).
+constexpr double kDefaultMpp = 1.0 / 256.0;
+constexpr int kDefaultThreshold = 128;
+constexpr double kDefaultDepthResolution = 0.02;
+constexpr double kDefaultMaxRange = 5.0;
+
+// `kind` when given, else from the file name: .bt/.ot -> octomap, .depth.png/_depth.png -> depth, else image.
+std::string resolve_workspace_kind(const std::string& kind, const std::string& name);
+
+// What determines the workspace: the kind resolved, zeros replaced by their defaults, the fields the kind does
+// not use set to zero (image: mpp, threshold, extrude; depth: fx ... max_range; octomap: none), the base zero
+// unless has_base, and -0.0 as 0.0.
+WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& name);
+
+// "ws-" + 32 hex digits: the id of the workspace that `robot_text` (the robot file's text) and `bytes` make with
+// the canonical parameters `canon`.
+std::string workspace_id(const std::string& robot_text, const WorkspaceParams& canon,
+                         const std::vector<uint8_t>& bytes);
+
+// "up-" + 32 hex digits: the routing key of an upload (robot_yaml, or the robot name when there is no text;
+// canonical parameters; data bytes and path). The same upload gives the same key in every client.
+std::string upload_key(const WorkspaceUpload& up);
+
+// Lower-case hex SHA-256 (OpenSSL's libcrypto).
+std::string sha256_hex(const void* data, std::size_t n);
+
+}  // namespace c2g

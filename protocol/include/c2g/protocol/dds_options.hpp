@@ -1,0 +1,28 @@
+#pragma once
+// How a c2g participant is set up (plain options, no Fast DDS types: the client's public header includes this).
+// dds.hpp creates participants from them.
+#include <cstdint>
+#include <string>
+
+namespace c2g {
+namespace dds {
+
+struct ParticipantOptions {
+  int domain = -1;  // < 0: C2G_DOMAIN_ID or 0
+  std::string name = "c2g";
+  // Loopback only (docs/contract.md, "DDS defaults"). Off when an XML profile is given here or in
+  // FASTRTPS_DEFAULT_PROFILES_FILE: the profile's default participant then applies unchanged.
+  bool localhost_only = true;
+  std::string profile_file;
+  uint32_t shm_segment_bytes = 32u << 20;   // the default 512 kB made a 2 MB sample take 54 ms
+  uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
+  bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
+  // DDS Security identity folder (security.hpp); "" = C2G_SECURITY_DIR, else no security.
+  std::string security_dir;
+};
+
+// --domain value if >= 0, else C2G_DOMAIN_ID, else 0. Throws std::invalid_argument for a bad variable.
+int resolve_domain(int flag);
+
+}  // namespace dds
+}  // namespace c2g

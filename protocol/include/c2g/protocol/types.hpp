@@ -1,0 +1,88 @@
+#pragma once
+// Plain types of the c2g service protocol, with no DDS in them: the status of a reply, a workspace upload and its
+// parameters, one goal's result, a server's status. The client's public API and the server both speak these;
+// c2g/protocol/wire.hpp converts them to and from the IDL types (idl/c2g.idl). docs/service.md gives the meaning
+// of every field, docs/contract.md the statuses.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace c2g {
+
+// The contract's statuses, in the order of idl/c2g.idl's `Status` (the wire value is the enumerator's index).
+enum class WireStatus {
+  STATUS_OK,
+  STATUS_START_IN_COLLISION,
+  STATUS_GOAL_IN_COLLISION,
+  STATUS_OUT_OF_LIMITS,
+  STATUS_UNREACHABLE,
+  STATUS_NO_SOLUTION,
+  STATUS_BAD_REQUEST,
+  STATUS_UNKNOWN_WORKSPACE,
+  STATUS_TIMEOUT,
+  STATUS_INTERNAL_ERROR,
+};
+
+// "ok", "start_in_collision", ... (docs/contract.md); "internal_error" for a value outside the enum.
+const char* wire_status_name(WireStatus s);
+// Inverse of wire_status_name; false for an unknown name.
+bool wire_status_from_name(const std::string& name, WireStatus* out);
+
+// How the workspace bytes become a workspace: the fields of idl/c2g.idl's WorkspaceSource other than the bytes.
+// Zero means "the default" for mpp, threshold, depth_resolution and max_range; a field the kind does not use is
+// ignored (docs/service.md, "Workspace ids").
+struct WorkspaceParams {
+  std::string kind;                                        // image | depth | octomap | "" (guessed from the file name)
+  double mpp = 0;                                          // image: metres per pixel (0 = 1/256)
+  int threshold = 0;                                       // image: grey below this is occupied (0 = 128)
+  double extrude = 0;                                      // image under arm3: obstacle height (metres)
+  double fx = 0, fy = 0, cx = 0, cy = 0;                   // depth: pinhole intrinsics (pixels)
+  std::array<double, 3> cam_pos{0, 0, 1};                  // depth: camera position (workspace frame, metres)
+  std::array<double, 3> cam_rpy{3.141592653589793, 0, 0};  // depth: roll, pitch, yaw (radians; pi, 0, 0 looks down)
+  double depth_resolution = 0;                             // depth: OctoMap resolution (0 = 0.02 m)
+  double max_range = 0;                                    // depth: metres (0 = 5)
+  bool has_base = false;                                   // override of the robot file's base
+  std::array<double, 3> base{0, 0, 0};
+};
+
+// What to load: a robot (by name on the server, or its file's text) and a workspace (inline bytes, or a path the
+// server reads), with the parameters above.
+struct WorkspaceUpload : WorkspaceParams {
+  std::string robot;       // robot file name on the server (e.g. "planar2"), or
+  std::string robot_yaml;  // the robot file's text (wins over `robot`)
+  std::string name;        // file name (kind guessing and messages)
+  std::vector<uint8_t> data;
+  std::string path;
+};
+
+// The result of planning one goal.
+struct GoalResult {
+  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
+  std::string message;
+  std::string planner;
+  std::vector<std::vector<double>> trajectory;  // start ... goal, exactly
+  double length = 0;                            // radians
+  bool verified = false, repaired = false;
+  std::map<std::string, double> time_ms;  // "total" and phases
+};
+
+// One server's announcement on the status topic.
+struct ServerStatus {
+  struct CacheEntry {
+    std::string workspace_id, robot, description;
+    uint64_t bytes = 0, hits = 0;
+  };
+  std::string server_id, version, host;
+  uint32_t pid = 0;
+  double uptime_s = 0;
+  bool accepting = false;  // false while shutting down
+  uint32_t workers = 0;
+  uint64_t requests = 0, replies_ok = 0, replies_error = 0, duplicates = 0, foreign = 0;
+  uint64_t cache_hits = 0, cache_misses = 0, cache_evictions = 0, cache_bytes = 0, cache_capacity_bytes = 0;
+  std::vector<CacheEntry> cache;  // most recently used first
+  std::vector<std::string> robots, planners;
+};
+
+}  // namespace c2g

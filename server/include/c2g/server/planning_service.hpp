@@ -1,0 +1,116 @@
+#pragma once
+// The planning service without DDS: load / plan / cmap / drop on engine types, over a registry of workspaces
+// (content-derived ids, single-flight loads, an LRU cache bounded in bytes), robots and learned models. The DDS
+// adapter (server.hpp) turns requests into these calls; tests call them directly. Thread-safe.
+#include <atomic>
+#include <cstddef>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "c2g/cmap/cmap.hpp"
+#include "c2g/common/status.hpp"
+#include "c2g/planning/planning_scene.hpp"
+#include "c2g/protocol/types.hpp"
+#include "c2g/server/workspace_cache.hpp"
+
+namespace c2g {
+class LearnedModel;
+class RobotModel;
+}  // namespace c2g
+
+namespace c2g::server {
+
+struct ServiceOptions {
+  std::size_t cache_bytes = 512u << 20;      // bound of the workspace cache (C-maps, encodings, geometry)
+  std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
+  std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
+  bool allow_paths = true;                   // loads may name a file on the server instead of sending bytes
+  std::string default_planner = "astar";     // for requests that name none
+  double default_timeout_s = 5.0;            // planner budget when the request gives none
+  double max_timeout_s = 60.0;               // upper bound of a request's planner budget
+};
+
+struct LoadOutcome {
+  Status status = Status::kInternalError;
+  std::string message;
+  std::string workspace_id;  // set as soon as the upload is read, also when the load then fails
+  bool cache_hit = false;    // already loaded (or loaded by a concurrent request for the same workspace)
+  double load_ms = 0;
+};
+
+struct PlanQuery {
+  std::string workspace_id;
+  Config start;
+  std::vector<Config> goals;  // one result each, same order
+  std::string planner;        // "" = ServiceOptions::default_planner
+  double timeout_s = 0;       // per goal; 0 = default_timeout_s; bounded by max_timeout_s
+  bool smooth = true;
+  unsigned seed = 1;
+};
+
+struct PlanOutcome {
+  Status status = Status::kInternalError;  // ok when every goal was planned, else the first failing goal's status
+  std::string message;
+  bool cache_hit = false;
+  std::vector<PlanResult> results;
+};
+
+struct CMapOutcome {
+  Status status = Status::kInternalError;
+  std::string message;
+  CMap cmap;  // the centre-state C-map
+};
+
+class PlanningService {
+ public:
+  // `name` identifies this service in messages (the server id).
+  PlanningService(ServiceOptions opt, std::string name);
+  ~PlanningService();
+  PlanningService(const PlanningService&) = delete;
+  PlanningService& operator=(const PlanningService&) = delete;
+
+  // Reads the robot and the workspace, derives the workspace id (c2g/protocol/content_hash.hpp) and builds the
+  // scene and its C-map once; concurrent loads of one workspace wait for the first.
+  LoadOutcome load(const WorkspaceUpload& up);
+  PlanOutcome plan(const PlanQuery& q);
+  CMapOutcome cmap(const std::string& workspace_id);
+  // kOk, or kUnknownWorkspace when it was not loaded.
+  Status drop(const std::string& workspace_id);
+
+  // From now on plan() answers the goals it has not started with kTimeout ("shutting down"). Irreversible.
+  void shutdown();
+
+  CacheStats cache_stats() const;
+  std::vector<std::string> robot_names() const;  // <robots_dir>/*.yaml, sorted
+  std::string robot_list() const;                // the same, comma-separated
+  const ServiceOptions& options() const { return opt_; }
+
+ private:
+  struct Loaded;
+  std::string robot_text(const std::string& name);
+  std::string own_robot_name(const std::string& text);
+  std::shared_ptr<const LearnedModel> model_for(const std::string& robot_name, const RobotModel& robot);
+  LoadOutcome build(const std::string& id, const std::string& robot_name, const std::string& text,
+                    const std::vector<uint8_t>& bytes, const WorkspaceParams& canon, const std::string& name,
+                    std::shared_ptr<CachedWorkspace>* entry);
+  std::shared_ptr<CachedWorkspace> lookup(const std::string& id, Status* status, std::string* message);
+
+  const ServiceOptions opt_;
+  const std::string name_;
+  WorkspaceCache cache_;
+  std::atomic<bool> shutting_down_{false};
+
+  // Loads in flight by workspace id: later uploads of the same workspace wait for the first one's outcome.
+  std::mutex loading_mu_;
+  std::map<std::string, std::shared_future<std::shared_ptr<Loaded>>> loading_;
+
+  std::mutex robots_mu_;
+  std::map<std::string, std::string> robot_texts_;
+  std::map<std::string, std::shared_ptr<const LearnedModel>> models_;  // null = none or failed to load
+};
+
+}  // namespace c2g::server

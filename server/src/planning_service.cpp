@@ -1,0 +1,284 @@
+#include "c2g/server/planning_service.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "c2g/learning/learned_model.hpp"
+#include "c2g/protocol/content_hash.hpp"
+#include "c2g/robot/robot_model.hpp"
+#include "c2g/server/engine_protocol.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+
+namespace c2g::server {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+bool valid_robot_name(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
+}
+
+}  // namespace
+
+// The outcome of one load, shared with the concurrent requests for the same workspace.
+struct PlanningService::Loaded {
+  LoadOutcome outcome;
+  std::shared_ptr<CachedWorkspace> entry;
+};
+
+PlanningService::PlanningService(ServiceOptions opt, std::string name)
+    : opt_(std::move(opt)), name_(std::move(name)), cache_(opt_.cache_bytes) {}
+
+PlanningService::~PlanningService() = default;
+
+void PlanningService::shutdown() { shutting_down_ = true; }
+
+std::vector<std::string> PlanningService::robot_names() const {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(opt_.robots_dir, ec)) {
+    if (e.path().extension() == ".yaml") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string PlanningService::robot_list() const {
+  std::string out;
+  for (const auto& n : robot_names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+CacheStats PlanningService::cache_stats() const { return cache_.stats(); }
+
+// Robot file text by name; throws InputError.
+std::string PlanningService::robot_text(const std::string& name) {
+  std::lock_guard<std::mutex> lk(robots_mu_);
+  auto it = robot_texts_.find(name);
+  if (it != robot_texts_.end()) return it->second;
+  if (!valid_robot_name(name)) throw InputError("bad robot name '" + name + "' (letters, digits, _ and - only)");
+  fs::path p = fs::path(opt_.robots_dir) / (name + ".yaml");
+  std::ifstream f(p);
+  if (!f) throw InputError("unknown robot '" + name + "' (no " + p.string() + "; have: " + robot_list() + ")");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  robot_texts_[name] = ss.str();
+  return ss.str();
+}
+
+// A robot sent as text that equals one of our robot files is that robot (and gets its learned model).
+std::string PlanningService::own_robot_name(const std::string& text) {
+  for (const auto& n : robot_names()) {
+    try {
+      if (robot_text(n) == text) return n;
+    } catch (const InputError&) {
+    }
+  }
+  return "inline";
+}
+
+std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string& robot_name, const RobotModel& robot) {
+  std::lock_guard<std::mutex> lk(robots_mu_);
+  auto it = models_.find(robot_name);
+  if (it != models_.end()) return it->second;
+  std::shared_ptr<const LearnedModel> m;
+  fs::path dir = fs::path(opt_.models_dir) / robot_name;
+  if (robot_name != "inline" && fs::is_directory(dir)) {
+    try {
+      m = LearnedModel::load(dir.string(), robot);
+      spdlog::info("learned model for {}: {}", robot_name, m->description());
+    } catch (const std::exception& e) {
+      spdlog::warn("no learned model for {}: {}", robot_name, e.what());
+    }
+  }
+  models_[robot_name] = m;
+  return m;
+}
+
+LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
+  const auto t0 = Clock::now();
+  LoadOutcome out;
+  std::string robot_name, text, name;
+  std::vector<uint8_t> from_path;
+  const std::vector<uint8_t>* bytes = &up.data;
+  WorkspaceParams canon;
+  try {
+    robot_name = up.robot_yaml.empty() ? up.robot : own_robot_name(up.robot_yaml);
+    text = up.robot_yaml.empty() ? robot_text(up.robot) : up.robot_yaml;
+    if (up.data.empty()) {
+      if (up.path.empty()) throw InputError("no workspace: give data bytes or a path");
+      if (!opt_.allow_paths) throw InputError("this server does not read paths (allow_paths: false): send bytes");
+      from_path = read_file_bytes(up.path);
+      bytes = &from_path;
+    }
+    name = !up.name.empty() ? up.name : up.path;
+    canon = canonical_params(up, name);
+  } catch (const InputError& e) {
+    out.status = Status::kBadRequest;
+    out.message = e.what();
+    return out;
+  }
+  out.workspace_id = workspace_id(text, canon, *bytes);
+  if (cache_.get(out.workspace_id)) {
+    out.status = Status::kOk;
+    out.cache_hit = true;
+    out.load_ms = ms_since(t0);
+    return out;
+  }
+  // One load per id at a time; later uploads of the same workspace wait for its outcome.
+  std::promise<std::shared_ptr<Loaded>> promise;
+  std::shared_future<std::shared_ptr<Loaded>> pending;
+  {
+    std::lock_guard<std::mutex> lk(loading_mu_);
+    auto it = loading_.find(out.workspace_id);
+    if (it != loading_.end()) {
+      pending = it->second;
+    } else {
+      loading_[out.workspace_id] = promise.get_future().share();
+    }
+  }
+  if (pending.valid()) {
+    const auto first = pending.get();
+    out.status = first->outcome.status;
+    out.message = first->outcome.message;
+    out.cache_hit = first->entry != nullptr;
+    out.load_ms = ms_since(t0);
+    return out;
+  }
+  auto loaded = std::make_shared<Loaded>();
+  loaded->outcome = build(out.workspace_id, robot_name, text, *bytes, canon, name, &loaded->entry);
+  promise.set_value(loaded);
+  {
+    std::lock_guard<std::mutex> lk(loading_mu_);
+    loading_.erase(out.workspace_id);
+  }
+  out.status = loaded->outcome.status;
+  out.message = loaded->outcome.message;
+  out.load_ms = ms_since(t0);
+  return out;
+}
+
+LoadOutcome PlanningService::build(const std::string& id, const std::string& robot_name, const std::string& text,
+                                   const std::vector<uint8_t>& bytes, const WorkspaceParams& canon,
+                                   const std::string& name, std::shared_ptr<CachedWorkspace>* entry) {
+  const auto t0 = Clock::now();
+  LoadOutcome out;
+  try {
+    const WorkspaceSpec spec = to_spec(canon, name);
+    std::shared_ptr<RobotModel> robot = parse_robot_yaml(text, robot_name);
+    Workspace ws = load_workspace(bytes, *robot, spec);
+    auto scene = std::make_shared<PlanningScene>(robot, std::move(ws));
+    scene->cmap();  // the first plan should not pay for it
+    if (auto m = model_for(robot_name, *robot)) scene->set_model(m);
+    auto e = std::make_shared<CachedWorkspace>();
+    e->id = id;
+    e->robot = robot_name;
+    e->description = spec.kind + " " + spec.name;
+    e->scene = scene;
+    e->bytes = scene->memory_bytes();
+    for (const auto& ev : cache_.put(e)) spdlog::info("cache: evicted {}", ev);
+    *entry = e;
+    out.status = Status::kOk;
+    spdlog::info("loaded {} ({}, robot {}, {} bytes in, {:.1f} MB cached) in {:.1f} ms", id, e->description, robot_name,
+                 bytes.size(), e->bytes / 1048576.0, ms_since(t0));
+  } catch (const InputError& e) {
+    out.status = Status::kBadRequest;
+    out.message = e.what();
+  } catch (const std::bad_alloc&) {
+    out.status = Status::kInternalError;
+    out.message = "out of memory while loading the workspace";
+  } catch (const std::exception& e) {
+    out.status = Status::kInternalError;
+    out.message = std::string("workspace load failed: ") + e.what();
+  }
+  return out;
+}
+
+std::shared_ptr<CachedWorkspace> PlanningService::lookup(const std::string& id, Status* status, std::string* message) {
+  auto entry = cache_.get(id);
+  if (!entry) {
+    *status = Status::kUnknownWorkspace;
+    *message = "workspace '" + id + "' is not loaded on server " + name_ +
+               " (never loaded, evicted, or the server restarted): load it again";
+  }
+  return entry;
+}
+
+PlanOutcome PlanningService::plan(const PlanQuery& q) {
+  PlanOutcome out;
+  if (q.goals.empty()) {
+    out.status = Status::kBadRequest;
+    out.message = "no goal given";
+    return out;
+  }
+  if (!std::isfinite(q.timeout_s) || q.timeout_s < 0) {
+    out.status = Status::kBadRequest;
+    out.message = "timeout_s must be a finite number >= 0";
+    return out;
+  }
+  auto entry = lookup(q.workspace_id, &out.status, &out.message);
+  if (!entry) return out;
+  out.cache_hit = true;
+  PlanRequest pr;
+  pr.start = q.start;
+  pr.planner = q.planner.empty() ? opt_.default_planner : q.planner;
+  pr.options.timeout_s = q.timeout_s > 0 ? std::min(q.timeout_s, opt_.max_timeout_s) : opt_.default_timeout_s;
+  pr.options.smooth = q.smooth;
+  pr.options.seed = q.seed;
+  std::size_t failed = 0;
+  out.status = Status::kOk;
+  std::string first_message;
+  for (const auto& g : q.goals) {
+    PlanResult res;
+    if (shutting_down_) {
+      res.status = Status::kInternalError;
+      res.message = "server " + name_ + " is shutting down: goal not planned";
+    } else {
+      pr.goal = g;
+      res = entry->scene->plan(pr);
+    }
+    if (res.planner.empty()) res.planner = pr.planner;
+    if (res.status != Status::kOk && failed++ == 0) {
+      out.status = res.status;
+      first_message = res.message;
+    }
+    out.results.push_back(std::move(res));
+  }
+  // Planning may have computed a learned encoding: keep the cache bound honest.
+  for (const auto& ev : cache_.resize(entry->id, entry->scene->memory_bytes())) spdlog::info("cache: evicted {}", ev);
+  if (failed == 1 && q.goals.size() == 1) {
+    out.message = first_message;
+  } else if (failed > 0) {
+    out.message =
+        std::to_string(failed) + " of " + std::to_string(q.goals.size()) + " goals failed; first: " + first_message;
+  }
+  return out;
+}
+
+CMapOutcome PlanningService::cmap(const std::string& workspace_id) {
+  CMapOutcome out;
+  auto entry = lookup(workspace_id, &out.status, &out.message);
+  if (!entry) return out;
+  out.cmap = entry->scene->cmap();
+  out.status = Status::kOk;
+  return out;
+}
+
+Status PlanningService::drop(const std::string& workspace_id) {
+  return cache_.erase(workspace_id) ? Status::kOk : Status::kUnknownWorkspace;
+}
+
+}  // namespace c2g::server

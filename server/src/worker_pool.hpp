@@ -1,0 +1,73 @@
+#pragma once
+// A fixed pool of threads taking jobs from one queue. stop() does not run what is still queued: it calls each
+// queued job's `cancel` instead (the server answers those requests "shutting down"), then waits for the running
+// jobs and joins.
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace c2g::server {
+
+class WorkerPool {
+ public:
+  struct Job {
+    std::function<void()> run, cancel;
+  };
+
+  void start(int n) {
+    for (int i = 0; i < n; ++i) threads_.emplace_back([this] { loop(); });
+  }
+  // False (and the job's cancel runs here) once stop() has begun.
+  bool push(Job job) {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      if (!stopping_) {
+        jobs_.push_back(std::move(job));
+        cv_.notify_one();
+        return true;
+      }
+    }
+    if (job.cancel) job.cancel();
+    return false;
+  }
+  void stop() {
+    std::deque<Job> left;
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      stopping_ = true;
+      left.swap(jobs_);
+    }
+    cv_.notify_all();
+    for (auto& j : left) {
+      if (j.cancel) j.cancel();
+    }
+    for (auto& t : threads_) t.join();
+    threads_.clear();
+  }
+  std::size_t threads() const { return threads_.size(); }
+
+ private:
+  void loop() {
+    while (true) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lk(mu_);
+        cv_.wait(lk, [&] { return stopping_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      job.run();
+    }
+  }
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<Job> jobs_;
+  std::vector<std::thread> threads_;
+  bool stopping_ = false;
+};
+
+}  // namespace c2g::server

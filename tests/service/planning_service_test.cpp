@@ -1,0 +1,276 @@
+// The planning service without DDS (server/planning_service.hpp): loads, ids, plans, C-maps, drops, single-flight
+// loads and shutdown, called in this process; plus the protocol's canonical form of an upload.
+#include "c2g/server/planning_service.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "c2g/protocol/content_hash.hpp"
+#include "c2g/protocol/wire.hpp"
+#include "c2g/server/engine_protocol.hpp"
+#include "c2g/workspace/workspace_source.hpp"
+#include "service_test_util.hpp"
+
+namespace c2g::test {
+namespace {
+
+using server::PlanningService;
+using server::PlanQuery;
+using server::ServiceOptions;
+constexpr double kPi = 3.14;  // below the joint limit 3.14159265
+
+ServiceOptions options() {
+  ServiceOptions o;
+  o.robots_dir = C2G_SOURCE_DIR "/models/robots";
+  o.models_dir = "/nonexistent";  // astar only: no learned model to load
+  return o;
+}
+
+// 256 x 256 white picture with a black box where planar2 at q = (0, 0) lies (as in service_test.cpp).
+WorkspaceUpload box_upload() {
+  WorkspaceUpload up;
+  up.robot = "planar2";
+  up.name = "box.pgm";
+  up.data = pgm_image(256, 0, 0, 1);
+  const std::size_t header = up.data.size() - 256 * 256;
+  for (int r = 118; r < 138; ++r) {
+    for (int c = 225; c < 250; ++c) up.data[header + r * 256 + c] = 0;
+  }
+  return up;
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+PlanQuery query(const std::string& id, Config start, std::vector<Config> goals) {
+  PlanQuery q;
+  q.workspace_id = id;
+  q.start = std::move(start);
+  q.goals = std::move(goals);
+  return q;
+}
+
+Config q2(double a, double b) { return Config((Eigen::VectorXd(2) << a, b).finished()); }
+
+TEST(PlanningService, LoadPlanCMapDrop) {
+  PlanningService svc(options(), "unit");
+  auto ws = svc.load(box_upload());
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  EXPECT_EQ(ws.workspace_id.rfind("ws-", 0), 0u);
+  EXPECT_EQ(ws.workspace_id.size(), 3u + 32u);
+  EXPECT_FALSE(ws.cache_hit);
+  EXPECT_TRUE(svc.load(box_upload()).cache_hit);
+
+  auto p = svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0.3)}));
+  ASSERT_EQ(p.status, Status::kOk) << p.message;
+  ASSERT_EQ(p.results.size(), 1u);
+  EXPECT_TRUE(p.results[0].verified);
+  EXPECT_EQ(p.results[0].planner, "astar");  // the default planner
+  EXPECT_EQ(p.results[0].trajectory.back(), q2(kPi, 0.3));
+
+  auto c = svc.cmap(ws.workspace_id);
+  ASSERT_EQ(c.status, Status::kOk) << c.message;
+  ASSERT_EQ(c.cmap.n, (std::vector<int>{64, 64}));
+  EXPECT_EQ(c.cmap.cells[32 * 64 + 32], 1);  // q = (0, 0) lies in the box
+  EXPECT_EQ(c.cmap.cells[48 * 64 + 32], 0);  // arm straight up is free
+
+  EXPECT_EQ(svc.drop(ws.workspace_id), Status::kOk);
+  EXPECT_EQ(svc.drop(ws.workspace_id), Status::kUnknownWorkspace);
+  p = svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0.3)}));
+  EXPECT_EQ(p.status, Status::kUnknownWorkspace);
+  EXPECT_NE(p.message.find("not loaded on server unit"), std::string::npos) << p.message;
+  EXPECT_EQ(svc.cmap(ws.workspace_id).status, Status::kUnknownWorkspace);
+}
+
+// The case: one image uploaded by the tool (robot file text, every field filled from the engine's
+// defaults), by the C++ client with default fields (robot by name, zeros) and by a wire request with zeros in
+// every field the image does not use (cam_pos and cam_rpy too) is one workspace.
+TEST(PlanningService, OneImageOneIdFromEveryClient) {
+  PlanningService svc(options(), "unit");
+  const WorkspaceUpload client = box_upload();
+
+  WorkspaceUpload tool;
+  tool.robot_yaml = file_text(C2G_SOURCE_DIR "/models/robots/planar2.yaml");
+  static_cast<WorkspaceParams&>(tool) = server::to_params(WorkspaceSpec{});  // what `c2g load` sends by default
+  tool.name = "/some/dir/box.pgm";
+  tool.data = client.data;
+  ASSERT_EQ(tool.mpp, 1.0 / 256.0);
+  ASSERT_EQ(tool.depth_resolution, 0.02);
+
+  msg::Request zeros;  // every number 0, as a client of another vendor may send it
+  zeros.kind(msg::RequestKind::KIND_LOAD_WORKSPACE);
+  zeros.robot("planar2");
+  zeros.source().kind("image");
+  zeros.source().data(client.data);
+
+  const auto a = svc.load(client);
+  const auto b = svc.load(tool);
+  const auto c = svc.load(wire::upload_of(std::move(zeros)));
+  ASSERT_EQ(a.status, Status::kOk) << a.message;
+  ASSERT_EQ(b.status, Status::kOk) << b.message;
+  ASSERT_EQ(c.status, Status::kOk) << c.message;
+  EXPECT_EQ(b.workspace_id, a.workspace_id);
+  EXPECT_EQ(c.workspace_id, a.workspace_id);
+  EXPECT_TRUE(b.cache_hit);
+  EXPECT_TRUE(c.cache_hit);
+  EXPECT_EQ(svc.cache_stats().entries.size(), 1u);
+
+  // What changes the workspace changes the id; what the image kind does not use does not.
+  WorkspaceUpload finer = client;
+  finer.mpp = 1.0 / 512.0;
+  EXPECT_NE(svc.load(finer).workspace_id, a.workspace_id);
+  WorkspaceUpload depth_fields = client;
+  depth_fields.fx = 500;
+  depth_fields.cam_pos = {1, 2, 3};
+  depth_fields.max_range = 2;
+  EXPECT_EQ(svc.load(depth_fields).workspace_id, a.workspace_id);
+  WorkspaceUpload based = client;
+  based.base = {0.1, 0.2, 0};  // ignored without has_base
+  EXPECT_EQ(svc.load(based).workspace_id, a.workspace_id);
+  based.has_base = true;
+  EXPECT_NE(svc.load(based).workspace_id, a.workspace_id);
+}
+
+TEST(PlanningService, ConcurrentLoadsOfOneWorkspaceLoadItOnce) {
+  PlanningService svc(options(), "unit");
+  const WorkspaceUpload up = planar_upload(21);
+  constexpr int kThreads = 6;
+  std::vector<server::LoadOutcome> out(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i) threads.emplace_back([&, i] { out[i] = svc.load(up); });
+  for (auto& t : threads) t.join();
+  int built = 0;
+  for (const auto& o : out) {
+    ASSERT_EQ(o.status, Status::kOk) << o.message;
+    EXPECT_EQ(o.workspace_id, out[0].workspace_id);
+    built += o.cache_hit ? 0 : 1;
+  }
+  EXPECT_EQ(built, 1);  // the others waited for the first load or found it cached
+  EXPECT_EQ(svc.cache_stats().entries.size(), 1u);
+}
+
+TEST(PlanningService, BadLoadsNameTheProblem) {
+  ServiceOptions o = options();
+  o.allow_paths = false;
+  PlanningService svc(o, "unit");
+  WorkspaceUpload up = box_upload();
+  up.robot = "../etc/passwd";
+  EXPECT_EQ(svc.load(up).status, Status::kBadRequest);
+  up.robot = "no_such_robot";
+  auto r = svc.load(up);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("planar2"), std::string::npos) << r.message;  // lists the robots it has
+  up = box_upload();
+  up.data.clear();
+  r = svc.load(up);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("no workspace"), std::string::npos) << r.message;
+  up.path = C2G_SOURCE_DIR "/models/robots/planar2.yaml";
+  r = svc.load(up);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("allow_paths"), std::string::npos) << r.message;
+  up = box_upload();
+  up.data = std::vector<uint8_t>(1000, 0x42);
+  r = svc.load(up);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_TRUE(svc.cache_stats().entries.empty());
+}
+
+TEST(PlanningService, PlanRequestsAreCheckedAndSummarised) {
+  ServiceOptions o = options();
+  o.max_timeout_s = 0.5;
+  PlanningService svc(o, "unit");
+  const auto ws = svc.load(box_upload());
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  EXPECT_EQ(svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {})).status, Status::kBadRequest);
+  PlanQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0)});
+  q.timeout_s = -1;
+  EXPECT_EQ(svc.plan(q).status, Status::kBadRequest);
+  q.timeout_s = std::nan("");
+  EXPECT_EQ(svc.plan(q).status, Status::kBadRequest);
+  q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0), q2(-kPi / 2, 0), q2(0, 0), q2(2.0, -1.0)});
+  const auto r = svc.plan(q);
+  ASSERT_EQ(r.results.size(), 4u);
+  EXPECT_EQ(r.results[2].status, Status::kGoalInCollision);
+  EXPECT_EQ(r.status, Status::kGoalInCollision);  // the first failing goal
+  EXPECT_NE(r.message.find("1 of 4 goals failed"), std::string::npos) << r.message;
+  for (int i : {0, 1, 3}) EXPECT_EQ(r.results[i].status, Status::kOk) << i << ": " << r.results[i].message;
+  q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0)});
+  q.planner = "no-such-planner";
+  EXPECT_EQ(svc.plan(q).status, Status::kBadRequest);
+}
+
+TEST(PlanningService, CacheBoundEvictsTheLeastRecent) {
+  ServiceOptions o = options();
+  o.cache_bytes = 1;  // every workspace is larger: only the last one loaded stays
+  PlanningService svc(o, "unit");
+  const auto a = svc.load(planar_upload(31));
+  const auto b = svc.load(planar_upload(32));
+  ASSERT_EQ(a.status, Status::kOk) << a.message;
+  ASSERT_EQ(b.status, Status::kOk) << b.message;
+  EXPECT_EQ(svc.plan(query(a.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0)})).status, Status::kUnknownWorkspace);
+  EXPECT_EQ(svc.plan(query(b.workspace_id, q2(kPi / 2, 0), {q2(kPi / 2 + 0.2, 0.1)})).status, Status::kOk);
+  EXPECT_EQ(svc.cache_stats().evictions, 1u);
+}
+
+TEST(PlanningService, ShutdownStopsTheGoalsNotStarted) {
+  PlanningService svc(options(), "unit");
+  const auto ws = svc.load(box_upload());
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  svc.shutdown();
+  const auto r = svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0), q2(-kPi / 2, 0)}));
+  ASSERT_EQ(r.results.size(), 2u);
+  for (const auto& g : r.results) {
+    EXPECT_EQ(g.status, Status::kInternalError);
+    EXPECT_NE(g.message.find("shutting down"), std::string::npos) << g.message;
+  }
+  EXPECT_NE(r.status, Status::kOk);
+}
+
+// The zeros of the wire stand for the engine's defaults.
+TEST(Protocol, DefaultsAreTheEngines) {
+  const WorkspaceSpec engine;
+  EXPECT_EQ(kDefaultMpp, engine.image.mpp);
+  EXPECT_EQ(kDefaultThreshold, engine.image.threshold);
+  EXPECT_EQ(kDefaultDepthResolution, engine.depth.resolution);
+  EXPECT_EQ(kDefaultMaxRange, engine.depth.max_range);
+  const WorkspaceParams client;  // the C++ client's defaults for the camera are the engine's
+  EXPECT_EQ(server::to_spec(client, "x").depth.cam_pos, engine.depth.cam_pos);
+  EXPECT_EQ(server::to_spec(client, "x").depth.cam_rpy, engine.depth.cam_rpy);
+}
+
+TEST(Protocol, KindGuessAgreesWithTheEngine) {
+  for (const char* name : {"a.bt", "b.OT", "c.depth.png", "d_depth.PNG", "e.png", "f.pgm", "", "g.bt.png"})
+    EXPECT_EQ(resolve_workspace_kind("", name), guess_workspace_kind(name)) << name;
+  EXPECT_EQ(resolve_workspace_kind("depth", "a.bt"), "depth");
+}
+
+TEST(Protocol, CanonicalParamsKeepWhatTheKindUses) {
+  WorkspaceParams p;
+  p.kind = "depth";
+  p.mpp = 0.5;
+  p.fx = 300;
+  p.cam_pos = {-0.0, 1, 2};
+  const WorkspaceParams c = canonical_params(p, "x");
+  EXPECT_EQ(c.mpp, 0.0);
+  EXPECT_EQ(c.fx, 300.0);
+  EXPECT_EQ(c.depth_resolution, kDefaultDepthResolution);
+  EXPECT_FALSE(std::signbit(c.cam_pos[0]));
+  const WorkspaceParams o = canonical_params(p, "scan.bt"), oc = canonical_params(WorkspaceParams{}, "scan.bt");
+  EXPECT_EQ(o.kind, "depth");  // the kind given wins over the name
+  EXPECT_EQ(oc.kind, "octomap");
+  EXPECT_EQ(oc.fx + oc.mpp + oc.cam_pos[2] + oc.cam_rpy[0], 0.0);  // an OctoMap uses no parameter
+}
+
+}  // namespace
+}  // namespace c2g::test
