@@ -1,6 +1,7 @@
 #include "c2g/robot/arms.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace c2g {
 
@@ -71,6 +72,19 @@ std::vector<double> PlanarArm::lever_arms() const {
   return arms;
 }
 
+std::vector<std::vector<double>> PlanarArm::body_lever_arms() const {
+  // Joint j swings link i (i >= j) about a point at most sum_{k=j..i} length_k from link i's far end.
+  std::vector<std::vector<double>> arms(links_.size(), std::vector<double>(links_.size(), 0.0));
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    for (std::size_t j = 0; j <= i; ++j)
+      for (std::size_t k = j; k <= i; ++k) arms[i][j] += links_[k].length;
+  return arms;
+}
+
+void PlanarArm::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = std::numeric_limits<double>::infinity();
+}
+
 void PlanarArm::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
   double reach = 0, rmax = 0;
   for (const auto& l : links_) {
@@ -105,6 +119,21 @@ bool Arm3::self_or_table_collision(const Config& q) const {
   }
   const double r = b[0].radius + b[2].radius;
   return segment_segment_dist2(b[0].a, b[0].b, b[2].a, b[2].b) < r * r;
+}
+
+std::vector<std::vector<double>> Arm3::body_lever_arms() const {
+  // The column stands on the yaw axis and does not move. Link 1 hangs from the shoulder, which is on the yaw axis:
+  // its points are at most l1 from both the yaw axis and the shoulder pitch axis. Link 2's points are at most
+  // l1 + l2 from those and l2 from the elbow.
+  const double l1 = links_[0].length, l2 = links_[1].length;
+  return {{0, 0, 0}, {l1, l1, 0}, {l1 + l2, l1 + l2, l2}};
+}
+
+void Arm3::internal_clearances(const std::vector<Capsule>& b, double* out) const {
+  out[0] = std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= 2; ++i) out[i] = std::min(b[i].a.z(), b[i].b.z()) - b[i].radius - table_z_;
+  const double r = b[0].radius + b[2].radius;
+  out[2] = std::min(out[2], std::sqrt(segment_segment_dist2(b[0].a, b[0].b, b[2].a, b[2].b)) - r);
 }
 
 std::vector<double> Arm3::lever_arms() const {

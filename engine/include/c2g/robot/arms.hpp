@@ -15,6 +15,8 @@ class PlanarArm : public RobotModel {
   std::vector<int> body_joint_prefix() const override;
   bool self_or_table_collision(const Config&) const override { return false; }
   std::vector<double> lever_arms() const override;
+  std::vector<std::vector<double>> body_lever_arms() const override;
+  void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
   Eigen::Vector3d base() const override { return {base_.x(), base_.y(), 0.0}; }
   void set_base(const Eigen::Vector3d& b) override { base_ = b.head<2>(); }
@@ -39,6 +41,8 @@ class Arm3 : public RobotModel {
   std::vector<int> body_joint_prefix() const override { return {0, 2, 3}; }
   bool self_or_table_collision(const Config& q) const override;
   std::vector<double> lever_arms() const override;
+  std::vector<std::vector<double>> body_lever_arms() const override;
+  void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
   Eigen::Vector3d base() const override { return base_; }
   void set_base(const Eigen::Vector3d& b) override { base_ = b; }

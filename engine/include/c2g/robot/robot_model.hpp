@@ -37,6 +37,14 @@ class RobotModel {
   virtual bool self_or_table_collision(const Config& q) const = 0;
   // Upper bound of how far (metres) any body point moves per radian of joint j (used to size checks).
   virtual std::vector<double> lever_arms() const = 0;
+  // [body][joint]: upper bound of how far (metres) a point on body i's axis moves per radian of joint j. A body whose
+  // axis clears everything by c stays free while sum_j arms[i][j] |dq_j| < c (certified checks, DESIGN 3.1).
+  // The default uses lever_arms() for every body.
+  virtual std::vector<std::vector<double>> body_lever_arms() const;
+  // Signed clearance (metres) of each body from the table plane and from the robot's other bodies, for the bodies of
+  // one configuration (negative: penetration depth); +infinity where a body has no such constraint.
+  // The default, 0 for every body, proves nothing either way: checks then fall back to self_or_table_collision().
+  virtual void internal_clearances(const std::vector<Capsule>& bodies, double* out) const;
   // Axis-aligned box that contains every body at every configuration (crop region for big workspaces).
   virtual void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const = 0;
   // Base position; workspace sources may override it (robot standing elsewhere in a scan).

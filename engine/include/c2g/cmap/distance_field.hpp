@@ -1,0 +1,39 @@
+#pragma once
+// Exact Euclidean distances of a workspace grid (DESIGN.md section 3.1): for every voxel centre, the distance to the
+// nearest occupied box and, for occupied voxels, the distance to the nearest free point (free voxels and everything
+// outside the grid). Distances are to the boxes themselves, not to their centres, so the bounds below lose nothing to
+// voxel size beyond the offset of a query point from its voxel's centre. Both fields are 1-Lipschitz.
+#include <Eigen/Core>
+#include <vector>
+
+#include "c2g/workspace/workspace.hpp"
+
+namespace c2g {
+
+class DistanceField {
+ public:
+  explicit DistanceField(const Workspace& ws);
+
+  // Lower bound of the distance (metres) from x to the nearest occupied box; 0 where x may be inside one.
+  double clearance(const Eigen::Vector3d& x) const;
+  // Upper bound of the signed distance at x (negative inside the boxes: minus the depth); +infinity outside the grid,
+  // where nothing can be proven occupied.
+  double signed_upper(const Eigen::Vector3d& x) const;
+  // Spacing (metres) at which a segment is sampled for clearance(): the smallest voxel edge of the axes the grid varies
+  // along.
+  double spacing() const { return spacing_; }
+  bool has_obstacles() const { return has_obstacles_; }
+  std::size_t memory_bytes() const { return (outside_.size() + inside_.size()) * sizeof(float); }
+
+ private:
+  std::size_t voxel_of(const Eigen::Vector3d& p, Eigen::Vector3d* centre) const;
+  Eigen::Vector3d origin_, voxel_, hi_;
+  Eigen::Vector3i size_;
+  std::vector<float> outside_;  // distance from the centre to the nearest occupied box (0 for occupied voxels)
+  std::vector<float> inside_;   // distance from the centre to the nearest free point (0 for free voxels)
+  std::vector<uint8_t> occupied_;
+  double spacing_ = 0;
+  bool has_obstacles_ = false;
+};
+
+}  // namespace c2g

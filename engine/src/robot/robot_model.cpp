@@ -1,0 +1,14 @@
+#include "c2g/robot/robot_model.hpp"
+
+namespace c2g {
+
+std::vector<std::vector<double>> RobotModel::body_lever_arms() const {
+  const Config mid = Config::Zero(dof());
+  return std::vector<std::vector<double>>(bodies(mid).size(), lever_arms());
+}
+
+void RobotModel::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = 0.0;
+}
+
+}  // namespace c2g

@@ -1,0 +1,179 @@
+// The certified checker against brute force and FCL: the distance field is exact at voxel centres and a lower bound
+// elsewhere; the certified bound never calls a colliding configuration or segment free (FCL at a fine resolution is
+// the reference); planted collisions are caught; `collides_throughout` only claims cells where FCL finds collisions
+// everywhere it looks. Both robots, on the training generator's random workspaces.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "c2g/cmap/collision_checker.hpp"
+#include "c2g/cmap/distance_field.hpp"
+#include "c2g/learning/dataset.hpp"
+#include "test_support.hpp"
+
+namespace c2g {
+namespace {
+
+// Distance from p to the axis-aligned box [lo, hi].
+double box_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+Workspace random_grid(std::mt19937_64& rng, double fill) {
+  Workspace ws;
+  ws.origin = Eigen::Vector3d(0.1, -0.2, 0.05);
+  ws.voxel = Eigen::Vector3d(0.02, 0.03, 0.05);  // anisotropic on purpose
+  ws.size = Eigen::Vector3i(13, 9, 5);
+  std::uniform_real_distribution<double> uni(0, 1);
+  ws.occupied.resize(static_cast<std::size_t>(ws.size.prod()));
+  for (auto& o : ws.occupied) o = uni(rng) < fill;
+  return ws;
+}
+
+TEST(DistanceField, ExactAtCentresAndBoundsElsewhere) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uni(0, 1);
+  for (double fill : {0.02, 0.2}) {
+    const Workspace ws = random_grid(rng, fill);
+    const DistanceField field(ws);
+    // Brute force: distance to every occupied box, and depth = distance to the free boxes or the grid's outside.
+    auto truth = [&](const Eigen::Vector3d& p, bool* inside) {
+      double out = 1e9, in = 1e9;
+      *inside = false;
+      Eigen::Vector3d glo = ws.origin, ghi = ws.origin + ws.voxel.cwiseProduct(ws.size.cast<double>());
+      const bool in_grid = (p.array() >= glo.array()).all() && (p.array() <= ghi.array()).all();
+      for (int z = 0; z < ws.size.z(); ++z)
+        for (int y = 0; y < ws.size.y(); ++y)
+          for (int x = 0; x < ws.size.x(); ++x) {
+            Eigen::Vector3d lo, hi;
+            ws.box(x, y, z, &lo, &hi);
+            const double d = box_distance(p, lo, hi);
+            if (ws.occ(x, y, z)) {
+              out = std::min(out, d);
+              if (d == 0) *inside = true;
+            } else {
+              in = std::min(in, d);
+            }
+          }
+      if (in_grid) in = std::min(in, std::min((p - glo).minCoeff(), (ghi - p).minCoeff()));
+      return *inside ? -in : out;
+    };
+    int centres = 0;
+    for (int z = 0; z < ws.size.z(); ++z)
+      for (int y = 0; y < ws.size.y(); ++y)
+        for (int x = 0; x < ws.size.x(); ++x) {
+          const Eigen::Vector3d c = ws.origin + ws.voxel.cwiseProduct(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5));
+          bool inside;
+          const double sd = truth(c, &inside);
+          if (!ws.occ(x, y, z)) {
+            EXPECT_NEAR(field.clearance(c), sd, 1e-5);
+            ++centres;
+          }
+          EXPECT_NEAR(field.signed_upper(c), ws.occ(x, y, z) ? sd : std::max(sd, 0.0), 1e-5);
+        }
+    EXPECT_GT(centres, 100);
+    for (int k = 0; k < 3000; ++k) {
+      const Eigen::Vector3d p(0.05 + 0.36 * uni(rng), -0.25 + 0.37 * uni(rng), 0.3 * uni(rng));
+      bool inside;
+      const double sd = truth(p, &inside);
+      EXPECT_LE(field.clearance(p), std::max(sd, 0.0) + 1e-6);
+      EXPECT_GE(field.signed_upper(p), sd - 1e-6);
+    }
+  }
+}
+
+struct Case {
+  const char* robot;
+  std::uint64_t seed;
+};
+
+class CertifiedChecker : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
+  auto robot = test::shipped_robot(GetParam().robot);
+  std::mt19937_64 rng(GetParam().seed);
+  std::uniform_real_distribution<double> uni(0, 1);
+  DatasetOptions data;
+  int certified_states = 0, certified_segments = 0, caught = 0, planted = 0;
+  for (int w = 0; w < 4; ++w) {
+    const Workspace ws = random_workspace(*robot, data, rng);
+    const CollisionChecker fast(robot, ws), fcl(robot, ws, CollisionChecker::Mode::kFclOnly);
+    auto random_q = [&] {
+      Config q(robot->dof());
+      for (int j = 0; j < q.size(); ++j) {
+        const auto& l = robot->limits()[static_cast<std::size_t>(j)];
+        q[j] = l.min + uni(rng) * (l.max - l.min);
+      }
+      return q;
+    };
+    for (int k = 0; k < 400; ++k) {
+      const Config a = random_q();
+      // Short and long segments, many of them grazing obstacles.
+      const Config b = a + (random_q() - a) * (k % 2 ? 0.05 : 0.6);
+      Config bc = b;
+      for (int j = 0; j < bc.size(); ++j)
+        bc[j] = std::clamp(bc[j], robot->limits()[static_cast<std::size_t>(j)].min,
+                           robot->limits()[static_cast<std::size_t>(j)].max);
+      const bool a_collides = fcl.in_collision(a);
+      EXPECT_EQ(fast.in_collision(a), a_collides);
+      if (fast.clearance(a) > 0) {
+        ++certified_states;
+        EXPECT_FALSE(a_collides);
+      }
+      const bool fine = fcl.segment_free(a, bc, 0.001);  // finer than the verification resolution
+      if (fast.certified_fraction(a, bc) >= 1) {
+        ++certified_segments;
+        EXPECT_TRUE(fine) << "certified a colliding segment";
+      }
+      if (!fine && fcl.segment_free(a, bc)) continue;  // a graze the 0.01 rad reference also misses
+      if (!fine) {
+        ++planted;
+        caught += !fast.segment_free(a, bc);
+      }
+    }
+  }
+  EXPECT_EQ(caught, planted);
+  EXPECT_GT(planted, 50);
+  EXPECT_GT(certified_states, 100);  // the bound does certify in open space
+  EXPECT_GT(certified_segments, 50);
+}
+
+TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {
+  auto robot = test::shipped_robot(GetParam().robot);
+  std::mt19937_64 rng(GetParam().seed + 1);
+  std::uniform_real_distribution<double> uni(0, 1);
+  DatasetOptions data;
+  int proven = 0;
+  for (int w = 0; w < 3; ++w) {
+    const Workspace ws = random_workspace(*robot, data, rng);
+    const CollisionChecker checker(robot, ws), fcl(robot, ws, CollisionChecker::Mode::kFclOnly);
+    const int d = robot->dof();
+    Eigen::VectorXd half(d);
+    for (int j = 0; j < d; ++j) {
+      const auto& l = robot->limits()[static_cast<std::size_t>(j)];
+      half[j] = 0.5 * (l.max - l.min) / robot->cmap_cells()[static_cast<std::size_t>(j)];
+    }
+    for (int k = 0; k < 600; ++k) {
+      Config q(d);
+      for (int j = 0; j < d; ++j) {
+        const auto& l = robot->limits()[static_cast<std::size_t>(j)];
+        q[j] = l.min + half[j] + uni(rng) * (l.max - l.min - 2 * half[j]);
+      }
+      if (!checker.collides_throughout(q, half)) continue;
+      ++proven;
+      for (int s = 0; s < 20; ++s) {
+        Config p = q;
+        for (int j = 0; j < d; ++j) p[j] += (2 * uni(rng) - 1) * half[j];
+        if (s < 2) p = q + (s ? 1.0 : -1.0) * half;  // corners
+        EXPECT_TRUE(fcl.in_collision(p)) << "a cell claimed blocked throughout has a free configuration";
+      }
+    }
+  }
+  EXPECT_GT(proven, 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, CertifiedChecker, ::testing::Values(Case{"planar2", 11}, Case{"arm3", 12}),
+                         [](const auto& info) { return std::string(info.param.robot); });
+
+}  // namespace
+}  // namespace c2g
