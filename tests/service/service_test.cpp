@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <map>
 #include <set>
@@ -99,24 +100,37 @@ TEST_F(Service, SameUploadIsOneCacheEntryAndStatusCountsIt) {
   EXPECT_TRUE(seen);
 }
 
+// Two failing goals with different statuses: each goal gets its own, and the request reports the first failing
+// goal's status (so swapping the two swaps the request's status).
 TEST_F(Service, MultiGoal) {
   auto ws = client_->load_workspace(box_upload());
   ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
-  std::vector<double> start{kPi / 2, 0};
-  std::vector<std::vector<double>> goals{{kPi, 0}, {-kPi / 2, 0}, {0, 0}, {2.0, -1.0}};
-  auto r = client_->plan(ws.workspace_id, start, goals, {});
-  ASSERT_EQ(r.results.size(), goals.size());
-  for (std::size_t i = 0; i < goals.size(); ++i) {
-    if (i == 2) {
-      EXPECT_EQ(r.results[i].status, S::STATUS_GOAL_IN_COLLISION) << r.results[i].message;
-      continue;
+  const std::vector<double> start{kPi / 2, 0}, in_box{0, 0}, beyond_limit{4.0, 0};
+  for (const bool limits_first : {true, false}) {
+    std::vector<std::vector<double>> goals{{kPi, 0},
+                                           limits_first ? beyond_limit : in_box,
+                                           {-kPi / 2, 0},
+                                           limits_first ? in_box : beyond_limit,
+                                           {2.0, -1.0}};
+    auto r = client_->plan(ws.workspace_id, start, goals, {});
+    ASSERT_EQ(r.results.size(), goals.size());
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      const auto& g = r.results[i];
+      if (goals[i] == in_box) {
+        EXPECT_EQ(g.status, S::STATUS_GOAL_IN_COLLISION) << i << ": " << g.message;
+      } else if (goals[i] == beyond_limit) {
+        EXPECT_EQ(g.status, S::STATUS_OUT_OF_LIMITS) << i << ": " << g.message;
+        EXPECT_NE(g.message.find("limits"), std::string::npos) << g.message;
+      } else {
+        ASSERT_EQ(g.status, S::STATUS_OK) << i << ": " << g.message;
+        EXPECT_EQ(g.trajectory.front(), start);
+        EXPECT_EQ(g.trajectory.back(), goals[i]);
+      }
     }
-    ASSERT_EQ(r.results[i].status, S::STATUS_OK) << i << ": " << r.results[i].message;
-    EXPECT_EQ(r.results[i].trajectory.front(), start);
-    EXPECT_EQ(r.results[i].trajectory.back(), goals[i]);
+    EXPECT_EQ(r.status, limits_first ? S::STATUS_OUT_OF_LIMITS : S::STATUS_GOAL_IN_COLLISION) << r.message;
+    EXPECT_NE(r.message.find("2 of 5"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find(limits_first ? "limits" : "collision"), std::string::npos) << r.message;
   }
-  EXPECT_EQ(r.status, S::STATUS_GOAL_IN_COLLISION);  // the first failing goal
-  EXPECT_NE(r.message.find("1 of 4"), std::string::npos) << r.message;
 }
 
 TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
@@ -191,9 +205,17 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   EXPECT_EQ(client_->foreign_replies(), 0u);
 }
 
-// Workspace loads run on their own worker: warm queries of another client keep their latency during a slow load.
-TEST_F(Service, SlowColdLoadDoesNotStallWarmQueries) {
-  auto warm = client_->load_workspace(box_upload());
+// Workspace loads run on their own worker. With a single planning worker, warm queries that several clients send at
+// once keep their latency while a slow load is under way; were the load on the planning pool, every one of them
+// would wait seconds behind it.
+TEST(ServiceOnePlanningWorker, SlowColdLoadDoesNotStallWarmQueries) {
+  ServerProcess server({"--workers", "1", "--status-period", "0.2"});
+  server.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error() << "\nserver log:\n" << server.log();
+  ASSERT_EQ(client.servers().size(), 1u);
+  EXPECT_EQ(client.servers()[0].status.workers, 2u) << "one planning and one load worker";
+  auto warm = client.load_workspace(box_upload());
   ASSERT_EQ(warm.status, S::STATUS_OK) << warm.message;
   // 700 x 700 pixels at 1/700 m, a grid geometry the server has not seen: tabulating the fast C-map builder for
   // it takes seconds (grids above half a million voxels use the reference builder instead).
@@ -203,19 +225,40 @@ TEST_F(Service, SlowColdLoadDoesNotStallWarmQueries) {
   slow.name = "fine.pgm";
   slow.data = pgm_image(700, 5, 4, 60);
   slow.mpp = 1.0 / 700.0;
+  constexpr int kClients = 3, kPlans = 10;
+  std::vector<std::unique_ptr<Client>> planners;
+  for (int c = 0; c < kClients; ++c) {
+    planners.push_back(std::make_unique<Client>(client_options()));
+    ASSERT_TRUE(planners.back()->connect(20.0)) << planners.back()->last_error();
+  }
   Client loader(client_options());
   ASSERT_TRUE(loader.connect(20.0)) << loader.last_error();
   // A short call budget: the test only needs the load to be under way (it ends in a timeout on the client).
-  auto pending = std::async(std::launch::async, [&] { return loader.load_workspace(slow, 4.0); });
+  auto pending = std::async(std::launch::async, [&] { return loader.load_workspace(slow, 6.0); });
   std::this_thread::sleep_for(std::chrono::milliseconds(800));  // upload arrived, load under way
-  double worst_ms = 0;
-  for (int i = 0; i < 20; ++i) {
-    auto r = client_->plan(warm.workspace_id, {kPi / 2, 0}, {{kPi - 0.01 * i, 0.1}}, {});
-    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
-    worst_ms = std::max(worst_ms, r.round_trip_ms);
+  std::vector<std::future<std::pair<int, double>>> runs;        // per client: plans ok, worst round trip
+  for (auto& p : planners) {
+    runs.push_back(std::async(std::launch::async, [&client = *p, &warm] {
+      std::pair<int, double> out{0, 0.0};
+      for (int i = 0; i < kPlans; ++i) {
+        auto r = client.plan(warm.workspace_id, {kPi / 2, 0}, {{kPi - 0.01 * i, 0.1}}, {});
+        out.first += r.status == S::STATUS_OK;
+        out.second = std::max(out.second, r.round_trip_ms);
+      }
+      return out;
+    }));
   }
-  bool load_still_running = pending.wait_for(std::chrono::seconds(0)) == std::future_status::timeout;
-  std::printf("warm plans during a cold load: worst %.1f ms; load still running: %d\n", worst_ms, load_still_running);
+  int ok = 0;
+  double worst_ms = 0;
+  for (auto& f : runs) {
+    auto [n, worst] = f.get();
+    ok += n;
+    worst_ms = std::max(worst_ms, worst);
+  }
+  const bool load_still_running = pending.wait_for(std::chrono::seconds(0)) == std::future_status::timeout;
+  std::printf("%d clients' warm plans during a cold load, one planning worker: worst %.1f ms; load still running: %d\n",
+              kClients, worst_ms, load_still_running);
+  EXPECT_EQ(ok, kClients * kPlans);
   EXPECT_TRUE(load_still_running) << "the load finished too early to show anything";
   EXPECT_LT(worst_ms, 1000.0);
 }
@@ -286,6 +329,134 @@ TEST_F(Service, CMapMatchesShape) {
   EXPECT_EQ(c.cells[32 * 64 + 32], 1);
   // Arm straight up (q0 = pi/2 is cell 48) is free.
   EXPECT_EQ(c.cells[48 * 64 + 32], 0);
+}
+
+// The learned planners through the service: the server attaches models/planar2/ to planar2 workspaces. c2g plans
+// every goal (verified, "network" timed: the learned function ran); c2g-raw shares its descent, so c2g was
+// repaired exactly where c2g-raw stopped, and the descent alone reaches most goals.
+TEST_F(Service, LearnedPlannersThroughTheService) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  const std::vector<double> start{kPi / 2, 0};
+  const std::vector<std::vector<double>> goals{{kPi, 0.3}, {-kPi / 2, 0}, {2.0, -1.0}, {-2.5, 1.0},
+                                               {1.0, 2.0}, {-1.0, -2.0},  {2.5, 2.5},  {-0.5, 2.8}};
+  PlanParams p;
+  p.planner = "c2g";
+  const auto full = client_->plan(ws.workspace_id, start, goals, p);
+  ASSERT_EQ(full.status, S::STATUS_OK) << full.message;
+  p.planner = "c2g-raw";
+  const auto raw = client_->plan(ws.workspace_id, start, goals, p);
+  ASSERT_EQ(full.results.size(), goals.size());
+  ASSERT_EQ(raw.results.size(), goals.size());
+  int raw_ok = 0;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    const auto& g = full.results[i];
+    ASSERT_EQ(g.status, S::STATUS_OK) << i << ": " << g.message;
+    EXPECT_EQ(g.planner, "c2g");
+    EXPECT_TRUE(g.verified);
+    EXPECT_EQ(g.trajectory.front(), start);
+    EXPECT_EQ(g.trajectory.back(), goals[i]);
+    EXPECT_EQ(g.time_ms.count("network"), 1u) << i;
+    const auto& r = raw.results[i];
+    EXPECT_EQ(r.planner, "c2g-raw");
+    EXPECT_EQ(g.repaired, r.status != S::STATUS_OK) << i << ": " << r.message;
+    if (r.status != S::STATUS_OK) continue;
+    ++raw_ok;
+    EXPECT_TRUE(r.verified);
+    EXPECT_FALSE(r.repaired);
+    EXPECT_EQ(r.trajectory.back(), goals[i]);
+  }
+  EXPECT_GE(raw_ok, 6) << "c2g-raw reached " << raw_ok << " of " << goals.size() << " goals";
+}
+
+TEST_F(Service, DropWorkspaceRemovesItFromTheCache) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  const std::vector<double> start{kPi / 2, 0};
+  const std::vector<std::vector<double>> goal{{kPi, 0.3}};
+  ASSERT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::STATUS_OK);
+  auto dropped = client_->drop_workspace(ws.workspace_id);
+  EXPECT_EQ(dropped.status, S::STATUS_OK) << dropped.message;
+  // Gone for every client: the dropping one forgot its copy of the upload, so it does not send it again.
+  auto p = client_->plan(ws.workspace_id, start, goal);
+  EXPECT_EQ(p.status, S::STATUS_UNKNOWN_WORKSPACE) << p.message;
+  EXPECT_FALSE(p.reloaded);
+  EXPECT_EQ(client_->cmap(ws.workspace_id).status, S::STATUS_UNKNOWN_WORKSPACE);
+  ClientOptions o = client_options();
+  o.keep_uploads = false;
+  Client other(o);
+  ASSERT_TRUE(other.connect(20.0)) << other.last_error();
+  EXPECT_EQ(other.plan(ws.workspace_id, start, goal).status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_EQ(client_->drop_workspace(ws.workspace_id).status, S::STATUS_UNKNOWN_WORKSPACE);
+  // The status topic no longer lists it.
+  bool listed = true;
+  for (int i = 0; i < 40 && listed; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    listed = false;
+    for (const auto& s : client_->servers()) {
+      for (const auto& e : s.status.cache) listed = listed || e.workspace_id == ws.workspace_id;
+    }
+  }
+  EXPECT_FALSE(listed);
+  // Loading it again is a miss (it was removed, not hidden) and it plans again.
+  auto again = client_->load_workspace(box_upload());
+  ASSERT_EQ(again.status, S::STATUS_OK) << again.message;
+  EXPECT_EQ(again.workspace_id, ws.workspace_id);
+  EXPECT_FALSE(again.cache_hit);
+  EXPECT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::STATUS_OK);
+}
+
+std::string robot_file_text(const std::string& name) {
+  std::ifstream f(C2G_SOURCE_DIR "/models/robots/" + name + ".yaml");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// A robot sent as the file's text: the text of one of the server's robot files is that robot (same workspace id,
+// its learned model); any other text is a robot of its own (its own id and C-map, no learned model).
+TEST_F(Service, InlineRobotYaml) {
+  auto named = client_->load_workspace(box_upload());
+  ASSERT_EQ(named.status, S::STATUS_OK) << named.message;
+  WorkspaceUpload same = box_upload();
+  same.robot.clear();
+  same.robot_yaml = robot_file_text("planar2");
+  ASSERT_FALSE(same.robot_yaml.empty());
+  auto same_reply = client_->load_workspace(same);
+  ASSERT_EQ(same_reply.status, S::STATUS_OK) << same_reply.message;
+  EXPECT_EQ(same_reply.workspace_id, named.workspace_id);
+  EXPECT_TRUE(same_reply.cache_hit);
+
+  WorkspaceUpload longer = same;
+  const std::string first_link = "{length: 0.25, radius: 0.015}";
+  const auto at = longer.robot_yaml.find(first_link);
+  ASSERT_NE(at, std::string::npos) << longer.robot_yaml;
+  longer.robot_yaml.replace(at, first_link.size(), "{length: 0.40, radius: 0.015}");
+  auto own = client_->load_workspace(longer);
+  ASSERT_EQ(own.status, S::STATUS_OK) << own.message;
+  EXPECT_NE(own.workspace_id, named.workspace_id);
+  EXPECT_FALSE(own.cache_hit);
+  const auto named_map = client_->cmap(named.workspace_id), own_map = client_->cmap(own.workspace_id);
+  ASSERT_EQ(named_map.status, S::STATUS_OK) << named_map.message;
+  ASSERT_EQ(own_map.status, S::STATUS_OK) << own_map.message;
+  EXPECT_EQ(own_map.shape, named_map.shape);
+  EXPECT_NE(own_map.cells, named_map.cells) << "a longer first link must collide elsewhere";
+
+  const std::vector<double> start{kPi / 2, 0};
+  const std::vector<std::vector<double>> goal{{kPi, 0.3}};
+  PlanParams learned;
+  learned.planner = "c2g";
+  EXPECT_EQ(client_->plan(named.workspace_id, start, goal, learned).status, S::STATUS_OK);
+  EXPECT_EQ(client_->plan(own.workspace_id, start, goal).status, S::STATUS_OK);  // astar
+  auto no_model = client_->plan(own.workspace_id, start, goal, learned);
+  EXPECT_EQ(no_model.status, S::STATUS_BAD_REQUEST) << no_model.message;
+  EXPECT_NE(no_model.message.find("model"), std::string::npos) << no_model.message;
+
+  WorkspaceUpload broken = same;
+  broken.robot_yaml = "kind: planar\nlinks: [{length: 0.25";
+  auto bad = client_->load_workspace(broken);
+  EXPECT_EQ(bad.status, S::STATUS_BAD_REQUEST);
+  EXPECT_FALSE(bad.message.empty());
 }
 
 TEST(ServiceLarge, TenMegabyteUploadUnderASecond) {
@@ -389,8 +560,7 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::set<std::string> cached_a, cached_b;
   for (const auto& s : other.servers()) {
-    for (const auto& e : s.status.cache)
-      (s.status.server_id == "srv-a" ? cached_a : cached_b).insert(e.workspace_id);
+    for (const auto& e : s.status.cache) (s.status.server_id == "srv-a" ? cached_a : cached_b).insert(e.workspace_id);
   }
   EXPECT_EQ(cached_a.size() + cached_b.size(), 12u);
   // Requests travel in the chosen server's partition: the other one never receives them.
