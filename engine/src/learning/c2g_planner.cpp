@@ -16,7 +16,8 @@ namespace {
 struct Descent {
   Path path;
   bool reached = false;
-  std::string why;  // when not reached
+  bool stopped = false;  // by the termination condition
+  std::string why;       // when not reached
 };
 
 // Unit directions turned away from d (unit) by 30, 60 and 90 degrees, toward each direction of an orthonormal basis
@@ -47,15 +48,18 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
   return out;
 }
 
-// Step rule. Normalised steps of fixed length h: the ideal cost-to-go has unit slope along shortest paths
-// (|grad| = 1), so a normalised step advances h along the path whatever the network's scale error; h is half a
-// C-map cell, below the resolution the network learned from. Every step is checked with FCL before it is taken
-// (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
-// corners off, so where the gradient step collides we take, among the free steps turned up to 90 degrees away
-// from it, the one that ends lowest on the learned cost-to-go: the descent slides along the boundary instead of
-// cutting through it. Within two cells of the goal we join it exactly when that last segment is free: the network
-// learned from a grid of that resolution, so its minimum can sit up to about a cell away from the true goal.
-Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config& start, const Config& goal) {
+// Step rule. Normalised steps of length h: the ideal cost-to-go has unit slope along shortest paths (|grad| = 1), so
+// a normalised step advances h along the path whatever the network's scale error; h is half a C-map cell, below the
+// resolution the network learned from. Where the learned value keeps falling along a longer step (by at least half its
+// length, as it would along a shortest path) the step doubles, up to max_step_cells: open space costs few steps, and
+// the certified checker makes a long free step cost about as much as a short one. Every step is checked before it is
+// taken (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
+// corners off, so where the gradient step collides we take, among the free steps turned up to 90 degrees away from
+// it, the one that ends lowest on the learned cost-to-go: the descent slides along the boundary instead of cutting
+// through it. Within join_cells of the goal we join it with a straight segment when that is free: the network learned
+// from a grid, so its minimum can sit up to about a cell away from the true goal.
+Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
+                        const C2GSettings& set, const Termination& stop) {
   const RobotModel& robot = scene.robot();
   const CMap& m = scene.cmap();
   const CollisionChecker& checker = scene.checker();
@@ -65,20 +69,25 @@ Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config
     cell = std::min(cell, m.step(j));
     span += robot.limits()[j].max - robot.limits()[j].min;
   }
-  const double h = 0.5 * cell;
-  const int budget = static_cast<int>(4 * span / h);  // four times the longest axis-aligned tour
+  const double h = set.step_cells * cell, longest = std::max(h, set.max_step_cells * cell);
+  const int budget = static_cast<int>(set.budget_tours * span / h);
   auto clamp_to_limits = [&](Config q) {
     for (int j = 0; j < robot.dof(); ++j) q[j] = std::clamp(q[j], robot.limits()[j].min, robot.limits()[j].max);
     return q;
   };
-  double step = h;
+  double step = h, stride = 2 * h;
   Config q = start;
   out.path.push_back(q);
   double best = std::numeric_limits<double>::infinity();
   int since_best = 0;
   Eigen::VectorXd grad;
   for (int k = 0; k < budget; ++k) {
-    if ((q - goal).norm() <= 2 * cell && checker.segment_free(q, goal)) {
+    if (stop()) {
+      out.stopped = true;
+      out.why = stop.cancelled() ? "cancelled" : "deadline reached";
+      return out;
+    }
+    if ((q - goal).norm() <= set.join_cells * cell && checker.segment_free(q, goal)) {
       out.path.push_back(goal);
       out.reached = true;
       return out;
@@ -92,11 +101,21 @@ Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config
     if (v < best - 1e-6) {
       best = v;
       since_best = 0;
-    } else if (++since_best > 12) {
-      out.why = "local minimum: no progress for 12 steps";
+    } else if (++since_best > set.stall_steps) {
+      out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps";
       return out;
     }
     const Eigen::VectorXd down = -grad / gn;
+    if (stride > h && step >= h) {
+      const Config far = clamp_to_limits(q + stride * down);
+      if (f.value(far) < v - 0.5 * (far - q).norm() && checker.segment_free(q, far)) {
+        q = far;
+        out.path.push_back(q);
+        stride = std::min(longest, 2 * stride);
+        continue;
+      }
+      stride = h;
+    }
     Config next = clamp_to_limits(q + step * down);
     if (!checker.segment_free(q, next)) {
       // Slide: the free turned step with the lowest learned value.
@@ -113,12 +132,16 @@ Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config
         return out;
       }
       next = free->second;
+      stride = h;
+    } else {
+      stride = std::min(longest, 2 * stride);
     }
     // Oscillation (coming back to where we were two steps ago) means the steps straddle a valley narrower than
     // them: halve the step, down to a quarter of h, before giving up.
     if (out.path.size() >= 2 && (next - out.path[out.path.size() - 2]).norm() < 0.25 * step) {
       if (step > 0.3 * h) {
         step *= 0.5;
+        stride = h;
         continue;
       }
       out.why = "oscillation between two waypoints";
@@ -134,70 +157,94 @@ Descent follow_gradient(const C2GFunction& f, PlanningScene& scene, const Config
 
 class C2GPlanner : public Planner {
  public:
-  explicit C2GPlanner(bool repair) : repair_(repair) {}
+  C2GPlanner(bool repair, C2GSettings settings) : repair_(repair), settings_(settings) {}
   std::string name() const override { return repair_ ? "c2g" : "c2g-raw"; }
 
-  PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) override {
-    PlannerOutput out;
+  PlanResult plan(const PlanningScene& scene, const PlanQuery& query) override {
+    PlanResult out;
+    out.status = Status::kNoSolution;
     if (!scene.model()) {
       out.status = Status::kBadRequest;
-      out.message = name() + " needs a trained model (--model DIR) for the " + scene.robot().kind() + " robot";
+      out.message = name() + " needs a trained model for the " + scene.robot().kind() + " robot";
       return out;
     }
+    const Config &start = query.start, &goal = query.goal;
     Timer t;
     auto fn = scene.c2g_function(goal);
     out.time_ms["network"] = t.ms();
     t.reset();
-    Descent d = follow_gradient(*fn, scene, start, goal);
+    Descent d = follow_gradient(*fn, scene, start, goal, settings_, query.stop);
     out.time_ms["descent"] = t.ms();
     // Every segment of the descent was checked before it was taken.
     if (d.reached) {
-      out.path = std::move(d.path);
+      out.trajectory = std::move(d.path);
       out.status = Status::kOk;
       out.verified = true;
-      if (repair_) smooth(scene, opt, &out);
+      if (repair_) smooth(scene, query.options, &out);
       return out;
     }
-    if (!repair_) {
-      out.path = std::move(d.path);
+    if (!repair_ || d.stopped) {
+      out.trajectory = std::move(d.path);
       out.message = "gradient following stopped: " + d.why;
+      if (d.stopped) out.status = Status::kTimeout;
       return out;
     }
     // Keep the verified prefix and let A* finish from its last waypoint (back off if that one cannot snap). The
     // joined path is shortcut once, below, so A* leaves its part as found.
     t.reset();
-    for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0; keep = keep > 8 ? keep - 8 : keep - 1) {
-      PlannerOutput rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false);
+    for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0 && !query.stop();
+         keep = keep > 8 ? keep - 8 : keep - 1) {
+      PlanResult rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false, query.stop);
+      if (rest.status == Status::kTimeout) break;
       if (rest.status != Status::kOk) continue;
-      out.path.assign(d.path.begin(), d.path.begin() + keep);
-      out.path.insert(out.path.end(), rest.path.begin(), rest.path.end());
+      out.trajectory.assign(d.path.begin(), d.path.begin() + keep);
+      out.trajectory.insert(out.trajectory.end(), rest.trajectory.begin(), rest.trajectory.end());
       out.status = Status::kOk;
       out.repaired = true;
       out.verified = true;
       out.time_ms["repair"] = t.ms();
-      smooth(scene, opt, &out);
+      smooth(scene, query.options, &out);
       return out;
     }
-    out.status = Status::kNoSolution;
-    out.message = "gradient following failed and A* repair found no path";
+    out.time_ms["repair"] = t.ms();
+    // The grid has no path (its edges between cell centres can miss a passage a continuous path takes): a complete
+    // planner searches for the rest of the budget.
+    if (settings_.sampling_fallback && !query.stop()) {
+      t.reset();
+      PlanResult rest = sampling_plan(scene, SamplingPlanner::kRRTConnect, query);
+      out.time_ms["fallback"] = t.ms();
+      if (rest.status == Status::kOk) {
+        out.trajectory = std::move(rest.trajectory);
+        out.status = Status::kOk;
+        out.repaired = true;
+        out.message = "gradient following and A* repair failed; planned with RRT-Connect";
+        return out;
+      }
+    }
+    out.status = query.stop() ? Status::kTimeout : Status::kNoSolution;
+    out.message = query.stop() ? "deadline reached while repairing the learned path"
+                               : "gradient following failed and neither A* repair nor RRT-Connect found a path";
     return out;
   }
 
  private:
   // The served planner shortcuts its path as the grid planners do (verified straight jumps); c2g-raw keeps the
   // descent as it is, to measure the network.
-  static void smooth(PlanningScene& scene, const PlanOptions& opt, PlannerOutput* out) {
+  static void smooth(const PlanningScene& scene, const PlanOptions& opt, PlanResult* out) {
     if (!opt.smooth) return;
     Timer t;
-    out->path = shortcut_path(scene.checker(), out->path);
+    out->trajectory = shortcut_path(scene.checker(), out->trajectory);
     out->time_ms["smooth"] = t.ms();
   }
 
   bool repair_;
+  C2GSettings settings_;
 };
 
 }  // namespace
 
-std::unique_ptr<Planner> make_c2g_planner(bool repair) { return std::make_unique<C2GPlanner>(repair); }
+std::unique_ptr<Planner> make_c2g_planner(bool repair, C2GSettings settings) {
+  return std::make_unique<C2GPlanner>(repair, settings);
+}
 
 }  // namespace c2g

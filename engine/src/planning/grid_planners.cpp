@@ -16,8 +16,6 @@ namespace c2g {
 
 namespace {
 
-constexpr int kMaxLazyRounds = 200;
-
 std::uint64_t edge_key(std::size_t a, std::size_t b) {
   if (a > b) std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
@@ -25,9 +23,11 @@ std::uint64_t edge_key(std::size_t a, std::size_t b) {
 
 // One search from `goal` backwards (edges are symmetric) until `start` is settled (A*) or everything is (Dijkstra).
 // Returns the cells from start to goal, or empty when none.
+// Sets *stopped and returns empty when `stop` fires (checked every 256 expansions).
 std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t goal, bool heuristic,
                                 const std::function<bool(std::size_t)>& cell_free,
-                                const std::unordered_set<std::uint64_t>& bad_edges, bool settle_all) {
+                                const std::unordered_set<std::uint64_t>& bad_edges, bool settle_all,
+                                const Termination& stop, bool* stopped) {
   const GridNeighbours neighbours(m);
   std::vector<float> g(m.total(), kUnreachableCost);
   std::vector<long> parent(m.total(), -1);
@@ -38,7 +38,12 @@ std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t go
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   g[goal] = 0;
   open.push({h(goal), goal});
+  std::size_t expanded = 0;
   while (!open.empty()) {
+    if ((++expanded & 255) == 0 && stop()) {
+      *stopped = true;
+      return {};
+    }
     const std::size_t u = open.top().second;
     open.pop();
     if (closed[u]) continue;
@@ -61,8 +66,10 @@ std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t go
   return cells;
 }
 
-PlannerOutput lazy_search(PlanningScene& scene, const Config& from, const Config& to, GridSearch kind, bool smooth) {
-  PlannerOutput out;
+PlanResult lazy_search(const PlanningScene& scene, const Config& from, const Config& to, GridSearch kind, bool smooth,
+                       const Termination& stop, const GridSettings& settings) {
+  PlanResult out;
+  out.status = Status::kNoSolution;
   const CMap& m = scene.cmap();
   const CollisionChecker& checker = scene.checker();
   const long s = scene.snap_to_free_cell(from), g = scene.snap_to_free_cell(to);
@@ -86,9 +93,17 @@ PlannerOutput lazy_search(PlanningScene& scene, const Config& from, const Config
   std::unordered_set<std::uint64_t> bad;
   Timer search_time;
   double check_ms = 0;
-  for (int round = 0; round < kMaxLazyRounds; ++round) {
-    const auto cells = search(m, static_cast<std::size_t>(s), static_cast<std::size_t>(g),
-                              kind != GridSearch::kDijkstra, cell_free, bad, kind == GridSearch::kDijkstra);
+  for (int round = 0; round < settings.max_lazy_rounds; ++round) {
+    bool stopped = false;
+    const auto cells =
+        search(m, static_cast<std::size_t>(s), static_cast<std::size_t>(g), kind != GridSearch::kDijkstra, cell_free,
+               bad, kind == GridSearch::kDijkstra, stop, &stopped);
+    if (stopped || (round > 0 && stop())) {
+      out.status = Status::kTimeout;
+      out.message = std::string(stop.cancelled() ? "cancelled" : "deadline reached") + " during grid search round " +
+                    std::to_string(round + 1) + " (" + std::to_string(bad.size()) + " blocked edges removed)";
+      return out;
+    }
     if (cells.empty()) {
       out.status = Status::kNoSolution;
       out.message = "no collision-free grid path (after removing " + std::to_string(bad.size()) + " blocked edges)";
@@ -115,7 +130,7 @@ PlannerOutput lazy_search(PlanningScene& scene, const Config& from, const Config
         path = shortcut_path(checker, path);
         out.time_ms["smooth"] = st.ms();
       }
-      out.path = std::move(path);
+      out.trajectory = std::move(path);
       out.status = Status::kOk;
       out.verified = true;  // snap segments, grid edges and shortcuts were all checked
       return out;
@@ -123,13 +138,13 @@ PlannerOutput lazy_search(PlanningScene& scene, const Config& from, const Config
     bad.insert(edge_key(cells[failed], cells[failed + 1]));
   }
   out.status = Status::kNoSolution;
-  out.message = "gave up after " + std::to_string(kMaxLazyRounds) + " rounds of edge repair";
+  out.message = "gave up after " + std::to_string(settings.max_lazy_rounds) + " rounds of edge repair";
   return out;
 }
 
 class GridPlanner : public Planner {
  public:
-  explicit GridPlanner(GridSearch kind) : kind_(kind) {}
+  GridPlanner(GridSearch kind, GridSettings settings) : kind_(kind), settings_(settings) {}
   std::string name() const override {
     switch (kind_) {
       case GridSearch::kDijkstra:
@@ -141,18 +156,20 @@ class GridPlanner : public Planner {
     }
     return "?";
   }
-  PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) override {
-    return lazy_search(scene, start, goal, kind_, opt.smooth);
+  PlanResult plan(const PlanningScene& scene, const PlanQuery& q) override {
+    return lazy_search(scene, q.start, q.goal, kind_, q.options.smooth, q.stop, settings_);
   }
 
  private:
   GridSearch kind_;
+  GridSettings settings_;
 };
 
 }  // namespace
 
-PlannerOutput lazy_grid_astar(PlanningScene& scene, const Config& from, const Config& to, bool smooth) {
-  return lazy_search(scene, from, to, GridSearch::kAStar, smooth);
+PlanResult lazy_grid_astar(const PlanningScene& scene, const Config& from, const Config& to, bool smooth,
+                           const Termination& stop, const GridSettings& settings) {
+  return lazy_search(scene, from, to, GridSearch::kAStar, smooth, stop, settings);
 }
 
 Path shortcut_path(const CollisionChecker& checker, const Path& path) {
@@ -169,6 +186,8 @@ Path shortcut_path(const CollisionChecker& checker, const Path& path) {
   return out;
 }
 
-std::unique_ptr<Planner> make_grid_planner(GridSearch kind) { return std::make_unique<GridPlanner>(kind); }
+std::unique_ptr<Planner> make_grid_planner(GridSearch kind, GridSettings settings) {
+  return std::make_unique<GridPlanner>(kind, settings);
+}
 
 }  // namespace c2g

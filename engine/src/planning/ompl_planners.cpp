@@ -14,79 +14,112 @@ namespace og = ompl::geometric;
 
 namespace c2g {
 
+PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const PlanQuery& query,
+                         const SamplingSettings& settings) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const RobotModel& robot = scene.robot();
+  const int dof = robot.dof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  for (int j = 0; j < dof; ++j) {
+    bounds.setLow(j, robot.limits()[j].min);
+    bounds.setHigh(j, robot.limits()[j].max);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  const CollisionChecker& checker = scene.checker();
+  auto config = [dof](const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    Config q(dof);
+    for (int j = 0; j < dof; ++j) q[j] = v->values[j];
+    return q;
+  };
+  ss.setStateValidityChecker([&checker, config](const ob::State* s) { return !checker.in_collision(config(s)); });
+  // Motions are checked by the product's checker, as every planner's are (certified where the clearance allows, else
+  // at the verification resolution), so an OMPL path passes verification by construction.
+  class Motions : public ob::MotionValidator {
+   public:
+    Motions(const ob::SpaceInformationPtr& si, const CollisionChecker& c, std::function<Config(const ob::State*)> f)
+        : ob::MotionValidator(si), checker_(c), config_(std::move(f)) {}
+    bool checkMotion(const ob::State* a, const ob::State* b) const override {
+      const bool ok = si_->isValid(b) && checker_.segment_free(config_(a), config_(b));
+      ok ? ++valid_ : ++invalid_;
+      return ok;
+    }
+    bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last) const override {
+      // Only called by planners that use partial motions (not RRT or RRT-Connect); a bisection would do, but the
+      // conservative answer keeps the contract.
+      const bool ok = checkMotion(a, b);
+      if (!ok) {
+        si_->copyState(last.first, a);
+        last.second = 0;
+      }
+      return ok;
+    }
+
+   private:
+    const CollisionChecker& checker_;
+    std::function<Config(const ob::State*)> config_;
+  };
+  ss.getSpaceInformation()->setMotionValidator(std::make_shared<Motions>(ss.getSpaceInformation(), checker, config));
+  ob::ScopedState<> s(space), g(space);
+  for (int j = 0; j < dof; ++j) {
+    s[j] = query.start[j];
+    g[j] = query.goal[j];
+  }
+  ss.setStartAndGoalStates(s, g);
+  if (kind == SamplingPlanner::kRRT)
+    ss.setPlanner(std::make_shared<og::RRT>(ss.getSpaceInformation()));
+  else
+    ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+  PlanResult out;
+  Timer t;
+  const Termination& stop = query.stop;
+  const ob::PlannerStatus st = ss.solve(ob::PlannerTerminationCondition([&stop] { return stop(); }));
+  out.time_ms["search"] = t.ms();
+  if (st != ob::PlannerStatus::EXACT_SOLUTION) {
+    out.status = st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::APPROXIMATE_SOLUTION
+                     ? Status::kTimeout
+                     : Status::kNoSolution;
+    out.message = std::string(kind == SamplingPlanner::kRRT ? "rrt" : "rrtconnect") + " found no path within " +
+                  std::to_string(query.options.timeout_s) + " s (" + st.asString() + ")";
+    return out;
+  }
+  if (settings.simplify) {
+    t.reset();
+    // The simplifier's own time is bounded by the same condition.
+    ss.getPathSimplifier()->simplify(ss.getSolutionPath(), ob::PlannerTerminationCondition([&stop] { return stop(); }));
+    out.time_ms["simplify"] = t.ms();
+  }
+  const og::PathGeometric& path = ss.getSolutionPath();
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.trajectory.push_back(config(path.getState(i)));
+  // OMPL ends within its goal tolerance; pin both ends to the exact query (the verifier checks the result).
+  if (out.trajectory.empty() || out.trajectory.front() != query.start)
+    out.trajectory.insert(out.trajectory.begin(), query.start);
+  if (out.trajectory.back() != query.goal) out.trajectory.push_back(query.goal);
+  out.status = Status::kOk;
+  return out;
+}
+
 namespace {
 
 class OmplPlanner : public Planner {
  public:
-  explicit OmplPlanner(SamplingPlanner kind) : kind_(kind) {}
+  OmplPlanner(SamplingPlanner kind, SamplingSettings settings) : kind_(kind), settings_(settings) {}
   std::string name() const override { return kind_ == SamplingPlanner::kRRT ? "rrt" : "rrtconnect"; }
-
-  PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) override {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const RobotModel& robot = scene.robot();
-    const int dof = robot.dof();
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
-    ob::RealVectorBounds bounds(dof);
-    for (int j = 0; j < dof; ++j) {
-      bounds.setLow(j, robot.limits()[j].min);
-      bounds.setHigh(j, robot.limits()[j].max);
-    }
-    space->setBounds(bounds);
-    og::SimpleSetup ss(space);
-    const CollisionChecker& checker = scene.checker();
-    ss.setStateValidityChecker([&checker, dof](const ob::State* s) {
-      const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-      Config q(dof);
-      for (int j = 0; j < dof; ++j) q[j] = v->values[j];
-      return !checker.in_collision(q);
-    });
-    // OMPL steps motions by a fraction of the space extent in the Euclidean norm; this keeps its steps at or
-    // below our verification resolution (which is in the max norm).
-    ss.getSpaceInformation()->setStateValidityCheckingResolution(kVerifyResolution / space->getMaximumExtent());
-    ob::ScopedState<> s(space), g(space);
-    for (int j = 0; j < dof; ++j) {
-      s[j] = start[j];
-      g[j] = goal[j];
-    }
-    ss.setStartAndGoalStates(s, g);
-    if (kind_ == SamplingPlanner::kRRT)
-      ss.setPlanner(std::make_shared<og::RRT>(ss.getSpaceInformation()));
-    else
-      ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
-    PlannerOutput out;
-    Timer t;
-    const ob::PlannerStatus st = ss.solve(ob::timedPlannerTerminationCondition(opt.timeout_s));
-    out.time_ms["search"] = t.ms();
-    if (st != ob::PlannerStatus::EXACT_SOLUTION) {
-      out.status = st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::APPROXIMATE_SOLUTION
-                       ? Status::kTimeout
-                       : Status::kNoSolution;
-      out.message = name() + " found no path within " + std::to_string(opt.timeout_s) + " s (" + st.asString() + ")";
-      return out;
-    }
-    t.reset();
-    ss.simplifySolution();
-    out.time_ms["simplify"] = t.ms();
-    const og::PathGeometric& path = ss.getSolutionPath();
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-      const auto* v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-      Config q(dof);
-      for (int j = 0; j < dof; ++j) q[j] = v->values[j];
-      out.path.push_back(q);
-    }
-    // OMPL ends within its goal tolerance; pin both ends to the exact query (the verifier checks the result).
-    if (out.path.empty() || out.path.front() != start) out.path.insert(out.path.begin(), start);
-    if (out.path.back() != goal) out.path.push_back(goal);
-    out.status = Status::kOk;
-    return out;
+  PlanResult plan(const PlanningScene& scene, const PlanQuery& query) override {
+    return sampling_plan(scene, kind_, query, settings_);
   }
 
  private:
   SamplingPlanner kind_;
+  SamplingSettings settings_;
 };
 
 }  // namespace
 
-std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind) { return std::make_unique<OmplPlanner>(kind); }
+std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind, SamplingSettings settings) {
+  return std::make_unique<OmplPlanner>(kind, settings);
+}
 
 }  // namespace c2g

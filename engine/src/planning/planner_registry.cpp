@@ -3,18 +3,46 @@
 
 namespace c2g {
 
+Termination::Termination(const PlanOptions& opt) : cancel_(opt.cancel) {
+  if (opt.timeout_s > 0 && opt.timeout_s < 1e6)
+    deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                       std::chrono::duration<double>(opt.timeout_s));
+}
+
+double Termination::seconds_left() const {
+  if (deadline_ == std::chrono::steady_clock::time_point::max()) return 1e9;
+  return std::max(0.0, std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count());
+}
+
+const std::vector<PlannerInfo>& planner_table() {
+  static const std::vector<PlannerInfo> table = {
+      {"c2g", "learned cost-to-go descent, verified, repaired by A* (then RRT-Connect) where it stalls, shortcut",
+       [] { return make_c2g_planner(true); }},
+      {"c2g-raw", "gradient following alone (every step checked); no_solution where it stalls",
+       [] { return make_c2g_planner(false); }},
+      {"dijkstra", "full grid cost-to-go from the goal on the C-map, lazy edge checks",
+       [] { return make_grid_planner(GridSearch::kDijkstra); }},
+      {"astar", "grid A* on the C-map, lazy edge checks, shortcut",
+       [] { return make_grid_planner(GridSearch::kAStar); }},
+      {"astar-lazy", "grid A* with collision checks during the search (no C-map), the paper's A* baseline",
+       [] { return make_grid_planner(GridSearch::kAStarLazy); }},
+      {"rrt", "OMPL RRT with the product's checker and OMPL's simplifier",
+       [] { return make_ompl_planner(SamplingPlanner::kRRT); }},
+      {"rrtconnect", "OMPL RRT-Connect with the product's checker and OMPL's simplifier",
+       [] { return make_ompl_planner(SamplingPlanner::kRRTConnect); }},
+  };
+  return table;
+}
+
 std::vector<std::string> planner_names() {
-  return {"c2g", "c2g-raw", "dijkstra", "astar", "astar-lazy", "rrt", "rrtconnect"};
+  std::vector<std::string> names;
+  for (const auto& p : planner_table()) names.push_back(p.name);
+  return names;
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
-  if (name == "c2g") return make_c2g_planner(true);
-  if (name == "c2g-raw") return make_c2g_planner(false);
-  if (name == "dijkstra") return make_grid_planner(GridSearch::kDijkstra);
-  if (name == "astar") return make_grid_planner(GridSearch::kAStar);
-  if (name == "astar-lazy") return make_grid_planner(GridSearch::kAStarLazy);
-  if (name == "rrt") return make_ompl_planner(SamplingPlanner::kRRT);
-  if (name == "rrtconnect") return make_ompl_planner(SamplingPlanner::kRRTConnect);
+  for (const auto& p : planner_table())
+    if (p.name == name) return p.make();
   return nullptr;
 }
 

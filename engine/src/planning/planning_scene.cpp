@@ -8,30 +8,50 @@
 #include "c2g/common/timer.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/planning/planners.hpp"
 
 namespace c2g {
 
 PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace ws)
     : robot_(std::move(robot)), ws_(std::move(ws)), checker_(std::make_unique<CollisionChecker>(robot_, ws_)) {}
 
-const CMap& PlanningScene::cmap() {
+void PlanningScene::build_cmap_locked() const {
+  if (have_cmap_) return;
+  // The fast builder's table is built once per grid geometry and grows with the grid (measured here: 0.6 s for
+  // a 256^2 image, 11 s for an arm3 OctoMap crop of 553 k voxels at 1 cm, 60 s for a 3240^2 image). Past half a
+  // million voxels one exact FCL check per C-map cell (0.3 s for arm3) is cheaper than tabulating.
+  constexpr std::size_t kFastTableMaxVoxels = 1u << 19;
+  cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_)
+                                                     : build_cmap_reference(*robot_, *checker_);
+  components_ = connected_components(cmap_);
+  have_cmap_ = true;
+}
+
+const CMap& PlanningScene::cmap() const {
   std::lock_guard<std::mutex> lock(mu_);
-  if (!have_cmap_) {
-    // The fast builder's table is built once per grid geometry and grows with the grid (measured here: 0.6 s for
-    // a 256^2 image, 11 s for an arm3 OctoMap crop of 553 k voxels at 1 cm, 60 s for a 3240^2 image). Past half a
-    // million voxels one exact FCL check per C-map cell (0.3 s for arm3) is cheaper than tabulating.
-    constexpr std::size_t kFastTableMaxVoxels = 1u << 19;
-    cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_)
-                                                       : build_cmap_reference(*robot_, *checker_);
-    components_ = connected_components(cmap_);
-    have_cmap_ = true;
-  }
+  build_cmap_locked();
   return cmap_;
 }
 
-const std::vector<int>& PlanningScene::components() {
+const std::vector<int>& PlanningScene::components() const {
   cmap();
   return components_;
+}
+
+const std::vector<int>& PlanningScene::proven_components() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  build_cmap_locked();
+  if (!have_proof_) {
+    // Only cells whose centre collides can be blocked throughout; a free centre is a free configuration.
+    CMap conservative = cmap_;
+    Eigen::VectorXd half(cmap_.dims());
+    for (int j = 0; j < cmap_.dims(); ++j) half[j] = 0.5 * cmap_.step(j);
+    for (std::size_t c = 0; c < conservative.total(); ++c)
+      if (conservative.cells[c]) conservative.cells[c] = checker_->collides_throughout(cmap_.center(c), half) ? 1 : 0;
+    proven_ = connected_components(conservative);
+    have_proof_ = true;
+  }
+  return proven_;
 }
 
 void PlanningScene::set_model(std::shared_ptr<const LearnedModel> model) {
@@ -41,19 +61,34 @@ void PlanningScene::set_model(std::shared_ptr<const LearnedModel> model) {
   functions_.clear();
 }
 
-std::shared_ptr<const LearnedModel> PlanningScene::model() const { return model_; }
-
-std::shared_ptr<const WorkspaceEncoding> PlanningScene::encoding() {
-  const CMap& m = cmap();
+std::shared_ptr<const LearnedModel> PlanningScene::model() const {
   std::lock_guard<std::mutex> lock(mu_);
-  if (!encoding_ && model_) encoding_ = model_->encode(m);
+  return model_;
+}
+
+std::shared_ptr<const WorkspaceEncoding> PlanningScene::encoding_locked() const {
+  build_cmap_locked();
+  if (!encoding_ && model_) encoding_ = model_->encode(cmap_);
   return encoding_;
 }
 
-std::shared_ptr<const C2GFunction> PlanningScene::c2g_function(const Config& goal) {
-  auto enc = encoding();
-  if (!enc) return nullptr;
+std::shared_ptr<const WorkspaceEncoding> PlanningScene::encoding() const {
   std::lock_guard<std::mutex> lock(mu_);
+  return encoding_locked();
+}
+
+namespace {
+
+// Goal functions kept per scene: at least kGoalCacheMin, more while they fit in kGoalCacheBytes (a first-layer goal
+// costs 2.5 kB, a fully generated one 135 kB).
+constexpr std::size_t kGoalCacheMin = 16, kGoalCacheBytes = 4u << 20;
+
+}  // namespace
+
+std::shared_ptr<const C2GFunction> PlanningScene::c2g_function(const Config& goal) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto enc = encoding_locked();
+  if (!enc) return nullptr;
   for (std::size_t i = 0; i < functions_.size(); ++i) {
     if (functions_[i].first.size() == goal.size() && functions_[i].first == goal) {
       auto hit = functions_[i];
@@ -64,19 +99,44 @@ std::shared_ptr<const C2GFunction> PlanningScene::c2g_function(const Config& goa
   }
   auto fn = model_->function(*enc, goal);
   functions_.insert(functions_.begin(), {goal, fn});
-  constexpr std::size_t kGoalCache = 16;
-  if (functions_.size() > kGoalCache) functions_.pop_back();
+  std::size_t bytes = 0, keep = 0;
+  while (keep < functions_.size() &&
+         (keep < kGoalCacheMin || bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
+    bytes += functions_[keep++].second->own_bytes();
+  functions_.resize(keep);
   return fn;
 }
 
-std::size_t PlanningScene::memory_bytes() {
-  std::size_t bytes = ws_.occupied.size() + cmap().cells.size() + components_.size() * sizeof(int);
-  bytes += checker_->box_count() * 400;  // FCL object + box + tree node, measured order of magnitude
+void PlanningScene::prefetch_goals(const std::vector<Config>& goals) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto enc = encoding_locked();
+  if (!enc || goals.empty()) return;
+  std::vector<Config> missing;
+  for (const auto& g : goals) {
+    bool have = false;
+    for (const auto& f : functions_) have = have || (f.first.size() == g.size() && f.first == g);
+    if (!have) missing.push_back(g);
+  }
+  const auto fns = model_->functions(*enc, missing);
+  for (std::size_t k = 0; k < fns.size(); ++k) functions_.insert(functions_.begin(), {missing[k], fns[k]});
+  std::size_t bytes = 0, keep = 0;
+  while (keep < functions_.size() && (keep < std::max(kGoalCacheMin, goals.size()) ||
+                                      bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
+    bytes += functions_[keep++].second->own_bytes();
+  functions_.resize(keep);
+}
+
+std::size_t PlanningScene::memory_bytes() const {
+  const CMap& m = cmap();
+  std::lock_guard<std::mutex> lock(mu_);
+  std::size_t bytes = ws_.occupied.size() + m.cells.size() + (components_.size() + proven_.size()) * sizeof(int);
+  bytes += checker_->memory_bytes();
   if (encoding_) bytes += encoding_->memory_bytes();
+  for (const auto& f : functions_) bytes += f.second->own_bytes();
   return bytes;
 }
 
-long PlanningScene::snap_to_free_cell(const Config& q) {
+long PlanningScene::snap_to_free_cell(const Config& q) const {
   const CMap& m = cmap();
   const auto home = m.cell_of(q);
   // Candidates: the cell of q and its neighbours up to two cells away, nearest centre first.
@@ -147,76 +207,98 @@ Status check_config(const RobotModel& robot, const Config& q, const char* what, 
 
 }  // namespace
 
-PlanResult PlanningScene::plan(const PlanRequest& req) {
+PlanResult PlanningScene::plan(const PlanRequest& req) const {
+  auto planner = make_planner(req.planner);
+  if (!planner) {
+    std::string names;
+    for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;
+    PlanResult r = fail(Status::kBadRequest, "unknown planner '" + req.planner + "' (known: " + names + ")");
+    r.planner = req.planner;
+    r.time_ms["total"] = 0;
+    return r;
+  }
+  return plan_with(*planner, req);
+}
+
+PlanResult PlanningScene::plan_with(Planner& planner, const PlanRequest& req) const {
   Timer total;
+  const Termination stop(req.options);
   PlanResult res;
   try {
-    res = plan_checked(req);
+    res = plan_checked(planner, req, stop);
   } catch (const std::exception& e) {
     res = fail(Status::kInternalError, std::string("internal error: ") + e.what());
   }
-  if (res.planner.empty()) res.planner = req.planner;
+  res.planner = planner.name();
   res.time_ms["total"] = total.ms();
   return res;
 }
 
-PlanResult PlanningScene::plan_checked(const PlanRequest& req) {
-  PlanResult res;
-  {
-    auto planner = make_planner(req.planner);
-    if (!planner) {
-      std::string names;
-      for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;
-      return fail(Status::kBadRequest, "unknown planner '" + req.planner + "' (known: " + names + ")");
-    }
-    std::string msg;
-    Status st = check_config(*robot_, req.start, "start", &msg);
-    if (st != Status::kOk) return fail(st, msg);
-    st = check_config(*robot_, req.goal, "goal", &msg);
-    if (st != Status::kOk) return fail(st, msg);
-    if (checker_->in_collision(req.start))
-      return fail(Status::kStartInCollision, "start " + describe(req.start) + " is in collision");
-    if (checker_->in_collision(req.goal))
-      return fail(Status::kGoalInCollision, "goal " + describe(req.goal) + " is in collision");
+PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req, const Termination& stop) const {
+  std::string msg;
+  Status st = check_config(*robot_, req.start, "start", &msg);
+  if (st != Status::kOk) return fail(st, msg);
+  st = check_config(*robot_, req.goal, "goal", &msg);
+  if (st != Status::kOk) return fail(st, msg);
+  if (checker_->in_collision(req.start))
+    return fail(Status::kStartInCollision, "start " + describe(req.start) + " is in collision");
+  if (checker_->in_collision(req.goal))
+    return fail(Status::kGoalInCollision, "goal " + describe(req.goal) + " is in collision");
 
-    Timer t;
-    cmap();
-    res.time_ms["cmap"] = t.ms();
-    const long s = snap_to_free_cell(req.start), g = snap_to_free_cell(req.goal);
-    if (s < 0 || g < 0)
-      return fail(Status::kNoSolution, std::string(s < 0 ? "start" : "goal") +
-                                           " has no free C-map cell within two cells reachable by a straight motion");
-    if (components_[static_cast<std::size_t>(s)] != components_[static_cast<std::size_t>(g)])
-      return fail(Status::kUnreachable, "start and goal lie in different connected components of the free C-map");
-
+  Timer t;
+  const CMap& m = cmap();
+  std::map<std::string, double> phases{{"cmap", t.ms()}};
+  const long s = snap_to_free_cell(req.start), g = snap_to_free_cell(req.goal);
+  const PlanQuery query{req.start, req.goal, req.options, stop};
+  PlanResult out;
+  if (s < 0 || g < 0 || components_[static_cast<std::size_t>(s)] != components_[static_cast<std::size_t>(g)]) {
+    // The centre-state grid cannot join them. Either no motion exists (proven) or a passage narrower than a cell
+    // does: then a continuous planner searches within the deadline.
     t.reset();
-    PlannerOutput out = planner->plan(*this, req.start, req.goal, req.options);
-    res.time_ms["plan"] = t.ms();
-    for (const auto& [k, v] : out.time_ms) res.time_ms[k] = v;
-    res.planner = planner->name();
-    res.repaired = out.repaired;
-    res.status = out.status;
-    res.message = out.message;
-    if (out.status == Status::kOk) {
-      t.reset();
-      if (out.path.size() < 2 || out.path.front() != req.start || out.path.back() != req.goal) {
-        res.status = Status::kInternalError;
-        res.message = "planner " + res.planner + " returned a path that does not join start and goal exactly";
-      } else {
-        const int bad = out.verified ? -1 : checker_->first_invalid_segment(out.path);
-        res.verified = bad < 0;
-        if (!res.verified) {
-          res.status = Status::kNoSolution;
-          res.message = "the " + res.planner + " path collides on segment " + std::to_string(bad) + " of " +
-                        std::to_string(out.path.size() - 1) + " (verification)";
-        }
-      }
-      res.time_ms["verify"] = t.ms();
+    const auto& proven = proven_components();
+    phases["proof"] = t.ms();
+    const int ps = proven[m.flat(m.cell_of(req.start))], pg = proven[m.flat(m.cell_of(req.goal))];
+    if (ps >= 0 && pg >= 0 && ps != pg) {
+      PlanResult r = fail(Status::kUnreachable,
+                          "start and goal are in different components of the free C-map, proven at the C-map's "
+                          "resolution: every motion between them would cross a cell in which the robot collides "
+                          "everywhere");
+      r.time_ms = phases;
+      return r;
     }
-    res.trajectory = std::move(out.path);
-    res.length = path_length(res.trajectory);
+    t.reset();
+    out = sampling_plan(*this, SamplingPlanner::kRRTConnect, query);
+    phases["fallback"] = t.ms();
+    const std::string why = s < 0 || g < 0 ? "the start or goal has no free C-map cell within two cells"
+                                           : "start and goal are not joined through free C-map cell centres";
+    out.message = why + " (not proven unreachable): " +
+                  (out.status == Status::kOk ? std::string("planned with RRT-Connect") : out.message);
+  } else {
+    t.reset();
+    out = planner.plan(*this, query);
+    phases["plan"] = t.ms();
   }
-  return res;
+  for (const auto& [k, v] : phases) out.time_ms[k] = v;
+  if (out.status == Status::kOk) {
+    t.reset();
+    if (out.trajectory.size() < 2 || out.trajectory.front() != req.start || out.trajectory.back() != req.goal) {
+      out.status = Status::kInternalError;
+      out.message = "planner " + planner.name() + " returned a path that does not join start and goal exactly";
+    } else {
+      const int bad = out.verified ? -1 : checker_->first_invalid_segment(out.trajectory);
+      out.verified = bad < 0;
+      if (!out.verified) {
+        out.status = Status::kNoSolution;
+        out.message = "the " + planner.name() + " path collides on segment " + std::to_string(bad) + " of " +
+                      std::to_string(out.trajectory.size() - 1) + " (verification)";
+      }
+    }
+    out.time_ms["verify"] = t.ms();
+  } else {
+    out.verified = false;
+  }
+  out.length = path_length(out.trajectory);
+  return out;
 }
 
 }  // namespace c2g

@@ -1,6 +1,10 @@
 #pragma once
-// The planner interface. A planner gets a scene (robot, workspace checker, C-map) and a validated query; it
-// returns a path from start to goal. Verification and the status checks around it live in PlanningScene.
+// The planner seam, after OMPL and MoveIt: a planner receives the scene (robot, checker, C-map; read-only), one
+// validated query, its own settings (fixed at construction) and a termination condition that every planner honours,
+// and returns the engine's one result type. Status checks around it and verification live in PlanningScene.
+#include <atomic>
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -14,28 +18,64 @@ namespace c2g {
 class PlanningScene;
 
 struct PlanOptions {
-  double timeout_s = 5.0;  // wall-clock budget of sampling planners
-  bool smooth = true;      // verified shortcutting of grid paths
+  double timeout_s = 5.0;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
+  bool smooth = true;      // verified shortcutting of grid and c2g paths
   unsigned seed = 1;       // sampling planners
+  const std::atomic<bool>* cancel = nullptr;  // raised by the owner (service shutdown): stop with `timeout`
 };
 
-struct PlannerOutput {
-  Status status = Status::kNoSolution;
+// When a planner must stop: the deadline of the request, or its owner's cancel flag (OMPL's termination condition).
+class Termination {
+ public:
+  Termination() = default;  // never
+  explicit Termination(const PlanOptions& opt);
+  bool operator()() const {
+    return (cancel_ && cancel_->load(std::memory_order_relaxed)) || std::chrono::steady_clock::now() >= deadline_;
+  }
+  double seconds_left() const;
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+
+ private:
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  const std::atomic<bool>* cancel_ = nullptr;
+};
+
+// The outcome of one plan: the engine's one result type (the tool's JSON, the service's wire result and the Python
+// result are conversions of it; docs/contract.md).
+struct PlanResult {
+  Status status = Status::kInternalError;
   std::string message;
-  Path path;  // start ... goal (exact)
-  bool repaired = false;
-  bool verified = false;                  // the planner checked every segment with the scene's checker itself
-  std::map<std::string, double> time_ms;  // planner-specific phases
+  std::string planner;
+  Path trajectory;  // start ... goal (exact) when ok
+  double length = 0;
+  bool verified = false;  // every segment passed the scene's checker (set by a planner that checked as it went)
+  bool repaired = false;  // the learned path was completed by another search
+  std::map<std::string, double> time_ms;  // "total" and phases
+};
+
+struct PlanQuery {
+  const Config& start;
+  const Config& goal;
+  const PlanOptions& options;
+  const Termination& stop;
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
-  virtual PlannerOutput plan(PlanningScene& scene, const Config& start, const Config& goal, const PlanOptions& opt) = 0;
+  virtual PlanResult plan(const PlanningScene& scene, const PlanQuery& query) = 0;
 };
 
-// Registered planner names (contract): c2g, c2g-raw, dijkstra, astar, astar-lazy, rrt, rrtconnect.
+// The one list of planners: the help text, the server's status, the docs and make_planner read it.
+struct PlannerInfo {
+  std::string name;
+  std::string summary;
+  std::function<std::unique_ptr<Planner>()> make;
+};
+const std::vector<PlannerInfo>& planner_table();
 std::vector<std::string> planner_names();
+// Creates the planner of that name with its default settings, or nullptr for an unknown name.
+std::unique_ptr<Planner> make_planner(const std::string& name);
 
 }  // namespace c2g

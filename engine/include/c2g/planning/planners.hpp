@@ -1,7 +1,7 @@
 #pragma once
-// Factories of the planners behind the Planner interface (the registry in planner_registry.cpp uses these).
+// Factories of the planners behind the Planner interface, each with its settings (the registry in
+// planner_registry.cpp uses the defaults), and the grid helpers the learned planner shares.
 #include <memory>
-#include <unordered_set>
 
 #include "c2g/cmap/cmap.hpp"
 #include "c2g/planning/planner.hpp"
@@ -9,18 +9,38 @@
 namespace c2g {
 
 enum class GridSearch { kDijkstra, kAStar, kAStarLazy };
-std::unique_ptr<Planner> make_grid_planner(GridSearch kind);
+struct GridSettings {
+  int max_lazy_rounds = 200;  // searches after removing failing edges before giving up
+};
+std::unique_ptr<Planner> make_grid_planner(GridSearch kind, GridSettings settings = {});
 
 enum class SamplingPlanner { kRRT, kRRTConnect };
-std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind);
+struct SamplingSettings {
+  bool simplify = true;  // OMPL's path simplifier on the solution
+};
+std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind, SamplingSettings settings = {});
 
-// Learned planner: gradient following of the model's cost-to-go; with `repair`, verified and repaired by A*.
-std::unique_ptr<Planner> make_c2g_planner(bool repair);
+// Learned planner: gradient following of the model's cost-to-go; with `repair`, completed by lazy A* and, where the
+// grid has no path, by RRT-Connect within the deadline.
+struct C2GSettings {
+  double step_cells = 0.5;        // normalised descent step, in C-map cells (below the resolution the model learned)
+  double max_step_cells = 2.0;    // steps grow up to this where the learned value keeps falling along them
+  double join_cells = 4.0;        // the goal is joined by a straight checked segment from within this many cells
+  int stall_steps = 12;           // steps without a new lowest value before a local minimum is declared
+  double budget_tours = 4.0;      // step budget: this many axis-aligned tours of the joint ranges
+  bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
+};
+std::unique_ptr<Planner> make_c2g_planner(bool repair, C2GSettings settings = {});
 
 // Grid A* between free cells of `scene`'s C-map whose straight edges are checked lazily: a path is searched,
 // its edges are verified, failing edges are removed and the search repeats. `from` and `to` are exact
 // configurations; the path returned starts and ends with them. Used by astar and by the c2g repair.
-PlannerOutput lazy_grid_astar(PlanningScene& scene, const Config& from, const Config& to, bool smooth);
+PlanResult lazy_grid_astar(const PlanningScene& scene, const Config& from, const Config& to, bool smooth,
+                           const Termination& stop, const GridSettings& settings = {});
+
+// RRT-Connect within the termination condition (the complete fallback of the scene and of c2g).
+PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const PlanQuery& query,
+                         const SamplingSettings& settings = {});
 
 // Verified shortcutting: replaces runs of waypoints by straight segments that pass the collision checker.
 class CollisionChecker;

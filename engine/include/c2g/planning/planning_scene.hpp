@@ -1,8 +1,9 @@
 #pragma once
-// A robot in one workspace, with everything derived from it that planners share: the exact collision checker,
-// the C-map and its connected components, and (when a model is attached) the learned cost-to-go encoding.
-// PlanningScene::plan() is the one entry point of the tool, the service and the benchmarks. All methods are safe to
-// call from several threads at once (the lazily built parts are guarded; the checker and the model are read-only).
+// A robot in one workspace, with everything derived from it that planners share: the collision checker, the C-map and
+// its connected components, the proof of disconnection behind `unreachable`, and (when a model is attached) the
+// learned cost-to-go encoding. PlanningScene::plan() is the one entry point of the tool, the service and the
+// benchmarks. Planners see it as const: the lazily built parts are guarded by a mutex, the checker and the model are
+// read-only, so every method is safe to call from several threads at once.
 #include <map>
 #include <memory>
 #include <mutex>
@@ -29,17 +30,6 @@ struct PlanRequest {
   PlanOptions options;
 };
 
-struct PlanResult {
-  Status status = Status::kInternalError;
-  std::string message;
-  std::string planner;
-  Path trajectory;
-  double length = 0;
-  bool verified = false;
-  bool repaired = false;
-  std::map<std::string, double> time_ms;  // "total" and phases
-};
-
 class PlanningScene {
  public:
   PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace ws);
@@ -48,39 +38,46 @@ class PlanningScene {
   std::shared_ptr<const RobotModel> robot_ptr() const { return robot_; }
   const Workspace& workspace() const { return ws_; }
   const CollisionChecker& checker() const { return *checker_; }
-  // Built on first use (fast builder), then cached. Thread-safe.
-  const CMap& cmap();
-  const std::vector<int>& components();
+  // Built on first use (fast builder), then cached.
+  const CMap& cmap() const;
+  const std::vector<int>& components() const;
+  // Components of the cells in which the robot is not proven to collide everywhere (CollisionChecker::
+  // collides_throughout): a motion can only cross cells that are not proven blocked, so start and goal in different
+  // components here means no motion exists. Built on first use.
+  const std::vector<int>& proven_components() const;
   // Attaches a learned model; the workspace encoding is computed on first use and cached.
   void set_model(std::shared_ptr<const LearnedModel> model);
   std::shared_ptr<const LearnedModel> model() const;
-  std::shared_ptr<const WorkspaceEncoding> encoding();
-  // The generated cost-to-go for a goal (needs a model); the last few goals are cached.
-  std::shared_ptr<const C2GFunction> c2g_function(const Config& goal);
+  std::shared_ptr<const WorkspaceEncoding> encoding() const;
+  // The generated cost-to-go for a goal (needs a model); recent goals are cached.
+  std::shared_ptr<const C2GFunction> c2g_function(const Config& goal) const;
+  // Generates the functions of many goals in one batch (one matrix product) into the cache.
+  void prefetch_goals(const std::vector<Config>& goals) const;
 
   // Validates the query (joint count, NaN, limits, collisions, reachability), runs the planner, verifies
-  // the path with FCL and fills the result. Never throws; every failure is a status with a message.
-  PlanResult plan(const PlanRequest& req);
+  // the path and fills the result. Never throws; every failure is a status with a message.
+  PlanResult plan(const PlanRequest& req) const;
+  // The same with a planner of the caller's (req.planner is ignored).
+  PlanResult plan_with(Planner& planner, const PlanRequest& req) const;
 
   // Nearest free C-map cell to q whose straight segment from q is collision-free; -1 if none nearby.
-  long snap_to_free_cell(const Config& q);
-  std::size_t memory_bytes();
+  long snap_to_free_cell(const Config& q) const;
+  std::size_t memory_bytes() const;
 
  private:
-  PlanResult plan_checked(const PlanRequest& req);  // plan() without the catch-all and total time
+  PlanResult plan_checked(Planner& planner, const PlanRequest& req, const Termination& stop) const;
+  void build_cmap_locked() const;
+  std::shared_ptr<const WorkspaceEncoding> encoding_locked() const;
   std::shared_ptr<const RobotModel> robot_;
   Workspace ws_;
   std::unique_ptr<CollisionChecker> checker_;
-  std::mutex mu_;
-  bool have_cmap_ = false;
-  CMap cmap_;
-  std::vector<int> components_;
+  mutable std::mutex mu_;
+  mutable bool have_cmap_ = false, have_proof_ = false;
+  mutable CMap cmap_;
+  mutable std::vector<int> components_, proven_;
   std::shared_ptr<const LearnedModel> model_;
-  std::shared_ptr<const WorkspaceEncoding> encoding_;
-  std::vector<std::pair<Config, std::shared_ptr<const C2GFunction>>> functions_;  // most recent first
+  mutable std::shared_ptr<const WorkspaceEncoding> encoding_;
+  mutable std::vector<std::pair<Config, std::shared_ptr<const C2GFunction>>> functions_;  // most recent first
 };
-
-// Creates the planner of that name, or nullptr for an unknown name.
-std::unique_ptr<Planner> make_planner(const std::string& name);
 
 }  // namespace c2g
