@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "c2g/server/path_policy.hpp"
+
 namespace c2g::server {
 
 namespace {
@@ -35,6 +37,7 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(s, "robots_dir", &cfg->robots_dir, "server.");
   get(s, "models_dir", &cfg->models_dir, "server.");
   get(s, "allow_paths", &cfg->allow_paths, "server.");
+  get(s, "path_roots", &cfg->path_roots, "server.");
   get(s, "default_planner", &cfg->default_planner, "server.");
   get(s, "default_timeout_s", &cfg->default_timeout_s, "server.");
   get(s, "max_timeout_s", &cfg->max_timeout_s, "server.");
@@ -64,7 +67,9 @@ void ServerFlags::add_to(CLI::App& app) {
   });
   app.add_option("--robots-dir", v_.robots_dir, "directory of robot files <name>.yaml");
   app.add_option("--models-dir", v_.models_dir, "directory of learned models <robot>/");
-  app.add_option("--allow-paths", v_.allow_paths, "accept loads that name a server-side file (true/false)");
+  app.add_option("--allow-paths", v_.allow_paths,
+                 "accept loads that name a server-side file under a --path-root (true/false; default false)");
+  app.add_option("--path-root", v_.path_roots, "folder that path loads may read (repeatable)");
   app.add_option("--default-planner", v_.default_planner, "planner for requests that name none");
   app.add_option("--status-period", v_.status_period_s, "seconds between status messages");
   app.add_option("--log-level", v_.log_level, "trace, debug, info, warn, error");
@@ -86,11 +91,16 @@ ServerConfig ServerFlags::apply() const {
   if (given("--robots-dir")) cfg.robots_dir = v_.robots_dir;
   if (given("--models-dir")) cfg.models_dir = v_.models_dir;
   if (given("--allow-paths")) cfg.allow_paths = v_.allow_paths;
+  if (given("--path-root")) cfg.path_roots = v_.path_roots;
   if (given("--default-planner")) cfg.default_planner = v_.default_planner;
   if (given("--status-period")) cfg.status_period_s = v_.status_period_s;
   if (given("--log-level")) cfg.log_level = v_.log_level;
   if (given("--dds-profile")) cfg.dds.profile_file = v_.dds.profile_file;
   if (given("--security")) cfg.dds.security_dir = v_.dds.security_dir;
+  if (cfg.allow_paths) {
+    if (cfg.path_roots.empty()) throw std::runtime_error("allow_paths is on but no path_roots (--path-root) are given");
+    canonical_roots(cfg.path_roots);  // each must exist
+  }
   return cfg;
 }
 

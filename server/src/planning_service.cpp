@@ -14,6 +14,7 @@
 #include "c2g/protocol/content_hash.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/server/engine_protocol.hpp"
+#include "c2g/server/path_policy.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g::server {
@@ -121,7 +122,7 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
     if (up.data.empty()) {
       if (up.path.empty()) throw InputError("no workspace: give data bytes or a path");
       if (!opt_.allow_paths) throw InputError("this server does not read paths (allow_paths: false): send bytes");
-      from_path = read_file_bytes(up.path);
+      from_path = read_under_roots(up.path, opt_.path_roots);
       bytes = &from_path;
     }
     name = !up.name.empty() ? up.name : up.path;

@@ -1,15 +1,19 @@
-// The server's path policy (allow_paths): one test per refusal, on real files, folders and symlinks.
+// The server's path policy (allow_paths): one test per refusal, on real files, folders and symlinks; then the
+// same policy through the planning service and the server's configuration.
 #include "c2g/server/path_policy.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "c2g/common/status.hpp"
+#include "c2g/server/config.hpp"
+#include "c2g/server/planning_service.hpp"
 
 namespace c2g::server {
 namespace {
@@ -117,6 +121,81 @@ TEST_F(PathPolicy, ConfiguredRootsMustExist) {
   EXPECT_THROW(canonical_roots({(tmp_ / "nope").string()}), std::runtime_error);
   EXPECT_THROW(canonical_roots({(root_ / "map.pgm").string()}), std::runtime_error);
   EXPECT_EQ(canonical_roots({(root_ / "sub" / "..").string()}), std::vector<std::string>{root_.string()});
+}
+
+// A 64 x 64 white PGM (free everywhere).
+std::string white_pgm() { return "P5\n64 64\n255\n" + std::string(64 * 64, '\xff'); }
+
+ServiceOptions service_options() {
+  ServiceOptions o;
+  o.robots_dir = C2G_SOURCE_DIR "/models/robots";
+  o.models_dir = "/nonexistent";
+  return o;
+}
+
+WorkspaceUpload path_upload(const fs::path& p) {
+  WorkspaceUpload up;
+  up.robot = "planar2";
+  up.kind = "image";
+  up.path = p.string();
+  return up;
+}
+
+TEST_F(PathPolicy, ServiceRefusesPathsByDefault) {
+  write(root_ / "free.pgm", white_pgm());
+  ServiceOptions o = service_options();
+  EXPECT_FALSE(o.allow_paths);
+  PlanningService svc(o, "unit");
+  auto r = svc.load(path_upload(root_ / "free.pgm"));
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("allow_paths: false"), std::string::npos) << r.message;
+}
+
+TEST_F(PathPolicy, ServiceReadsOnlyUnderItsRoots) {
+  write(root_ / "free.pgm", white_pgm());
+  write(tmp_ / "outside" / "free.pgm", white_pgm());
+  fs::create_symlink(tmp_ / "outside" / "free.pgm", root_ / "escape.pgm");
+  ServiceOptions o = service_options();
+  o.allow_paths = true;
+  o.path_roots = {root_.string()};
+  PlanningService svc(o, "unit");
+  auto ok = svc.load(path_upload(root_ / "free.pgm"));
+  ASSERT_EQ(ok.status, Status::kOk) << ok.message;
+  WorkspaceUpload bytes = path_upload("");
+  bytes.path.clear();
+  const std::string pgm = white_pgm();
+  bytes.data.assign(pgm.begin(), pgm.end());
+  bytes.name = "free.pgm";
+  EXPECT_EQ(svc.load(bytes).workspace_id, ok.workspace_id);  // the same workspace, read from the path
+  for (const fs::path& bad : {tmp_ / "outside" / "free.pgm", root_ / "escape.pgm", root_ / "sub" / ".." / "free.pgm"}) {
+    auto r = svc.load(path_upload(bad));
+    EXPECT_EQ(r.status, Status::kBadRequest) << bad;
+    EXPECT_EQ(r.message.find(root_.string() + ","), std::string::npos) << "the refusal lists the roots: " << r.message;
+  }
+}
+
+ServerConfig parse_flags(std::vector<std::string> args) {
+  CLI::App app;
+  ServerFlags flags;
+  flags.add_to(app);
+  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
+  app.parse(args);
+  return flags.apply();
+}
+
+TEST_F(PathPolicy, ServerConfigNeedsExistingRootsWhenPathsAreOn) {
+  EXPECT_FALSE(parse_flags({}).allow_paths);
+  EXPECT_THROW(parse_flags({"--allow-paths", "true"}), std::runtime_error);
+  EXPECT_THROW(parse_flags({"--allow-paths", "true", "--path-root", (tmp_ / "nope").string()}), std::runtime_error);
+  auto cfg = parse_flags({"--allow-paths", "true", "--path-root", root_.string(), "--path-root", tmp_.string()});
+  EXPECT_TRUE(cfg.allow_paths);
+  EXPECT_EQ(cfg.path_roots, (std::vector<std::string>{root_.string(), tmp_.string()}));
+
+  fs::path yaml = tmp_ / "server.yaml";
+  write(yaml, "server:\n  allow_paths: true\n  path_roots: [" + root_.string() + "]\n");
+  cfg = parse_flags({"--config", yaml.string()});
+  EXPECT_TRUE(cfg.allow_paths);
+  EXPECT_EQ(cfg.path_roots, std::vector<std::string>{root_.string()});
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // Options and helpers of the sub-commands that talk to a running server (load, and plan/cmap without --local).
 // Header-only so that builds without the service (C2G_BUILD_SERVICE=OFF) need not exclude a source file.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -86,7 +87,7 @@ inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   static_cast<WorkspaceParams&>(up) = server::to_params(so.resolved_spec());
   up.name = so.workspace;
   if (send_path) {
-    up.path = so.workspace;
+    up.path = std::filesystem::absolute(so.workspace).lexically_normal().string();  // servers take absolute paths
   } else {
     up.data = read_file_bytes(so.workspace);
   }

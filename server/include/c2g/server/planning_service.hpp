@@ -28,7 +28,8 @@ struct ServiceOptions {
   std::size_t cache_bytes = 512u << 20;      // bound of the workspace cache (C-maps, encodings, geometry)
   std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
   std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
-  bool allow_paths = true;                   // loads may name a file on the server instead of sending bytes
+  bool allow_paths = false;                  // loads may name a server file under path_roots (path_policy.hpp)
+  std::vector<std::string> path_roots;       // the folders such loads may read from
   std::string default_planner = "astar";     // for requests that name none
   double default_timeout_s = 5.0;            // planner budget when the request gives none
   double max_timeout_s = 60.0;               // upper bound of a request's planner budget
