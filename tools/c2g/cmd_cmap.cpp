@@ -2,13 +2,14 @@
 #include <iostream>
 
 #include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/cmap/cmap_table_cache.hpp"
 #include "c2g/common/npy.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
 #include "scene_options.hpp"
 #ifdef C2G_WITH_SERVICE
-#include "remote.hpp"
+#include "server_probe.hpp"
 #endif
 
 namespace c2g::tool {
@@ -34,7 +35,8 @@ void register_cmap(CLI::App& app, Registry& reg) {
                    bool done = false;
 #ifdef C2G_WITH_SERVICE
                    if (!*local && !*reference) {
-                     if (auto client = ro->try_connect()) {
+                     so->resolve();  // the upload carries the robot file's text
+                     if (auto client = find_server(*ro, "cmap")) {
                        t.reset();  // time the load and C-map request, not discovery
                        m = remote_cmap(*client, *so, *ro);
                        done = true;
@@ -48,13 +50,16 @@ void register_cmap(CLI::App& app, Registry& reg) {
                    }
                    const double ms = t.ms();
                    write_npy_u8(*out, m.cells, m.n);
-                   if (!png->empty()) render_cmap_png(*png, m);
+                   if (!png->empty()) render_cmap_png(*png, m, load_robot(so->robot)->kind());
+                   // Where the fast builder's per-robot table came from (a one-shot process reads it from disk).
+                   const TableCacheStats cache = table_cache_stats();
+                   const std::string how = *reference          ? "reference"
+                                           : done              ? "server"
+                                           : cache.disk_hits   ? "fast, table from the disk cache " + table_cache_dir()
+                                           : cache.disk_writes ? "fast, table built and saved to " + table_cache_dir()
+                                                               : "fast";
                    std::cerr << "C-map " << m.total() << " cells, " << 100.0 * m.free_fraction() << "% free, built in "
-                             << ms << " ms ("
-                             << (*reference ? "reference"
-                                 : done     ? "server"
-                                            : "fast")
-                             << ")\n";
+                             << ms << " ms (" << how << ")\n";
                    return 0;
                  }});
 }

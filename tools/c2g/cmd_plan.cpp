@@ -6,7 +6,7 @@
 #include "json_output.hpp"
 #include "scene_options.hpp"
 #ifdef C2G_WITH_SERVICE
-#include "remote.hpp"
+#include "server_probe.hpp"
 #endif
 
 namespace c2g::tool {
@@ -29,23 +29,28 @@ void register_plan(CLI::App& app, Registry& reg) {
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
 #ifdef C2G_WITH_SERVICE
-  // Without --local (and without --model, which only this process has) a running server plans.
+  // Without --local (and without --model, which only this process has) a running server plans; find_server
+  // decides at once when none can be there and says on stderr which path plans.
   auto ro = std::make_shared<RemoteOptions>();
   ro->add_for_fallback(cmd);
 #endif
   reg.push_back({cmd, [=] {
                    PlanResult r;
                    std::shared_ptr<PlanningScene> scene;
+                   Config start_q, goal_q;  // for the picture
                    try {
                      PlanRequest req;
-                     req.start = parse_config(*start, "--start");
-                     req.goal = parse_config(*goal, "--goal");
+                     req.start = start_q = parse_config(*start, "--start");
+                     req.goal = goal_q = parse_config(*goal, "--goal");
                      req.planner = *planner;
                      req.options.timeout_s = *timeout;
+                     // Only the learned planners need the shipped model (loading it costs about 0.4 s).
+                     so->use_default_model = planner->rfind("c2g", 0) == 0;
+                     so->resolve();
                      bool done = false;
 #ifdef C2G_WITH_SERVICE
-                     if (!*local && so->model.empty()) {
-                       if (auto client = ro->try_connect()) {
+                     if (!*local && !so->model_given()) {
+                       if (auto client = find_server(*ro, "plan")) {
                          r = remote_plan(*client, *so, *ro, req.start, req.goal, *planner, *timeout);
                          done = true;
                          if (!png->empty()) scene = so->load();  // rendering needs the scene here
@@ -55,6 +60,10 @@ void register_plan(CLI::App& app, Registry& reg) {
                      if (!done) {
                        scene = so->load();
                        r = scene->plan(req);
+                       // A robot file of the user's own has no shipped model: say how to give one.
+                       if (r.status == Status::kBadRequest && so->model.empty() && !scene->model() &&
+                           planner->rfind("c2g", 0) == 0)
+                         r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
                      }
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;
@@ -69,9 +78,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                    } else {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
-                   if (!png->empty() && scene)
-                     render_scene_png(*png, *scene, r.trajectory,
-                                      r.trajectory.empty() ? Config() : r.trajectory.back());
+                   if (!png->empty() && scene) render_scene_png(*png, *scene, r.trajectory, goal_q, start_q);
                    return r.status == Status::kOk ? 0 : 1;
                  }});
 }

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "c2g/cmap/cmap_table_cache.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 
@@ -252,7 +253,11 @@ CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws) {
     }
   }
   if (!table) {
-    table = std::make_shared<const CMapTable>(robot, ws);
+    table = load_cached_table(key);  // another process may have built it (a one-shot `c2g plan`)
+    if (!table) {
+      table = std::make_shared<const CMapTable>(robot, ws);
+      store_cached_table(key, *table);
+    }
     std::lock_guard<std::mutex> lock(mu);
     cache.emplace_front(key, table);
     if (cache.size() > kMaxTables) cache.pop_back();

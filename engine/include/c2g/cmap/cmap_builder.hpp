@@ -8,6 +8,8 @@
 
 namespace c2g {
 
+class CMapTableFile;  // cmap_table_cache.hpp: the disk cache reads and writes tables
+
 // Reference: one exact collision query per cell centre.
 CMap build_cmap_reference(const RobotModel& robot, const CollisionChecker& checker);
 
@@ -24,6 +26,8 @@ class CMapTable {
   double build_ms() const { return build_ms_; }
 
  private:
+  friend class CMapTableFile;
+  CMapTable() = default;
   struct BodyTable {
     int prefix;                     // joints the body depends on
     std::vector<uint32_t> offsets;  // per voxel, into `cells` (size voxels + 1)
@@ -38,7 +42,8 @@ class CMapTable {
   double build_ms_ = 0;
 };
 
-// Builds (and caches per robot + grid geometry, process-wide) the table, then sweeps. Thread-safe.
+// Builds (and caches per robot + grid geometry, process-wide and on disk: cmap_table_cache.hpp) the table, then
+// sweeps. Thread-safe.
 CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws);
 
 // Exact capsule vs axis-aligned box overlap (distance from segment to box <= radius).
