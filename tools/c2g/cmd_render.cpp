@@ -20,18 +20,19 @@ void register_render(CLI::App& app, Registry& reg) {
   reg.push_back({cmd, [=] {
                    auto scene = so->load();
                    Path path;
-                   Config g;
+                   Config g, s;
                    if (!goal->empty()) g = parse_config(*goal, "--goal");
+                   if (!start->empty()) s = parse_config(*start, "--start");
                    if (!start->empty() && !goal->empty()) {
                      PlanRequest req;
-                     req.start = parse_config(*start, "--start");
+                     req.start = s;
                      req.goal = g;
                      req.planner = *planner;
                      const PlanResult r = scene->plan(req);
                      std::cerr << to_string(r.status) << " " << r.message << "\n";
                      path = r.trajectory;
                    }
-                   render_scene_png(*out, *scene, path, g);
+                   render_scene_png(*out, *scene, path, g, s);
                    return 0;
                  }});
 }
