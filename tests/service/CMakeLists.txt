@@ -10,14 +10,14 @@ gtest_discover_tests(service_unit_test PROPERTIES LABELS service)
 
 # The planning service called in this process (no DDS): loads, ids, plans, single-flight, shutdown.
 add_executable(planning_service_test planning_service_test.cpp)
-target_link_libraries(planning_service_test PRIVATE c2g_server c2g_client GTest::gtest_main)
+target_link_libraries(planning_service_test PRIVATE c2g_server c2g_server_process c2g_client GTest::gtest_main)
 target_compile_options(planning_service_test PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(planning_service_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                          C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
 gtest_discover_tests(planning_service_test PROPERTIES LABELS service)
 
 add_executable(service_test service_test.cpp)
-target_link_libraries(service_test PRIVATE c2g_client GTest::gtest_main)
+target_link_libraries(service_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
 target_compile_options(service_test PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(service_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
                                                 C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,10 +26,10 @@ add_dependencies(service_test c2g-server)
 gtest_discover_tests(service_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
 # The path policy of loads that name a server-side file (allow_paths).
-add_executable(path_policy_test path_policy_test.cpp)
-target_link_libraries(path_policy_test PRIVATE c2g_server GTest::gtest_main)
+add_executable(path_policy_test path_policy_test.cpp ${PROJECT_SOURCE_DIR}/server/src/path_policy.cpp)
+target_include_directories(path_policy_test PRIVATE ${PROJECT_SOURCE_DIR}/server/include)
+target_link_libraries(path_policy_test PRIVATE c2g_engine GTest::gtest_main)
 target_compile_options(path_policy_test PRIVATE ${C2G_WARNINGS})
-target_compile_definitions(path_policy_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(path_policy_test PROPERTIES LABELS service)
 
 # The example project builds against the installed package (find_package(c2g)).
@@ -41,7 +41,8 @@ set_tests_properties(service_client_example_builds PROPERTIES TIMEOUT 600 LABELS
 # The tool's remote path (c2g load, c2g plan/cmap without --local) against a server.
 if(TARGET c2g)
   add_executable(service_cli_test service_cli_test.cpp)
-  target_link_libraries(service_cli_test PRIVATE c2g_client GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(service_cli_test PRIVATE c2g_client c2g_server_process GTest::gtest_main
+                                               nlohmann_json::nlohmann_json)
   target_compile_options(service_cli_test PRIVATE ${C2G_WARNINGS})
   target_compile_definitions(service_cli_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
                                                       C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}" C2G_BIN="$<TARGET_FILE:c2g>")

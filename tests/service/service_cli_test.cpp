@@ -82,8 +82,53 @@ TEST_F(ServiceCli, PlanFailureStatusesComeBackFromTheServer) {
                &out);
   EXPECT_NE(rc, 0);
   auto j = nlohmann::json::parse(out);
-  EXPECT_EQ(j["status"], "out_of_limits");
+  EXPECT_EQ(j["status"], "out_of_limits") << out;
   EXPECT_FALSE(j["message"].get<std::string>().empty());
+}
+
+// `--send-path`: the path travels and the server reads the file itself, under its path policy. The same bytes make
+// the same workspace as an upload; a server that reads no paths, or a file outside its roots, is refused.
+TEST(ServiceCliPaths, SendPathLoadsTheServersOwnFile) {
+  const std::string dir = "/tmp/c2g-cli-paths-" + std::to_string(::getpid());
+  const std::string outside = dir + "-outside";
+  std::system(("mkdir -p " + dir + " " + outside).c_str());
+  const auto img = pgm_image(256, 12, 2, 12);
+  for (const std::string& d : {dir, outside})
+    std::ofstream(d + "/ws.pgm", std::ios::binary).write(reinterpret_cast<const char*>(img.data()), img.size());
+  const std::string robot = " --robot " C2G_SOURCE_DIR "/models/robots/planar2.yaml";
+  const std::string load = std::string(C2G_BIN) + " load" + robot + " --json --connect-timeout 20 --workspace ";
+  std::string out;
+  {
+    ServerProcess server({"--allow-paths", "true", "--path-root", dir});
+    server.start();
+    ASSERT_EQ(run(load + dir + "/ws.pgm", &out), 0) << out << "\n" << server.log();
+    const std::string id = nlohmann::json::parse(out)["workspace_id"];
+    ASSERT_EQ(run(load + dir + "/ws.pgm --send-path", &out), 0) << out;
+    auto by_path = nlohmann::json::parse(out);
+    EXPECT_EQ(by_path["workspace_id"], id);
+    EXPECT_TRUE(by_path["cache_hit"].get<bool>());
+    // A plan that sends the path plans on the server's file.
+    ASSERT_EQ(run(std::string(C2G_BIN) + " plan" + robot + " --workspace " + dir +
+                      "/ws.pgm --send-path --start 1.5,0.1 --goal 1.9,-0.2 --planner astar --json --remote "
+                      "--connect-timeout 20",
+                  &out),
+              0)
+        << out;
+    EXPECT_EQ(nlohmann::json::parse(out)["status"], "ok");
+    // The same picture outside the roots: the server checked the path it was sent.
+    EXPECT_NE(run(load + outside + "/ws.pgm --send-path", &out), 0) << out;
+    EXPECT_EQ(nlohmann::json::parse(out)["status"], "bad_request") << out;
+  }
+  {
+    ServerProcess server({"--allow-paths", "false"});
+    server.start();
+    EXPECT_NE(run(load + dir + "/ws.pgm --send-path", &out), 0) << out;
+    auto refused = nlohmann::json::parse(out);
+    EXPECT_EQ(refused["status"], "bad_request");
+    EXPECT_NE(refused["message"].get<std::string>().find("allow_paths"), std::string::npos) << out;
+    EXPECT_EQ(run(load + dir + "/ws.pgm", &out), 0) << out;  // bytes are still welcome
+  }
+  std::system(("rm -rf " + dir + " " + outside).c_str());
 }
 
 // `c2g bench-service --quick` starts its own server and writes one row per request; every request is answered ok

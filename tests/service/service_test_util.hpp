@@ -1,11 +1,8 @@
 #pragma once
 // Helpers of the service integration tests: servers in child processes (real transports, no intraprocess
-// shortcut), a per-test DDS domain, and generated workspace images.
-#include <fcntl.h>
+// shortcut; c2g/server/server_process.hpp, shared with `c2g bench-service`), a per-test DDS domain, and generated
+// workspace images.
 #include <signal.h>
-#include <spawn.h>
-#include <sys/file.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -19,100 +16,40 @@
 #include <vector>
 
 #include "c2g/client/client.hpp"
-
-extern char** environ;
+#include "c2g/server/server_process.hpp"
 
 namespace c2g::test {
 
-// C2G_DOMAIN_ID when set (the caller keeps runs apart), otherwise a random domain per test process, held with
-// an flock on /tmp/c2g-domain-N.lock for the life of the process so that concurrent test processes (ctest -j,
-// other checkouts) never share one.
-inline int test_domain() {
-  static int domain = [] {
-    const char* env = std::getenv("C2G_DOMAIN_ID");
-    if (env && *env) return std::atoi(env);
-    std::random_device rd;
-    std::mt19937 rng(rd() ^ static_cast<unsigned>(::getpid()));
-    for (int attempt = 0; attempt < 1000; ++attempt) {
-      int d = static_cast<int>(1 + rng() % 200);
-      std::string lock = "/tmp/c2g-domain-" + std::to_string(d) + ".lock";
-      int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0666);
-      if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd stays open: the lock is ours
-      if (fd >= 0) ::close(fd);
-    }
-    return static_cast<int>(1 + rng() % 200);
-  }();
-  return domain;
-}
+// The test process's DDS domain (server_process.hpp: C2G_DOMAIN_ID, else a free one held for the process).
+inline int test_domain() { return server::pick_free_domain(); }
 
-// A c2g-server child process; SIGKILL in the destructor if still running.
-class ServerProcess {
+// A c2g-server child process on the test domain with the shipped robots and models; SIGKILL in the destructor if
+// still running.
+class ServerProcess : public server::ServerProcess {
  public:
-  explicit ServerProcess(std::vector<std::string> extra = {}) : extra_(std::move(extra)) {}
-  ~ServerProcess() { kill(SIGKILL); }
-
-  void start() {
-    std::vector<std::string> args = {C2G_SERVER_BIN,
-                                     "--domain",
-                                     std::to_string(test_domain()),
-                                     "--robots-dir",
-                                     C2G_SOURCE_DIR "/models/robots",
-                                     "--models-dir",
-                                     C2G_SOURCE_DIR "/models",
-                                     "--log-level",
-                                     "warn"};
-    args.insert(args.end(), extra_.begin(), extra_.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    log_ = "/tmp/c2g-test-server-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++) + ".log";
-    posix_spawn_file_actions_addopen(&fa, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
+  explicit ServerProcess(std::vector<std::string> extra = {}) : server::ServerProcess(args(extra), next_log()) {
+    set_stop_signal(SIGKILL);
   }
-  bool running() const { return pid_ > 0; }
-  pid_t pid() const { return pid_; }
-  const std::string& log_path() const { return log_; }
-  std::string log() const {
-    std::ifstream f(log_);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  }
-  void kill(int sig) {
-    if (pid_ <= 0) return;
-    ::kill(pid_, sig);
-    wait_exit(10.0);
-  }
-  // Exit status (or 128 + signal), -1 on timeout.
-  int wait_exit(double timeout_s) {
-    auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (pid_ > 0) {
-      int st = 0;
-      pid_t r = ::waitpid(pid_, &st, WNOHANG);
-      if (r == pid_) {
-        pid_ = -1;
-        exit_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-        break;
-      }
-      if (std::chrono::steady_clock::now() > deadline) return -1;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return exit_;
-  }
+  void start() { server::ServerProcess::start(); }
 
  private:
-  static int& counter() {
-    static int c = 0;
-    return c;
+  static std::vector<std::string> args(const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {C2G_SERVER_BIN,
+                                  "--domain",
+                                  std::to_string(test_domain()),
+                                  "--robots-dir",
+                                  C2G_SOURCE_DIR "/models/robots",
+                                  "--models-dir",
+                                  C2G_SOURCE_DIR "/models",
+                                  "--log-level",
+                                  "warn"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
   }
-  std::vector<std::string> extra_;
-  pid_t pid_ = -1;
-  int exit_ = -1;
-  std::string log_;
+  static std::string next_log() {
+    static int counter = 0;
+    return "/tmp/c2g-test-server-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".log";
+  }
 };
 
 inline ClientOptions client_options() {

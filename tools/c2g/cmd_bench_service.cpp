@@ -1,13 +1,7 @@
 // c2g bench-service: the DDS service against the in-process planner on the same queries. Starts `c2g serve` as a
 // child process on a loopback domain, then measures warm round trips with 1, 4 and 16 concurrent clients, cold
 // workspace loads by image size, and requests of 1, 10 and 100 goals; results.csv, summary.md and PNGs in --out.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <atomic>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -28,10 +22,9 @@
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/plot.hpp"
 #include "c2g/server/engine_protocol.hpp"
+#include "c2g/server/server_process.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
-
-extern char** environ;
 
 namespace c2g::tool {
 
@@ -114,33 +107,6 @@ std::vector<Query> make_queries(PlanningScene& scene, int count, int goals, std:
   return out;
 }
 
-// The server as a child process (`c2g serve`), stopped with SIGTERM when this goes out of scope.
-class ServerProcess {
- public:
-  ServerProcess(const std::vector<std::string>& args, const std::string& log) {
-    std::vector<char*> argv;
-    std::vector<std::string> a = args;
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) throw InputError("cannot start the server " + args[0] + ": " + std::strerror(rc));
-  }
-  ~ServerProcess() {
-    kill(pid_, SIGTERM);
-    int st = 0;
-    waitpid(pid_, &st, 0);
-  }
-  bool alive() const { return waitpid(pid_, nullptr, WNOHANG) == 0; }
-
- private:
-  pid_t pid_ = -1;
-};
-
 std::string status_of(const PlanReply& r) {
   if (r.status != WireStatus::STATUS_OK) return wire_status_name(r.status);
   for (const auto& g : r.results)
@@ -166,7 +132,7 @@ class Bench {
 
   int run() {
     fs::create_directories(a_.out);
-    const int domain = a_.domain >= 0 ? a_.domain : pick_domain();
+    const int domain = a_.domain >= 0 ? a_.domain : server::pick_free_domain();
     std::vector<std::string> args{fs::read_symlink("/proc/self/exe").string(),
                                   "serve",
                                   "--domain",
@@ -178,7 +144,9 @@ class Bench {
     if (model_) args.insert(args.end(), {"--models-dir", fs::absolute(a_.model).parent_path().string()});
     if (a_.workers > 0) args.insert(args.end(), {"--workers", std::to_string(a_.workers)});
     std::cerr << "bench-service: server on loopback DDS domain " << domain << ", planner " << planner_ << "\n";
-    ServerProcess server(args, a_.out + "/server.log");
+    server::ServerProcess server(args, a_.out + "/server.log");  // SIGTERM when this returns
+    std::string error;
+    if (!server.start(&error)) throw InputError(error);
     co_.dds.domain = domain;
     co_.request_timeout_s = 300;
     Client client(co_);
@@ -199,12 +167,6 @@ class Bench {
   }
 
  private:
-  static int pick_domain() {
-    if (const char* env = std::getenv("C2G_DOMAIN_ID")) return std::atoi(env);
-    std::random_device rd;
-    return static_cast<int>(1 + rd() % 200);
-  }
-
   PlanRequest request(const Config& start, const Config& goal) const {
     PlanRequest r;
     r.start = start;
