@@ -25,6 +25,7 @@ c2g_test(test_cmap engine/test_cmap.cpp)
 c2g_test(test_dijkstra engine/test_dijkstra.cpp)
 c2g_test(test_planners engine/test_planners.cpp)
 c2g_test(test_checker engine/test_checker.cpp)
+c2g_test(test_answers engine/test_answers.cpp)
 c2g_test(test_tool engine/test_tool.cpp)
 add_dependencies(test_tool c2g)
 

@@ -194,7 +194,8 @@ class C2GPlanner : public Planner {
     t.reset();
     for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0 && !query.stop();
          keep = keep > 8 ? keep - 8 : keep - 1) {
-      PlanResult rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false, query.stop);
+      PlanResult rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false, query.stop,
+                                        settings_.repair);
       if (rest.status == Status::kTimeout) break;
       if (rest.status != Status::kOk) continue;
       out.trajectory.assign(d.path.begin(), d.path.begin() + keep);

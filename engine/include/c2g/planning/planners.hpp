@@ -29,6 +29,7 @@ struct C2GSettings {
   int stall_steps = 12;           // steps without a new lowest value before a local minimum is declared
   double budget_tours = 4.0;      // step budget: this many axis-aligned tours of the joint ranges
   bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
+  GridSettings repair;            // the lazy A* that completes a stalled descent
 };
 std::unique_ptr<Planner> make_c2g_planner(bool repair, C2GSettings settings = {});
 
