@@ -3,7 +3,7 @@
 find_package(CLI11 REQUIRED)
 
 add_library(c2g_server STATIC src/server.cpp src/config.cpp src/workspace_cache.cpp src/planning_service.cpp
-                              src/engine_protocol.cpp)
+                              src/engine_protocol.cpp src/path_policy.cpp)
 target_include_directories(c2g_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(c2g_server PUBLIC c2g_engine c2g_protocol CLI11::CLI11 yaml-cpp spdlog::spdlog)
 target_compile_definitions(c2g_server PRIVATE C2G_VERSION_STRING="${PROJECT_VERSION}")

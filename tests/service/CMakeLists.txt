@@ -26,11 +26,20 @@ add_dependencies(service_test c2g-server)
 gtest_discover_tests(service_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
 # The path policy of loads that name a server-side file (allow_paths).
-add_executable(path_policy_test path_policy_test.cpp ${PROJECT_SOURCE_DIR}/server/src/path_policy.cpp)
-target_include_directories(path_policy_test PRIVATE ${PROJECT_SOURCE_DIR}/server/include)
-target_link_libraries(path_policy_test PRIVATE c2g_engine GTest::gtest_main)
+add_executable(path_policy_test path_policy_test.cpp)
+target_link_libraries(path_policy_test PRIVATE c2g_server GTest::gtest_main)
 target_compile_options(path_policy_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(path_policy_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(path_policy_test PROPERTIES LABELS service)
+
+# DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
+add_executable(security_test security_test.cpp)
+target_link_libraries(security_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
+target_compile_options(security_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(security_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                                 C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(security_test c2g-server)
+gtest_discover_tests(security_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
 # The example project builds against the installed package (find_package(c2g)).
 add_test(NAME service_client_example_builds

@@ -1,0 +1,272 @@
+// DDS Security of the planning service with real participants on loopback: a server (child process) and clients
+// here, with identities made by scripts/make_security.sh in a temporary folder.
+#include "c2g/protocol/security.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <stdexcept>
+
+#include "c2g/msg/c2gPubSubTypes.h"
+#include "c2g/protocol/dds.hpp"
+#include "service_test_util.hpp"
+
+namespace c2g::test {
+namespace {
+
+namespace fs = std::filesystem;
+namespace fdds = eprosima::fastdds::dds;
+using S = WireStatus;
+
+// Keystores shared by the tests: "main" (server srv; clients alice and bob; observer watch, which may only read
+// the status topic) and "rogue" (its own CAs, with a client also named alice).
+fs::path g_root;
+fs::path ks(const std::string& store, const std::string& name) { return g_root / store / name; }
+
+void make_keystore(const std::string& store, const std::string& identities) {
+  std::string cmd = std::string("bash " C2G_SOURCE_DIR "/scripts/make_security.sh ") + (g_root / store).string() + " " +
+                    identities + " > /dev/null";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
+}
+
+class Security : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ::unsetenv("C2G_SECURITY_DIR");  // "no security folder" must mean none, here and in the server processes
+    char tmpl[] = "/tmp/c2g-security-test-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    g_root = tmpl;
+    make_keystore("main", "server:srv client:alice client:bob observer:watch");
+    make_keystore("rogue", "client:alice");
+    // alice's own certificate and key (right identity CA) with permissions the rogue permissions CA signed.
+    fs::create_directories(ks("forged", "alice"));
+    for (const char* f : {"identity_ca.pem", "cert.pem", "key.pem"})
+      fs::copy_file(ks("main", "alice") / f, ks("forged", "alice") / f);
+    for (const char* f : {"permissions_ca.pem", "governance.p7s", "permissions.p7s"})
+      fs::copy_file(ks("rogue", "alice") / f, ks("forged", "alice") / f);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(g_root, ec);
+  }
+
+  void start_server(const fs::path& security) {
+    std::vector<std::string> args{"--status-period", "0.2"};
+    if (!security.empty()) args.insert(args.end(), {"--security", security.string()});
+    server_ = std::make_unique<ServerProcess>(args);
+    server_->start();
+    ASSERT_TRUE(server_->running());
+  }
+  void SetUp() override { start_server(ks("main", "srv")); }
+
+  static ClientOptions options(const fs::path& security) {
+    ClientOptions o = client_options();
+    o.dds.security_dir = security.string();
+    o.dds.intraprocess = false;  // every participant of this process talks through the transports
+    return o;
+  }
+
+  // Requests the server counted, read from its status topic by a client allowed to read it.
+  static uint64_t server_requests(Client& reader) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));  // three status periods
+    auto servers = reader.servers();
+    return servers.empty() ? ~uint64_t{0} : servers[0].status.requests;
+  }
+
+  std::unique_ptr<ServerProcess> server_;
+};
+
+// An unsecured participant with readers on the request and reply topics: what a stranger on the network sees.
+class Sniffer : public fdds::DataReaderListener {
+ public:
+  Sniffer() {
+    dds::ParticipantOptions po;
+    po.domain = test_domain();
+    po.intraprocess = false;
+    std::string error;
+    p_ = dds::create_participant(po, &error);
+    if (!p_) throw std::runtime_error(error);
+    fdds::TypeSupport treq(new msg::RequestPubSubType());
+    fdds::TypeSupport trep(new msg::ReplyPubSubType());
+    treq.register_type(p_);
+    trep.register_type(p_);
+    // Requests and replies travel in per-server and per-client partitions: read the default one and every other.
+    fdds::SubscriberQos any = fdds::SUBSCRIBER_QOS_DEFAULT;
+    any.partition().push_back("*");
+    auto* req = p_->create_topic(dds::kRequestTopic, treq.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    auto* rep = p_->create_topic(dds::kReplyTopic, trep.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    for (auto* sub : {p_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), p_->create_subscriber(any)}) {
+      if (!sub || !req || !rep) throw std::runtime_error("sniffer: cannot create topics");
+      sub->create_datareader(req, dds::rpc_reader_qos(), this);
+      sub->create_datareader(rep, dds::rpc_reader_qos(), this);
+    }
+  }
+  ~Sniffer() override { dds::delete_participant(p_); }
+
+  void on_data_available(fdds::DataReader* r) override {
+    fdds::SampleInfo info;
+    if (r->get_topicdescription()->get_name() == dds::kRequestTopic) {
+      msg::Request m;
+      while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) requests++;
+    } else {
+      msg::Reply m;
+      while (r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) replies++;
+    }
+  }
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
+    if (s.current_count_change > 0) matched++;
+  }
+
+  std::atomic<int> requests{0}, replies{0}, matched{0};
+
+ private:
+  fdds::DomainParticipant* p_ = nullptr;
+};
+
+// Loads a workspace and plans once; returns the plan's status.
+S load_and_plan(Client& c) {
+  auto ws = c.load_workspace(planar_upload(7));
+  if (ws.status != S::STATUS_OK) return ws.status;
+  auto r = c.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.5}}, {});
+  if (r.status == S::STATUS_OK && (r.results.size() != 1 || !r.results[0].verified)) return S::STATUS_INTERNAL_ERROR;
+  return r.status;
+}
+
+TEST_F(Security, SecuredClientPlansThroughSecuredServer) {
+  Client alice(options(ks("main", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error() << "\nserver log:\n" << server_->log();
+  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+  EXPECT_EQ(server_requests(alice), 2u);
+}
+
+TEST_F(Security, StrangerWithoutCredentialsGetsNoReplyAndSeesNothing) {
+  {
+    Client stranger(options(""));
+    EXPECT_FALSE(stranger.connect(6.0)) << "an unauthenticated client matched the secured server";
+  }  // gone before the sniffer starts: the two unsecured participants would match each other
+  Sniffer sniffer;
+  Client alice(options(ks("main", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
+  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(sniffer.matched.load(), 0);
+  EXPECT_EQ(sniffer.requests.load(), 0);
+  EXPECT_EQ(sniffer.replies.load(), 0);
+  EXPECT_EQ(server_requests(alice), 2u);  // alice's two; none from the stranger
+}
+
+// The sniffer is not blind: against an unsecured server it sees both requests and replies.
+TEST_F(Security, SnifferSeesAnUnsecuredExchange) {
+  server_.reset();
+  start_server("");
+  Sniffer sniffer;
+  Client plain(options(""));
+  ASSERT_TRUE(plain.connect(20.0)) << plain.last_error();
+  EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_GE(sniffer.matched.load(), 2);
+  // Not necessarily all of them: a request writer made on first use may send before it matched the sniffer.
+  EXPECT_GE(sniffer.requests.load(), 1);
+  EXPECT_GE(sniffer.replies.load(), 1);
+}
+
+TEST_F(Security, CertificateFromAnotherCaIsRejected) {
+  Client rogue(options(ks("rogue", "alice")));
+  EXPECT_FALSE(rogue.connect(6.0)) << "a certificate of another identity CA was accepted";
+  Client alice(options(ks("main", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
+  EXPECT_EQ(server_requests(alice), 0u);
+}
+
+// Right certificate, permissions signed by another permissions CA (that allow everything): the server checks the
+// permissions document against its own permissions CA and does not match the client.
+TEST_F(Security, PermissionsSignedByAnotherCaAreRejected) {
+  Client forged(options(ks("forged", "alice")));
+  EXPECT_FALSE(forged.connect(6.0)) << "permissions signed by another permissions CA were accepted";
+  Client alice(options(ks("main", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
+  EXPECT_EQ(server_requests(alice), 0u);
+}
+
+TEST_F(Security, ClientNotAllowedToWriteRequestsCannotMakeTheServerPlan) {
+  Client watch(options(ks("main", "watch")));
+  EXPECT_FALSE(watch.connect(6.0));
+  auto r = watch.plan("ws-0", {0, 0}, {{1, 1}}, {});
+  EXPECT_NE(r.status, S::STATUS_OK);
+  Client alice(options(ks("main", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
+  EXPECT_EQ(server_requests(alice), 0u);
+}
+
+TEST_F(Security, RevokedClientIsRejectedOthersStillServed) {
+  // A keystore of its own: revocation changes the CRL that every identity of the keystore uses.
+  make_keystore("revoking", "server:srv client:alice client:bob");
+  make_keystore("revoking", "revoke:bob");
+  ASSERT_TRUE(fs::exists(ks("revoking", "srv") / "identity_crl.pem"));
+  server_.reset();
+  start_server(ks("revoking", "srv"));
+  // bob keeps a copy of his folder from before the revocation (with the CRL, his own participant would refuse to
+  // start): the server must refuse him.
+  fs::remove(ks("revoking", "bob") / "identity_crl.pem");
+  Client bob(options(ks("revoking", "bob")));
+  EXPECT_FALSE(bob.connect(6.0)) << "a revoked certificate was accepted";
+  Client alice(options(ks("revoking", "alice")));
+  ASSERT_TRUE(alice.connect(30.0)) << alice.last_error() << "\nserver log:\n" << server_->log();
+  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+}
+
+TEST(SecurityFolder, MissingFileIsNamed) {
+  char tmpl[] = "/tmp/c2g-security-folder-XXXXXX";
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  fs::path dir = tmpl;
+  for (const char* f : {"identity_ca.pem", "permissions_ca.pem", "cert.pem", "governance.p7s", "permissions.p7s"})
+    std::ofstream(dir / f) << "x";
+  fdds::DomainParticipantQos qos;
+  try {
+    dds::apply_security(qos, dir.string());
+    ADD_FAILURE() << "no error for a folder without key.pem";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing key.pem"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+  }
+  std::ofstream(dir / "key.pem") << "x";
+  dds::apply_security(qos, dir.string());
+  bool has_key = false;
+  for (const auto& p : qos.properties().properties())
+    has_key |=
+        p.name() == "dds.sec.auth.builtin.PKI-DH.private_key" && p.value() == "file://" + (dir / "key.pem").string();
+  EXPECT_TRUE(has_key);
+  fs::remove_all(dir);
+}
+
+TEST(SecurityFolder, FlagWinsOverEnvironment) {
+  ::setenv("C2G_SECURITY_DIR", "/from/env", 1);
+  EXPECT_EQ(dds::resolve_security_dir(""), "/from/env");
+  EXPECT_EQ(dds::resolve_security_dir("/from/flag"), "/from/flag");
+  ::unsetenv("C2G_SECURITY_DIR");
+  EXPECT_EQ(dds::resolve_security_dir(""), "");
+}
+
+TEST(SecurityFolder, ServerWithAnEmptyFolderExitsNamingTheFile) {
+  char tmpl[] = "/tmp/c2g-security-folder-XXXXXX";
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  ServerProcess server({"--security", std::string(tmpl)});
+  server.start();
+  ASSERT_TRUE(server.running());
+  EXPECT_EQ(server.wait_exit(20.0), 1);
+  EXPECT_NE(server.log().find("missing identity_ca.pem"), std::string::npos) << server.log();
+  fs::remove_all(tmpl);
+}
+
+}  // namespace
+}  // namespace c2g::test
