@@ -57,6 +57,19 @@ TEST_F(ServiceCli, LoadThenPlanAndCMapThroughTheServer) {
   EXPECT_EQ(nlohmann::json::parse(out)["workspace_id"], id);
   EXPECT_TRUE(nlohmann::json::parse(out)["cache_hit"].get<bool>());
 
+  // The C++ client with default fields (robot by name, zeros for the defaults) uploads the same workspace: the
+  // tool's upload (robot file text, every default spelled out) and this one are one cache entry.
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  WorkspaceUpload up;
+  up.robot = "planar2";
+  up.name = "ws.pgm";
+  up.data = pgm_image(256, 11, 2, 12);
+  const auto by_client = client.load_workspace(up);
+  ASSERT_EQ(by_client.status, WireStatus::STATUS_OK) << by_client.message;
+  EXPECT_EQ(by_client.workspace_id, id);
+  EXPECT_TRUE(by_client.cache_hit);
+
   ASSERT_EQ(run(base_ + "plan" + scene_ +
                     " --start 1.5,0.1 --goal 1.9,-0.2 --planner astar --json --remote --connect-timeout 20",
                 &out),

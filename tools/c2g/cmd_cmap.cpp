@@ -1,6 +1,7 @@
 // c2g cmap: builds the C-map of a robot in a workspace and writes it as .npy (and optionally PNG).
 #include <iostream>
 
+#include "backend.hpp"
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/cmap/cmap_table_cache.hpp"
 #include "c2g/common/npy.hpp"
@@ -8,9 +9,6 @@
 #include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
 #include "scene_options.hpp"
-#ifdef C2G_WITH_SERVICE
-#include "server_probe.hpp"
-#endif
 
 namespace c2g::tool {
 
@@ -24,30 +22,18 @@ void register_cmap(CLI::App& app, Registry& reg) {
   cmd->add_option("--png", *png, "also render the C-map to this PNG");
   cmd->add_flag("--reference", *reference, "use the exact FCL reference builder instead of the fast table");
   cmd->add_flag("--local", *local, "build in this process");
-#ifdef C2G_WITH_SERVICE
   // Without --local (or --reference) a running server builds the (centre-state) C-map.
-  auto ro = std::make_shared<RemoteOptions>();
-  ro->add_for_fallback(cmd);
-#endif
+  auto bo = std::make_shared<BackendOptions>();
+  bo->add(cmd);
   reg.push_back({cmd, [=] {
                    Timer t;
-                   CMap m;
-                   bool done = false;
-#ifdef C2G_WITH_SERVICE
-                   if (!*local && !*reference) {
-                     so->resolve();  // the upload carries the robot file's text
-                     if (auto client = find_server(*ro, "cmap")) {
-                       t.reset();  // time the load and C-map request, not discovery
-                       m = remote_cmap(*client, *so, *ro);
-                       done = true;
-                     }
-                   }
-#endif
-                   if (!done) {
-                     auto scene = so->load();
-                     t.reset();
-                     m = *reference ? build_cmap_reference(scene->robot(), scene->checker()) : scene->cmap();
-                   }
+                   auto backend = choose_backend(*so, *bo, !*local && !*reference, "cmap");
+                   const bool done = backend->remote();
+                   if (!done) backend->scene();  // time the C-map, not the workspace decoding
+                   t.reset();                    // nor discovery
+                   const CMap m = *reference
+                                      ? build_cmap_reference(backend->scene()->robot(), backend->scene()->checker())
+                                      : backend->cmap();
                    const double ms = t.ms();
                    write_npy_u8(*out, m.cells, m.n);
                    if (!png->empty()) render_cmap_png(*png, m, load_robot(so->robot)->kind());

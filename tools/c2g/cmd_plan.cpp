@@ -1,13 +1,11 @@
 // c2g plan: plans one motion and prints the contract's JSON (or a one-line summary).
 #include <iostream>
 
+#include "backend.hpp"
 #include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "scene_options.hpp"
-#ifdef C2G_WITH_SERVICE
-#include "server_probe.hpp"
-#endif
 
 namespace c2g::tool {
 
@@ -28,12 +26,10 @@ void register_plan(CLI::App& app, Registry& reg) {
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
-#ifdef C2G_WITH_SERVICE
   // Without --local (and without --model, which only this process has) a running server plans; find_server
   // decides at once when none can be there and says on stderr which path plans.
-  auto ro = std::make_shared<RemoteOptions>();
-  ro->add_for_fallback(cmd);
-#endif
+  auto bo = std::make_shared<BackendOptions>();
+  bo->add(cmd);
   reg.push_back({cmd, [=] {
                    PlanResult r;
                    std::shared_ptr<PlanningScene> scene;
@@ -47,24 +43,13 @@ void register_plan(CLI::App& app, Registry& reg) {
                      // Only the learned planners need the shipped model (loading it costs about 0.4 s).
                      so->use_default_model = planner->rfind("c2g", 0) == 0;
                      so->resolve();
-                     bool done = false;
-#ifdef C2G_WITH_SERVICE
-                     if (!*local && !so->model_given()) {
-                       if (auto client = find_server(*ro, "plan")) {
-                         r = remote_plan(*client, *so, *ro, req.start, req.goal, *planner, *timeout);
-                         done = true;
-                         if (!png->empty()) scene = so->load();  // rendering needs the scene here
-                       }
-                     }
-#endif
-                     if (!done) {
-                       scene = so->load();
-                       r = scene->plan(req);
-                       // A robot file of the user's own has no shipped model: say how to give one.
-                       if (r.status == Status::kBadRequest && so->model.empty() && !scene->model() &&
-                           planner->rfind("c2g", 0) == 0)
-                         r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
-                     }
+                     auto backend = choose_backend(*so, *bo, !*local && !so->model_given(), "plan");
+                     r = backend->plan(req);
+                     if (!png->empty()) scene = backend->scene();
+                     // A robot file of the user's own has no shipped model: say how to give one.
+                     if (!backend->remote() && r.status == Status::kBadRequest && so->model.empty() &&
+                         !backend->scene()->model() && planner->rfind("c2g", 0) == 0)
+                       r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;
                      r.message = e.what();
