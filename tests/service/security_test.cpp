@@ -47,6 +47,7 @@ class Security : public ::testing::Test {
     ASSERT_NE(::mkdtemp(tmpl), nullptr);
     g_root = tmpl;
     make_keystore("main", "server:srv client:alice client:bob observer:watch");
+    make_keystore("main", "client:carol");  // a second run adds to the same CAs
     make_keystore("rogue", "client:alice");
     // alice's own certificate and key (right identity CA) with permissions the rogue permissions CA signed.
     fs::create_directories(ks("forged", "alice"));
@@ -147,6 +148,21 @@ TEST_F(Security, SecuredClientPlansThroughSecuredServer) {
   ASSERT_TRUE(alice.connect(30.0)) << alice.last_error() << "\nserver log:\n" << server_->log();
   EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
   EXPECT_EQ(server_requests(alice), 2u);
+  Client carol(options(ks("main", "carol")));  // made by the second run of the script
+  ASSERT_TRUE(carol.connect(30.0)) << carol.last_error();
+  EXPECT_EQ(load_and_plan(carol), S::STATUS_OK);
+}
+
+TEST(SecurityKeystore, ExistingNameIsRefused) {
+  char tmpl[] = "/tmp/c2g-security-keystore-XXXXXX";
+  ASSERT_NE(::mkdtemp(tmpl), nullptr);
+  std::string script = "bash " C2G_SOURCE_DIR "/scripts/make_security.sh " + std::string(tmpl);
+  ASSERT_EQ(std::system((script + " client:dora > /dev/null").c_str()), 0);
+  EXPECT_NE(std::system((script + " client:dora > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(std::system((script + " client:../up > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(std::system((script + " admin:eve > /dev/null 2>&1").c_str()), 0);
+  EXPECT_FALSE(fs::exists(fs::path(tmpl) / "eve"));
+  fs::remove_all(tmpl);
 }
 
 TEST_F(Security, StrangerWithoutCredentialsGetsNoReplyAndSeesNothing) {
