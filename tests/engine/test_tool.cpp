@@ -1,4 +1,4 @@
-// The c2g command-line tool against the contract of DESIGN.md section 2 (JSON, exit codes, .npy export).
+// The c2g command-line tool against the contract of docs/contract.md (JSON, exit codes, .npy export).
 #include <gtest/gtest.h>
 
 #include <array>

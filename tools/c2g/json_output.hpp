@@ -1,5 +1,5 @@
 #pragma once
-// The contract's JSON form of a plan result (DESIGN.md section 2).
+// The contract's JSON form of a plan result (docs/contract.md).
 #include <nlohmann/json.hpp>
 
 #include "c2g/planning/planning_scene.hpp"
