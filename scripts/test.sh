@@ -7,5 +7,31 @@ bash scripts/build.sh
 # The service tests pick a free DDS domain each (lock files), so parallel tests keep apart; a C2G_DOMAIN_ID set
 # here would put them all on one domain.
 unset C2G_DOMAIN_ID
-cd build
-ctest --output-on-failure -j"${C2G_TEST_JOBS:-2}" --timeout 900
+
+# Fast DDS shared memory that appeared in /dev/shm during the run and that no live process owns: a participant keeps
+# <name>_el open while it lives, so a file without a live holder of its lock file was left by a process that died
+# without deleting its participant (a SIGKILLed test server leaves 32 MB; the test helpers remove what they kill).
+shm_left_since() {
+  local before=$1 held f base
+  held=$(find /proc/[0-9]*/fd -lname '/dev/shm/fastrtps_*_el' -printf '%l\n' 2>/dev/null | sort -u || true)
+  comm -13 "$before" <(ls /dev/shm | sort) | while read -r f; do
+    base=${f#sem.}
+    base=${base%_mutex}
+    base=${base%_el}
+    [[ $base == fastrtps_* ]] || continue
+    grep -qxF "/dev/shm/${base}_el" <<<"$held" || echo "$f"
+  done
+}
+shm_before=$(mktemp)
+trap 'rm -f "$shm_before"' EXIT
+ls /dev/shm | sort >"$shm_before"
+
+status=0
+(cd build && ctest --output-on-failure -j"${C2G_TEST_JOBS:-2}" --timeout 900) || status=$?
+left=$(shm_left_since "$shm_before")
+if [ -n "$left" ]; then
+  echo "test.sh: the run left Fast DDS shared memory in /dev/shm (no live owner):" >&2
+  echo "$left" | sed 's/^/  /' >&2
+  status=1
+fi
+exit "$status"

@@ -568,7 +568,44 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   for (const auto& id : cached_a) EXPECT_EQ(cached_b.count(id), 0u);
 }
 
-// DESIGN.md section 2: by default every UDP socket is bound to 127.0.0.1 (no 0.0.0.0, no multicast group port).
+// A server killed with SIGKILL never deletes its DDS participant, so its shared-memory segment (32 MB) and port
+// files would stay in /dev/shm: ServerProcess removes the ones the server owned. A server stopped with SIGTERM and a
+// deleted client remove their own. (Port files are reference-counted by every participant that opened them, so a
+// port that a killed server had opened to send to, here the client's, stays until its number is reused: 52 kB.)
+TEST(ServiceSharedMemory, KilledAndStoppedServersLeaveNoFilesInDevShm) {
+  for (const int sig : {SIGTERM, SIGKILL}) {
+    ServerProcess server({"--status-period", "0.2"});
+    server.start();
+    std::vector<std::string> server_files, client_files;
+    {
+      Client client(client_options());
+      ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+      auto ws = client.load_workspace(box_upload());  // some traffic through shared memory
+      ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+      ASSERT_EQ(client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}).status, S::STATUS_OK);
+      client_files = fastdds_shm_files(::getpid());
+      server_files = fastdds_shm_files(server.pid());
+      std::size_t segment_bytes = 0;
+      for (const auto& f : server_files) {
+        std::error_code ec;
+        EXPECT_TRUE(std::filesystem::exists(f)) << f;
+        if (f.find("fastrtps_port") == std::string::npos) segment_bytes += std::filesystem::file_size(f, ec);
+      }
+      EXPECT_GE(server_files.size(), 5u) << "a segment and a port, with their lock files";
+      EXPECT_GT(segment_bytes, 1u << 20) << "the server's segment";
+      server.kill(sig);
+      EXPECT_EQ(server.wait_exit(0), sig == SIGKILL ? 128 + SIGKILL : 0) << server.log();
+    }
+    for (const auto& f : server_files) EXPECT_FALSE(std::filesystem::exists(f)) << f << " left after signal " << sig;
+    EXPECT_FALSE(client_files.empty());
+    for (const auto& f : client_files) {
+      if (sig == SIGKILL && f.find("fastrtps_port") != std::string::npos) continue;
+      EXPECT_FALSE(std::filesystem::exists(f)) << f << " left by a deleted client (signal " << sig << ")";
+    }
+  }
+}
+
+// docs/contract.md, DDS defaults: every UDP socket is bound to 127.0.0.1 (no 0.0.0.0, no multicast group port).
 TEST(ServiceLoopback, ServerSocketsAreBoundToLoopbackOnly) {
   ServerProcess server({"--status-period", "0.2"});
   server.start();

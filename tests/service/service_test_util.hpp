@@ -5,9 +5,11 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -23,18 +25,93 @@ namespace c2g::test {
 // The test process's DDS domain (server_process.hpp: C2G_DOMAIN_ID, else a free one held for the process).
 inline int test_domain() { return server::pick_free_domain(); }
 
+// Fast DDS shared memory in /dev/shm: each participant owns a segment fastrtps_<hex> (32 MB by default) and its
+// listening ports fastrtps_port<N> (52 kB, with sem.fastrtps_port<N>_mutex), each with a lock file <name>_el that it
+// keeps open while the participant lives. A deleted participant removes its segment; a port file is removed by the
+// last participant that closes it (senders open the ports they send to). A process killed with SIGKILL closes
+// nothing: its segment and ports stay, and so do the ports it sent to.
+
+// The files process `pid` owns (from the lock files in /proc/<pid>/fd, so only while it runs).
+inline std::vector<std::string> fastdds_shm_files(pid_t pid) {
+  std::vector<std::string> out;
+  const std::string shm = "/dev/shm/", prefix = shm + "fastrtps_", lock = "_el";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+    std::error_code link_ec;
+    const std::string target = std::filesystem::read_symlink(e.path(), link_ec).string();
+    if (link_ec || target.rfind(prefix, 0) != 0 || target.size() <= prefix.size() + lock.size() ||
+        target.compare(target.size() - lock.size(), lock.size(), lock) != 0)
+      continue;
+    const std::string segment = target.substr(0, target.size() - lock.size());
+    out.push_back(segment);
+    out.push_back(target);
+    const std::string name = segment.substr(shm.size());
+    if (name.rfind("fastrtps_port", 0) == 0) out.push_back(shm + "sem." + name + "_mutex");
+  }
+  return out;
+}
+
+// The port files process `pid` has mapped: its own and those of the participants it sends to.
+inline std::vector<std::string> fastdds_ports_mapped(pid_t pid) {
+  std::vector<std::string> out;
+  std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+  for (std::string line; std::getline(maps, line);) {
+    const auto at = line.find("/dev/shm/fastrtps_port");
+    if (at == std::string::npos) continue;
+    const std::string path = line.substr(at);
+    if (std::find(out.begin(), out.end(), path) == out.end()) out.push_back(path);
+  }
+  return out;
+}
+
+// Ports that a killed server had opened to send to: their listeners still use them, so they are removed when this
+// process exits, each one whose listener has gone by then (its lock file is gone).
+inline void remove_at_exit_once_unused(const std::vector<std::string>& ports) {
+  static std::vector<std::string> pending;
+  static bool registered = false;
+  for (const auto& p : ports) {
+    if (std::find(pending.begin(), pending.end(), p) == pending.end()) pending.push_back(p);
+  }
+  if (registered) return;
+  registered = true;
+  std::atexit([] {
+    for (const auto& p : pending) {
+      std::error_code ec;
+      if (std::filesystem::exists(p + "_el", ec)) continue;
+      ::unlink(p.c_str());
+      const auto slash = p.rfind('/');
+      ::unlink((p.substr(0, slash + 1) + "sem." + p.substr(slash + 1) + "_mutex").c_str());
+    }
+  });
+}
+
 // A c2g-server child process on the test domain with the shipped robots and models; SIGKILL in the destructor if
-// still running.
+// still running, and the shared memory of a server that died by a signal is removed. C2G_TEST_SERVER_BIN, when set,
+// names another server binary to test (e.g. a deliberately broken build, to see a test fail).
 class ServerProcess : public server::ServerProcess {
  public:
   explicit ServerProcess(std::vector<std::string> extra = {}) : server::ServerProcess(args(extra), next_log()) {
     set_stop_signal(SIGKILL);
   }
+  ~ServerProcess() { kill(SIGKILL); }
   void start() { server::ServerProcess::start(); }
+  // Sends `sig` and waits for the exit; after a death by signal, removes the Fast DDS files the server owned and,
+  // at exit, the ports it sent to.
+  void kill(int sig) {
+    if (!running()) return;
+    // While it runs: afterwards /proc no longer says which files are its own.
+    const auto owned = fastdds_shm_files(pid());
+    const auto mapped = fastdds_ports_mapped(pid());
+    server::ServerProcess::kill(sig);
+    if (running() || wait_exit(0) < 128) return;  // still running, or exited by itself (and cleaned up)
+    for (const auto& f : owned) ::unlink(f.c_str());
+    remove_at_exit_once_unused(mapped);
+  }
 
  private:
   static std::vector<std::string> args(const std::vector<std::string>& extra) {
-    std::vector<std::string> a = {C2G_SERVER_BIN,
+    const char* bin = std::getenv("C2G_TEST_SERVER_BIN");
+    std::vector<std::string> a = {bin && *bin ? bin : C2G_SERVER_BIN,
                                   "--domain",
                                   std::to_string(test_domain()),
                                   "--robots-dir",
