@@ -8,9 +8,11 @@
 
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <memory>
 #include <stdexcept>
 
+#include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/protocol/security.hpp"
 
 namespace c2g {
@@ -121,6 +123,20 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
     if (!security.empty()) *error += " with security folder " + security + " (see the Fast DDS security errors above)";
   }
   return p;
+}
+
+Topics create_topics(DomainParticipant* p) {
+  TypeSupport request(new c2g::msg::RequestPubSubType());
+  TypeSupport reply(new c2g::msg::ReplyPubSubType());
+  TypeSupport status(new c2g::msg::ServerStatusPubSubType());
+  Topics t;
+  if (request.register_type(p) != ReturnCode_t::RETCODE_OK || reply.register_type(p) != ReturnCode_t::RETCODE_OK ||
+      status.register_type(p) != ReturnCode_t::RETCODE_OK)
+    return t;
+  t.request = p->create_topic(kRequestTopic, request.get_type_name(), TOPIC_QOS_DEFAULT);
+  t.reply = p->create_topic(kReplyTopic, reply.get_type_name(), TOPIC_QOS_DEFAULT);
+  t.status = p->create_topic(kStatusTopic, status.get_type_name(), TOPIC_QOS_DEFAULT);
+  return t;
 }
 
 void delete_participant(DomainParticipant* p) {

@@ -23,14 +23,12 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
 #include <unordered_map>
 
-#include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/planning/planner.hpp"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
@@ -476,15 +474,10 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     if (po.name == "c2g") po.name = "c2g-server-" + id;
     participant = dds::create_participant(po, error, this);
     if (!participant) return false;
-    fdds::TypeSupport treq(new msg::RequestPubSubType());
-    fdds::TypeSupport trep(new msg::ReplyPubSubType());
-    fdds::TypeSupport tst(new msg::ServerStatusPubSubType());
-    treq.register_type(participant);
-    trep.register_type(participant);
-    tst.register_type(participant);
-    req_topic = participant->create_topic(dds::kRequestTopic, treq.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    rep_topic = participant->create_topic(dds::kReplyTopic, trep.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-    status_topic = participant->create_topic(dds::kStatusTopic, tst.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    const dds::Topics topics = dds::create_topics(participant);
+    req_topic = topics.request;
+    rep_topic = topics.reply;
+    status_topic = topics.status;
     pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     if (!req_topic || !rep_topic || !status_topic || !pub || !sub) {

@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 #include <string>
 
 #include "c2g/protocol/dds_options.hpp"
@@ -33,6 +34,14 @@ bool valid_partition_id(const std::string& id);
 eprosima::fastdds::dds::DomainParticipant* create_participant(
     const ParticipantOptions& opt, std::string* error,
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+// The service's three topics on `p`, their types registered under the IDL names ("c2g::msg::Request", ...).
+struct Topics {
+  eprosima::fastdds::dds::Topic* request = nullptr;
+  eprosima::fastdds::dds::Topic* reply = nullptr;
+  eprosima::fastdds::dds::Topic* status = nullptr;
+  bool ok() const { return request && reply && status; }
+};
+Topics create_topics(eprosima::fastdds::dds::DomainParticipant* p);
 // Deletes the participant's entities and the participant.
 void delete_participant(eprosima::fastdds::dds::DomainParticipant* p);
 
