@@ -53,3 +53,21 @@ if(C2G_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The Python package (import c2g, python/): built where pybind11 and Python's headers are found (Debian's
+# pybind11-dev and python3-dev). Debian's /usr/bin/python3 is preferred, the interpreter scripts/install_deps.sh
+# installs numpy and pytest for; -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(C2G_PYTHON_DEFAULT ON)
+else()
+  set(C2G_PYTHON_DEFAULT OFF)
+endif()
+option(C2G_BUILD_PYTHON "Build the Python package c2g (pybind11)" ${C2G_PYTHON_DEFAULT})
+if(C2G_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,47 @@
+#pragma once
+// The Python module c2g._c2g (pybind11): one result type shared by in-process and service plans, the in-process
+// Scene, and the service Client. The pure-Python package c2g (python/c2g/__init__.py) re-exports them.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace c2g::python {
+
+namespace py = pybind11;
+
+// One plan's outcome, as c2g plan --json gives it (docs/contract.md): status a contract name ("ok", "unreachable",
+// ...), trajectory an N x dof float64 array from start to goal, length in radians, time_ms by phase.
+struct Result {
+  std::string status, message, planner, server_id;
+  py::array_t<double> trajectory;
+  double length = 0;
+  bool verified = false, repaired = false;
+  std::map<std::string, double> time_ms;
+};
+
+// Raised to Python as c2g.ServiceError (c2g.TimeoutError for status "timeout") with .status and the server's
+// message; ConnectFailure as c2g.ConnectError.
+struct ServiceFailure : std::runtime_error {
+  ServiceFailure(std::string status_name, const std::string& message)
+      : std::runtime_error(message), status(std::move(status_name)) {}
+  std::string status;
+};
+struct ConnectFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+py::array_t<double> trajectory_array(const std::vector<std::vector<double>>& rows, int dof);
+// A configuration from a Python sequence or 1-D array; throws InputError naming `what` otherwise.
+std::vector<double> config_from(const py::handle& obj, const char* what);
+// A C-map as an array of shape (n0, n1[, n2]) (a copy).
+py::array_t<uint8_t> cmap_array(const std::vector<int>& shape, const std::vector<uint8_t>& cells);
+
+void bind_result(py::module_& m);
+void bind_scene(py::module_& m);
+void bind_client(py::module_& m);  // only in builds with the service
+
+}  // namespace c2g::python

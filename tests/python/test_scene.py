@@ -1,0 +1,123 @@
+"""c2g.Scene: in-process planning from Python, against the contract of `c2g plan --json` (docs/contract.md)."""
+
+import json
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+import c2g
+from conftest import C2G_BIN, SOURCE_DIR, block_image
+
+START, GOAL = [0.5, 0.3], [-2.0, 1.0]
+
+
+@pytest.fixture(scope="module")
+def scene(image_file):
+    return c2g.Scene("planar2", str(image_file))
+
+
+def tool_plan(image_file, planner):
+    out = subprocess.run(
+        [C2G_BIN, "plan", "--local", "--robot", "planar2", "--workspace", str(image_file), "--start",
+         ",".join(map(str, START)), "--goal", ",".join(map(str, GOAL)), "--planner", planner, "--json"],
+        check=False, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+def test_default_planner_is_the_learned_one_with_the_shipped_model(scene):
+    r = scene.plan(START, GOAL)
+    assert r.status == "ok" and r.ok, r
+    assert r.planner == "c2g"
+    assert "network" in r.time_ms and r.time_ms["total"] > 0
+    assert scene.model_dir.endswith("models/planar2")
+    t = r.trajectory
+    assert t.dtype == np.float64 and t.ndim == 2 and t.shape[1] == 2 and t.shape[0] >= 2
+    assert t[0].tolist() == START and t[-1].tolist() == GOAL  # exactly
+    assert r.length == pytest.approx(np.linalg.norm(np.diff(t, axis=0), axis=1).sum(), abs=1e-9)
+    assert r.verified
+
+
+@pytest.mark.parametrize("planner", ["c2g", "astar", "dijkstra"])
+def test_python_plan_equals_the_tools_plan(scene, image_file, planner):
+    py = scene.plan(START, GOAL, planner=planner)
+    tool = tool_plan(image_file, planner)
+    assert tool["status"] == py.status == "ok"
+    assert tool["planner"] == py.planner
+    np.testing.assert_array_equal(np.array(tool["trajectory"]), py.trajectory)
+    assert tool["length"] == pytest.approx(py.length, rel=0, abs=1e-12)
+    assert (tool["verified"], tool["repaired"]) == (py.verified, py.repaired)
+
+
+def test_cmap_is_the_tools_npy(scene, image_file, tmp_path):
+    out = tmp_path / "c.npy"
+    subprocess.run([C2G_BIN, "cmap", "--local", "--robot", "planar2", "--workspace", str(image_file), "--out",
+                    str(out)], check=True, capture_output=True)
+    m = scene.cmap()
+    assert m.dtype == np.uint8 and m.shape == (64, 64)
+    np.testing.assert_array_equal(np.load(out), m)
+    # q = (0, 0) points the arm along +x through the block; q0 = pi/2 points up, away from it.
+    assert m[32, 32] == 1 and m[48, 32] == 0
+
+
+def test_numpy_images_are_workspaces(scene):
+    from_array = c2g.Scene("planar2", block_image())
+    np.testing.assert_array_equal(from_array.cmap(), scene.cmap())
+    occupancy = block_image() == 0  # bool: True = obstacle
+    np.testing.assert_array_equal(c2g.Scene("planar2", occupancy).cmap(), scene.cmap())
+    assert from_array.plan(START, GOAL).trajectory.tolist() == scene.plan(START, GOAL).trajectory.tolist()
+
+
+def test_planning_outcomes_are_statuses_not_exceptions(scene):
+    r = scene.plan([0.0, 0.0], GOAL, planner="astar")  # link 1 along +x through the block
+    assert r.status == "start_in_collision" and not r.ok
+    assert "start" in r.message and r.trajectory.shape == (0, 2)
+    assert scene.plan([0.0, 9.0], GOAL, planner="astar").status == "out_of_limits"
+    assert scene.plan([0.5, 0.3, 0.1], GOAL, planner="astar").status == "bad_request"
+    assert scene.plan(START, GOAL, planner="no-such-planner").status == "bad_request"
+
+
+def test_bad_input_raises_input_error(image_file, tmp_path):
+    with pytest.raises(c2g.InputError, match="no shipped robot"):
+        c2g.Scene("planar9", str(image_file))
+    with pytest.raises(ValueError):  # c2g.InputError is a ValueError
+        c2g.Scene("planar2", str(tmp_path / "missing.png"))
+    with pytest.raises(c2g.InputError, match="start"):
+        c2g.Scene("planar2", str(image_file)).plan("abc", GOAL)
+    with pytest.raises(c2g.Error):
+        c2g.Scene("planar2", np.zeros((4, 4, 4), np.uint8))
+
+
+def test_without_a_model_the_learned_planner_says_how_to_give_one(image_file):
+    bare = c2g.Scene("planar2", str(image_file), model=False)
+    assert bare.model_dir == ""
+    r = bare.plan(START, GOAL)
+    assert r.status == "bad_request" and "model=" in r.message
+    assert bare.plan(START, GOAL, planner="astar").ok
+
+
+def test_cost_to_go_is_zero_at_the_goal_and_inf_in_collision(scene):
+    f = scene.cost_to_go(GOAL)
+    assert f.shape == (64, 64)
+    goal_cell = tuple(int((q - lo) / (hi - lo) * 64) for q, (lo, hi) in zip(GOAL, scene.joint_limits))
+    assert f[goal_cell] == 0
+    assert np.isinf(f[scene.cmap() == 1]).all()
+    assert np.isfinite(f[scene.cmap() == 0]).any()
+
+
+def test_render_writes_the_labelled_picture(scene, tmp_path):
+    out = tmp_path / "scene.png"
+    scene.render(str(out), scene.plan(START, GOAL))
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_readme_example_runs(tmp_path, monkeypatch):
+    """The README's Python example, as written there, with a non-interactive matplotlib."""
+    readme = (SOURCE_DIR / "README.md").read_text()
+    section = readme[readme.index("## Python"):]
+    code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    exec(compile(code, "README.md", "exec"), {})
+    assert (tmp_path / "c2g_path.png").stat().st_size > 0
