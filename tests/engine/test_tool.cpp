@@ -1,8 +1,10 @@
 // The c2g command-line tool against the contract of docs/contract.md (JSON, exit codes, .npy export).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -142,6 +144,175 @@ TEST(ToolBench, QuickModeWritesTheCsvContractAndEveryOkRowIsVerified) {
   const std::string summary((std::istreambuf_iterator<char>(md)), {});
   EXPECT_NE(summary.find("| astar |"), std::string::npos);
   EXPECT_NE(summary.find("machine:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace c2g
+
+// The command line as a newcomer meets it (issue 11): shipped robots by name, their shipped models by default, a
+// quick in-process decision when no server can be there, and the C-map table cached on disk across processes.
+namespace c2g {
+namespace {
+
+struct ToolRunErr {
+  int status;
+  std::string out, err;
+};
+
+// Runs the tool with `env` ("NAME=value ...") before it, capturing stdout and stderr.
+ToolRunErr run_env(const std::string& env, const std::string& args, const std::string& dir) {
+  const std::string err_file = dir + "/stderr.txt";
+  const std::string cmd = env + " " + std::string(C2G_BIN) + " " + args + " 2>" + err_file;
+  FILE* p = popen(cmd.c_str(), "r");
+  ToolRunErr r{-1, "", ""};
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  r.status = WEXITSTATUS(pclose(p));
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A DDS domain none of whose Fast DDS ports (7400 + 250 d + 10 ...) is bound on this machine.
+int unused_domain() {
+  std::string bound;
+  for (const char* t : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(t);
+    bound.append(std::istreambuf_iterator<char>(in), {});
+  }
+  for (int d = 150 + getpid() % 60; d < 232; ++d) {
+    bool used = false;
+    for (int port = 7400 + 250 * d + 10; port < 7400 + 250 * d + 250 && !used; ++port) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, ":%04X ", port);
+      used = contains(bound, hex);
+    }
+    if (!used) return d;
+  }
+  return 231;
+}
+
+std::vector<std::string> table_files(const std::string& dir) {
+  std::vector<std::string> out;
+  if (!std::filesystem::exists(dir)) return out;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().filename().string().rfind("cmap-table-", 0) == 0) out.push_back(e.path().string());
+  return out;
+}
+
+TEST_F(Tool, ShippedRobotByNameWithItsShippedModelPlansWithTheDefaultPlanner) {
+  // Before: "bad_request: c2g needs a trained model (--model DIR)" (no --model) and no robot called "planar2".
+  const ToolRun r = run("plan --local --robot planar2 --workspace " + image_ +
+                        " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok") << r.out;
+  EXPECT_EQ(j["planner"], "c2g");
+  EXPECT_TRUE(j["verified"].get<bool>());
+  EXPECT_TRUE(j["time_ms"].contains("network")) << "the learned network ran: " << r.out;
+  // The same plan as with the file and the model named explicitly.
+  const ToolRun explicit_run =
+      run("plan --local --robot " + robot_ + " --model " + test::source_path("models/planar2") + " --workspace " +
+          image_ + " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --json");
+  ASSERT_EQ(explicit_run.status, 0) << explicit_run.out;
+  EXPECT_EQ(nlohmann::json::parse(explicit_run.out)["trajectory"], j["trajectory"]);
+}
+
+TEST_F(Tool, UnknownRobotNameSaysWhereItLooked) {
+  const ToolRun r = run("plan --local --robot planar9 --workspace " + image_ + " --start 0,0 --goal 1,1 --json");
+  EXPECT_NE(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "bad_request");
+  const std::string msg = j["message"];
+  EXPECT_TRUE(contains(msg, "planar9")) << msg;
+  EXPECT_TRUE(contains(msg, "no shipped robot")) << msg;
+  EXPECT_TRUE(contains(msg, "/robots")) << "lists the folders searched: " << msg;
+}
+
+TEST_F(Tool, RobotFileModelKeyPicksTheModelAndARobotWithoutOneNeedsModel) {
+  std::ifstream in(robot_);
+  const std::string yaml((std::istreambuf_iterator<char>(in)), {});
+  const std::string query = " --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --json";
+  // A copy elsewhere with `model:` naming the shipped model (absolute): planned by the network.
+  test::write_file(dir_ + "/with_key.yaml", yaml + "model: " + test::source_path("models/planar2") + "\n");
+  const ToolRun keyed = run("plan --local --robot " + dir_ + "/with_key.yaml" + query);
+  ASSERT_EQ(keyed.status, 0) << keyed.out;
+  EXPECT_EQ(nlohmann::json::parse(keyed.out)["status"], "ok");
+  // A copy with no key and no models folder beside it: the learned planner asks for --model, a grid planner runs.
+  test::write_file(dir_ + "/bare.yaml", yaml);
+  const ToolRun bare = run("plan --local --robot " + dir_ + "/bare.yaml" + query);
+  EXPECT_NE(bare.status, 0);
+  EXPECT_TRUE(contains(nlohmann::json::parse(bare.out)["message"].get<std::string>(), "--model")) << bare.out;
+  EXPECT_EQ(run("plan --local --planner astar --robot " + dir_ + "/bare.yaml" + query).status, 0);
+  // `model:` naming a folder without a model is an error that names the key.
+  test::write_file(dir_ + "/bad_key.yaml", yaml + "model: ../nowhere\n");
+  const ToolRun bad = run("plan --local --robot " + dir_ + "/bad_key.yaml" + query);
+  EXPECT_NE(bad.status, 0);
+  const auto jb = nlohmann::json::parse(bad.out);
+  EXPECT_EQ(jb["status"], "bad_request");
+  EXPECT_TRUE(contains(jb["message"].get<std::string>(), "key 'model'")) << bad.out;
+}
+
+TEST_F(Tool, WithoutAServerPlansInProcessAtOnceAndSaysSo) {
+  // Before: every call without --local waited the 2 s connect timeout ("no c2g server answered within 2 s").
+  const int domain = unused_domain();
+  const ToolRunErr r = run_env(
+      "C2G_DOMAIN_ID=" + std::to_string(domain),
+      "plan --robot planar2 --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json", dir_);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "ok");
+  EXPECT_TRUE(contains(r.err, "c2g plan: in-process")) << r.err;
+  // The quick decision (no DDS participant of the domain on this machine), not the connect timeout.
+  EXPECT_TRUE(contains(r.err, "no DDS participant of domain " + std::to_string(domain))) << r.err;
+  EXPECT_FALSE(contains(r.err, "within")) << r.err;
+  // --remote still refuses to plan here, with the reason.
+  const ToolRunErr remote = run_env(
+      "C2G_DOMAIN_ID=" + std::to_string(domain),
+      "plan --remote --robot planar2 --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json",
+      dir_);
+  EXPECT_NE(remote.status, 0);
+  EXPECT_TRUE(contains(nlohmann::json::parse(remote.out)["message"].get<std::string>(), "no c2g server")) << remote.out;
+}
+
+TEST_F(Tool, CMapTableBuiltByOneProcessIsReadByTheNext) {
+  const std::string cache = dir_ + "/cache", env = "C2G_CACHE_DIR=" + cache;
+  const std::string args = "cmap --local --robot planar2 --workspace " + image_ + " --out ";
+  const ToolRunErr first = run_env(env, args + dir_ + "/a.npy", dir_);
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_TRUE(contains(first.err, "table built and saved to " + cache)) << first.err;
+  const auto files = table_files(cache);
+  ASSERT_EQ(files.size(), 1u);
+  const ToolRunErr second = run_env(env, args + dir_ + "/b.npy", dir_);
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_TRUE(contains(second.err, "table from the disk cache " + cache)) << second.err;
+  std::vector<int> sa, sb;
+  EXPECT_EQ(read_npy_u8(dir_ + "/a.npy", &sa), read_npy_u8(dir_ + "/b.npy", &sb));
+
+  // A damaged file (one byte flipped in the middle) is not used: the table is built again and the file replaced.
+  {
+    std::fstream f(files[0], std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(0, std::ios::end);
+    const auto mid = f.tellg() / 2;
+    f.seekg(mid);
+    char c = 0;
+    f.read(&c, 1);
+    c = static_cast<char>(c ^ 0x5a);
+    f.seekp(mid);
+    f.write(&c, 1);
+  }
+  const ToolRunErr third = run_env(env, args + dir_ + "/c.npy", dir_);
+  ASSERT_EQ(third.status, 0) << third.err;
+  EXPECT_TRUE(contains(third.err, "table built and saved")) << third.err;
+  std::vector<int> sc;
+  EXPECT_EQ(read_npy_u8(dir_ + "/a.npy", &sa), read_npy_u8(dir_ + "/c.npy", &sc));
+  EXPECT_TRUE(contains(run_env(env, args + dir_ + "/d.npy", dir_).err, "from the disk cache"));
+
+  // C2G_CACHE_DIR=none: no cache at all.
+  const ToolRunErr off = run_env("C2G_CACHE_DIR=none", args + dir_ + "/e.npy", dir_);
+  ASSERT_EQ(off.status, 0) << off.err;
+  EXPECT_FALSE(contains(off.err, "cache")) << off.err;
 }
 
 }  // namespace
