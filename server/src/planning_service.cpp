@@ -218,7 +218,7 @@ std::shared_ptr<CachedWorkspace> PlanningService::lookup(const std::string& id, 
   return entry;
 }
 
-PlanOutcome PlanningService::plan(const PlanQuery& q) {
+PlanOutcome PlanningService::plan(const GoalsQuery& q) {
   PlanOutcome out;
   if (q.goals.empty()) {
     out.status = Status::kBadRequest;
@@ -239,6 +239,7 @@ PlanOutcome PlanningService::plan(const PlanQuery& q) {
   pr.options.timeout_s = q.timeout_s > 0 ? std::min(q.timeout_s, opt_.max_timeout_s) : opt_.default_timeout_s;
   pr.options.smooth = q.smooth;
   pr.options.seed = q.seed;
+  pr.options.cancel = &shutting_down_;
   std::size_t failed = 0;
   out.status = Status::kOk;
   std::string first_message;

@@ -260,7 +260,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
         return;
       }
       case RequestKind::KIND_PLAN: {
-        PlanQuery q;
+        GoalsQuery q;
         q.workspace_id = req.workspace_id();
         q.start = to_config(req.start().v());
         for (const auto& g : req.goals()) q.goals.push_back(to_config(g.v()));

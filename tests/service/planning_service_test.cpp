@@ -19,8 +19,8 @@
 namespace c2g::test {
 namespace {
 
+using server::GoalsQuery;
 using server::PlanningService;
-using server::PlanQuery;
 using server::ServiceOptions;
 constexpr double kPi = 3.14;  // below the joint limit 3.14159265
 
@@ -51,8 +51,8 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
-PlanQuery query(const std::string& id, Config start, std::vector<Config> goals) {
-  PlanQuery q;
+GoalsQuery query(const std::string& id, Config start, std::vector<Config> goals) {
+  GoalsQuery q;
   q.workspace_id = id;
   q.start = std::move(start);
   q.goals = std::move(goals);
@@ -193,7 +193,7 @@ TEST(PlanningService, PlanRequestsAreCheckedAndSummarised) {
   const auto ws = svc.load(box_upload());
   ASSERT_EQ(ws.status, Status::kOk) << ws.message;
   EXPECT_EQ(svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {})).status, Status::kBadRequest);
-  PlanQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0)});
+  GoalsQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0)});
   q.timeout_s = -1;
   EXPECT_EQ(svc.plan(q).status, Status::kBadRequest);
   q.timeout_s = std::nan("");
@@ -235,6 +235,30 @@ TEST(PlanningService, ShutdownStopsTheGoalsNotStarted) {
     EXPECT_NE(g.message.find("shutting down"), std::string::npos) << g.message;
   }
   EXPECT_NE(r.status, Status::kOk);
+}
+
+// Shutdown during a long multi-goal request: the goals after it are refused, the request returns early.
+TEST(PlanningService, ShutdownStopsARunningRequestBetweenGoals) {
+  PlanningService svc(options(), "unit");
+  const auto ws = svc.load(planar_upload(41, 0));  // empty picture: every goal plans
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  std::vector<Config> goals;
+  for (int i = 0; i < 5000; ++i) goals.push_back(q2(-3.0 + 6.0 * (i % 97) / 97.0, 1.0));
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    svc.shutdown();
+  });
+  const auto r = svc.plan(query(ws.workspace_id, q2(0.5, -1.0), goals));
+  stopper.join();
+  ASSERT_EQ(r.results.size(), goals.size());
+  EXPECT_EQ(r.results.back().status, Status::kInternalError) << "all 5000 goals planned before the shutdown";
+  bool refused = false;
+  for (const auto& g : r.results) {
+    if (g.status == Status::kInternalError) refused = true;
+    if (refused) {
+      EXPECT_NE(g.status, Status::kOk) << "a goal planned after the shutdown";
+    }
+  }
 }
 
 // The zeros of the wire stand for the engine's defaults.

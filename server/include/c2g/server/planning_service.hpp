@@ -43,7 +43,8 @@ struct LoadOutcome {
   double load_ms = 0;
 };
 
-struct PlanQuery {
+// A start and one or more goals on a loaded workspace (each goal is one PlanningScene::plan call).
+struct GoalsQuery {
   std::string workspace_id;
   Config start;
   std::vector<Config> goals;  // one result each, same order
@@ -77,12 +78,13 @@ class PlanningService {
   // Reads the robot and the workspace, derives the workspace id (c2g/protocol/content_hash.hpp) and builds the
   // scene and its C-map once; concurrent loads of one workspace wait for the first.
   LoadOutcome load(const WorkspaceUpload& up);
-  PlanOutcome plan(const PlanQuery& q);
+  PlanOutcome plan(const GoalsQuery& q);
   CMapOutcome cmap(const std::string& workspace_id);
   // kOk, or kUnknownWorkspace when it was not loaded.
   Status drop(const std::string& workspace_id);
 
-  // From now on plan() answers the goals it has not started with kTimeout ("shutting down"). Irreversible.
+  // Raises the planners' cancel flag: running plans stop with kTimeout, and plan() answers the goals it has not
+  // started with kInternalError ("shutting down"). Irreversible.
   void shutdown();
 
   CacheStats cache_stats() const;
