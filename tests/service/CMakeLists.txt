@@ -30,7 +30,7 @@ add_executable(path_policy_test path_policy_test.cpp)
 target_link_libraries(path_policy_test PRIVATE c2g_server GTest::gtest_main)
 target_compile_options(path_policy_test PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(path_policy_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(path_policy_test PROPERTIES LABELS service)
+gtest_discover_tests(path_policy_test PROPERTIES LABELS service DISCOVERY_TIMEOUT 30)
 
 # DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
 add_executable(security_test security_test.cpp)

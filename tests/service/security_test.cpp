@@ -15,10 +15,13 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <fstream>
+#include <random>
 #include <stdexcept>
 
 #include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/protocol/dds.hpp"
+#include "loopback_capture.hpp"
 #include "service_test_util.hpp"
 
 namespace c2g::test {
@@ -61,8 +64,9 @@ class Security : public ::testing::Test {
     fs::remove_all(g_root, ec);
   }
 
-  void start_server(const fs::path& security) {
+  void start_server(const fs::path& security, std::vector<std::string> extra = {}) {
     std::vector<std::string> args{"--status-period", "0.2"};
+    args.insert(args.end(), extra.begin(), extra.end());
     if (!security.empty()) args.insert(args.end(), {"--security", security.string()});
     server_ = std::make_unique<ServerProcess>(args);
     server_->start();
@@ -70,6 +74,7 @@ class Security : public ::testing::Test {
   }
   void SetUp() override { start_server(ks("main", "srv")); }
 
+ public:
   static ClientOptions options(const fs::path& security) {
     ClientOptions o = client_options();
     o.dds.security_dir = security.string();
@@ -77,6 +82,7 @@ class Security : public ::testing::Test {
     return o;
   }
 
+ protected:
   // Requests the server counted, read from its status topic by a client allowed to read it.
   static uint64_t server_requests(Client& reader) {
     std::this_thread::sleep_for(std::chrono::milliseconds(600));  // three status periods
@@ -151,6 +157,93 @@ TEST_F(Security, SecuredClientPlansThroughSecuredServer) {
   Client carol(options(ks("main", "carol")));  // made by the second run of the script
   ASSERT_TRUE(carol.connect(30.0)) << carol.last_error();
   EXPECT_EQ(load_and_plan(carol), S::STATUS_OK);
+}
+
+// A Fast DDS profile with UDP on 127.0.0.1 only (no shared memory), so that the exchange crosses the wire.
+std::string udp_only_profile() {
+  fs::path p = g_root / "udp_only.xml";
+  if (!fs::exists(p)) {
+    std::ofstream(p) << R"(<?xml version="1.0" encoding="UTF-8"?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <transport_descriptors>
+    <transport_descriptor>
+      <transport_id>udp_lo</transport_id>
+      <type>UDPv4</type>
+      <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
+    </transport_descriptor>
+  </transport_descriptors>
+  <participant profile_name="udp_only" is_default_profile="true">
+    <rtps>
+      <userTransports><transport_id>udp_lo</transport_id></userTransports>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <builtin>
+        <metatrafficUnicastLocatorList>
+          <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+        </metatrafficUnicastLocatorList>
+        <initialPeersList><locator><udpv4><address>127.0.0.1</address></udpv4></locator></initialPeersList>
+      </builtin>
+    </rtps>
+  </participant>
+</profiles>
+)";
+  }
+  return p.string();
+}
+
+struct Captured {
+  bool saw_marker = false;
+  uint64_t udp_bytes = 0, drops = 0, image_bytes = 0;
+};
+
+// Uploads a picture whose pixel rows carry a random 48-byte marker (grey values >= 128: free) eight times and
+// plans on it, UDP only, while capturing the domain's UDP payloads. "" = the capture is not allowed here.
+std::string capture_exchange(ServerProcess& server, const fs::path& client_security, Captured* out) {
+  std::mt19937 rng(std::random_device{}());
+  std::vector<uint8_t> marker(48);
+  for (auto& b : marker) b = static_cast<uint8_t>(128 + rng() % 128);
+  WorkspaceUpload up = planar_upload(3);
+  const std::size_t header = up.data.size() - 256 * 256;
+  for (int row = 4; row < 256; row += 32) std::copy(marker.begin(), marker.end(), up.data.begin() + header + row * 256);
+  out->image_bytes = up.data.size();
+
+  LoopbackCapture cap(test_domain(), marker);
+  std::string why;
+  if (!cap.start(&why)) return why;
+  ClientOptions o = Security::options(client_security);
+  o.dds.profile_file = udp_only_profile();
+  Client c(o);
+  EXPECT_TRUE(c.connect(30.0)) << c.last_error() << "\nserver log:\n" << server.log();
+  auto ws = c.load_workspace(up);
+  EXPECT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  EXPECT_EQ(c.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.5}}, {}).status, S::STATUS_OK);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  cap.stop();
+  out->saw_marker = cap.saw_needle();
+  out->udp_bytes = cap.domain_udp_bytes();
+  out->drops = cap.drops();
+  return "";
+}
+
+TEST_F(Security, CapturedUdpOfASecuredExchangeHasNoPlaintextWorkspace) {
+  server_.reset();
+  start_server(ks("main", "srv"), {"--dds-profile", udp_only_profile()});
+  Captured c;
+  std::string skip = capture_exchange(*server_, ks("main", "alice"), &c);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  EXPECT_GT(c.udp_bytes, c.image_bytes) << "the upload did not cross UDP";
+  EXPECT_EQ(c.drops, 0u) << "the capture lost packets";
+  EXPECT_FALSE(c.saw_marker) << "workspace bytes travelled in the clear";
+}
+
+// The capture is not blind: without security the marker shows.
+TEST_F(Security, CapturedUdpOfAnUnsecuredExchangeShowsTheWorkspace) {
+  server_.reset();
+  start_server("", {"--dds-profile", udp_only_profile()});
+  Captured c;
+  std::string skip = capture_exchange(*server_, "", &c);
+  if (!skip.empty()) GTEST_SKIP() << skip;
+  EXPECT_GT(c.udp_bytes, c.image_bytes);
+  EXPECT_TRUE(c.saw_marker);
 }
 
 TEST(SecurityKeystore, ExistingNameIsRefused) {
