@@ -210,7 +210,14 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
 // would wait seconds behind it.
 TEST(ServiceOnePlanningWorker, SlowColdLoadDoesNotStallWarmQueries) {
   ServerProcess server({"--workers", "1", "--status-period", "0.2"});
-  server.start();
+  {
+    // No C-map tables from the disk cache (engine/src/cmap/cmap_table_cache.cpp): the load below must be slow.
+    const char* was = std::getenv("C2G_CACHE_DIR");
+    const std::string saved = was ? was : "";
+    ::setenv("C2G_CACHE_DIR", "none", 1);
+    server.start();
+    was ? ::setenv("C2G_CACHE_DIR", saved.c_str(), 1) : ::unsetenv("C2G_CACHE_DIR");
+  }
   Client client(client_options());
   ASSERT_TRUE(client.connect(20.0)) << client.last_error() << "\nserver log:\n" << server.log();
   ASSERT_EQ(client.servers().size(), 1u);
