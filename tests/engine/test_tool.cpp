@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 
 #include "c2g/common/npy.hpp"
@@ -100,9 +101,30 @@ TEST_F(Tool, CmapWritesTheNpyContract) {
   EXPECT_FALSE(cv::imread(png).empty());
 }
 
+// The first word of each line under "Subcommands:" in CLI11's help is a sub-command name; the description above it
+// ("C-maps, planners, training") must not count.
 TEST_F(Tool, HelpListsTheSubcommands) {
   const ToolRun r = run("--help");
-  for (const char* sub : {"cmap", "plan", "render", "train", "dataset"}) EXPECT_NE(r.out.find(sub), std::string::npos);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream lines(r.out);
+  std::set<std::string> listed;
+  bool in_list = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("Subcommands:", 0) == 0) {
+      in_list = true;
+    } else if (in_list && line.rfind("  ", 0) == 0) {
+      std::istringstream words(line);
+      std::string name;
+      words >> name;
+      listed.insert(name);
+    } else if (in_list && !line.empty()) {
+      in_list = false;
+    }
+  }
+  std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench"};
+  // A build without the DDS service (C2G_BUILD_SERVICE=OFF) has no service sub-commands, a default build all three.
+  if (listed.count("serve")) expected.insert({"serve", "load", "bench-service"});
+  EXPECT_EQ(listed, expected) << r.out;
 }
 
 }  // namespace
