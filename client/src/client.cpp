@@ -79,9 +79,7 @@ LoadReply to_load_reply(const Reply& r, double rt_ms) {
 struct Client::Impl {
   const ClientOptions* opt = nullptr;
   fdds::DomainParticipant* participant = nullptr;
-  fdds::Topic* req_topic = nullptr;
-  fdds::Topic* rep_topic = nullptr;
-  fdds::Topic* status_topic = nullptr;
+  dds::Topics topics;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
   fdds::Subscriber* reply_sub = nullptr;  // partition c2g.client.<client_id>
@@ -114,6 +112,7 @@ struct Client::Impl {
 
   mutable std::mutex mu;
   std::condition_variable cv;
+  std::minstd_rand jitter{std::random_device{}()};  // busy-retry waits; guarded by mu
   int writer_matched = 0;
   int reader_matched = 0;
   uint64_t next_request = 1;
@@ -184,10 +183,7 @@ struct Client::Impl {
     if (po.name == "c2g") po.name = "c2g-client-" + opt->client_id;
     participant = dds::create_participant(po, error);
     if (!participant) return false;
-    const dds::Topics topics = dds::create_topics(participant);
-    req_topic = topics.request;
-    rep_topic = topics.reply;
-    status_topic = topics.status;
+    topics = dds::create_topics(participant);
     pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
     // Our own partition: only the servers' writers for this client match, so no other client's reply reaches us.
@@ -196,14 +192,14 @@ struct Client::Impl {
     fdds::SubscriberQos rq = fdds::SUBSCRIBER_QOS_DEFAULT;
     rq.partition().push_back(dds::client_partition(opt->client_id).c_str());
     reply_sub = participant->create_subscriber(rq);
-    if (!req_topic || !rep_topic || !status_topic || !pub || !sub || !reply_sub) {
+    if (!topics.ok() || !pub || !sub || !reply_sub) {
       *error = "cannot create DDS topics";
       return false;
     }
     // Reply reader before the request writer: a server only answers once it has matched our reader.
-    reply_reader = reply_sub->create_datareader(rep_topic, dds::rpc_reader_qos(), &reply_listener);
-    status_reader = sub->create_datareader(status_topic, dds::status_reader_qos(), &status_listener);
-    writer = pub->create_datawriter(req_topic, dds::rpc_writer_qos(), &writer_listener);
+    reply_reader = reply_sub->create_datareader(topics.reply, dds::rpc_reader_qos(), &reply_listener);
+    status_reader = sub->create_datareader(topics.status, dds::status_reader_qos(), &status_listener);
+    writer = pub->create_datawriter(topics.request, dds::rpc_writer_qos(), &writer_listener);
     if (!reply_reader || !status_reader || !writer) {
       *error = "cannot create DDS readers/writers";
       return false;
@@ -226,7 +222,7 @@ struct Client::Impl {
       fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
       pq.partition().push_back(dds::server_partition(server_id).c_str());
       raw->pub = participant->create_publisher(pq);
-      if (raw->pub) raw->writer = raw->pub->create_datawriter(req_topic, dds::rpc_writer_qos(), raw);
+      if (raw->pub) raw->writer = raw->pub->create_datawriter(topics.request, dds::rpc_writer_qos(), raw);
       lk.lock();
     }
     RoutedWriter* rw = it->second.get();
@@ -282,6 +278,8 @@ struct Client::Impl {
     const auto deadline = Clock::now() + seconds(timeout_s);
     double gap_s = opt->first_resend_s + static_cast<double>(request_bytes(req)) / kResendBytesPerS;
     int sends = 0;
+    const auto busy_until = std::min(deadline, Clock::now() + seconds(opt->busy_retry_s));
+    double busy_wait_s = 0.05;
     std::unique_lock<std::mutex> lk(mu);
     while (true) {
       req.server_id(opt->server_id.empty() ? route_locked(route_key) : opt->server_id);
@@ -294,6 +292,14 @@ struct Client::Impl {
       lk.lock();
       if (cv.wait_until(lk, until, [&] { return pending[rid].has_value(); })) {
         Reply r = std::move(*pending[rid]);
+        const auto wait = seconds(busy_wait_s * std::uniform_real_distribution<double>(0.5, 1.0)(jitter));
+        if (r.status() == msg::Status::STATUS_BUSY && Clock::now() + wait < busy_until) {
+          // The server keeps no busy reply: the same request id gets a fresh chance.
+          cv.wait_for(lk, wait, [] { return false; });
+          pending[rid].reset();  // also a busy reply to an earlier send that came meanwhile
+          busy_wait_s = std::min(2 * busy_wait_s, 1.0);
+          continue;
+        }
         pending.erase(rid);
         return r;
       }

@@ -117,9 +117,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   PlanningService service;
 
   fdds::DomainParticipant* participant = nullptr;
-  fdds::Topic* req_topic = nullptr;
-  fdds::Topic* rep_topic = nullptr;
-  fdds::Topic* status_topic = nullptr;
+  dds::Topics topics;
   fdds::Publisher* pub = nullptr;
   fdds::Subscriber* sub = nullptr;
   fdds::DataReader* req_reader = nullptr;  // default partition
@@ -152,7 +150,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   std::deque<std::string> recent_order;
   std::set<std::string> in_progress;
 
-  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0};
+  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0}, n_busy{0};
 
   explicit Impl(ServerConfig c)
       : cfg(std::move(c)),
@@ -224,18 +222,28 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       finish(key, *req, std::move(rep), prefix, t0);
     };
     if (!accepting) return refuse();
-    WorkerPool& pool = req->kind() == RequestKind::KIND_LOAD_WORKSPACE ? load_pool : plan_pool;
-    pool.push({[this, req, prefix, key, t0] {
-                 Reply rep = make_reply(*req);
-                 try {
-                   handle(*req, &rep);
-                 } catch (const std::exception& e) {
-                   rep.status(WS::STATUS_INTERNAL_ERROR);
-                   rep.message(std::string("internal error: ") + e.what());
-                 }
-                 finish(key, *req, std::move(rep), prefix, t0);
-               },
-               refuse});
+    const bool load = req->kind() == RequestKind::KIND_LOAD_WORKSPACE;
+    WorkerPool& pool = load ? load_pool : plan_pool;
+    const auto pushed = pool.push_bounded({[this, req, prefix, key, t0] {
+                                             Reply rep = make_reply(*req);
+                                             try {
+                                               handle(*req, &rep);
+                                             } catch (const std::exception& e) {
+                                               rep.status(WS::STATUS_INTERNAL_ERROR);
+                                               rep.message(std::string("internal error: ") + e.what());
+                                             }
+                                             finish(key, *req, std::move(rep), prefix, t0);
+                                           },
+                                           refuse});
+    if (pushed == WorkerPool::Push::kFull) {
+      // Answered at once, from this (listener) thread; not kept in the reply cache, so a resend gets a new chance.
+      ++n_busy;
+      Reply rep = make_reply(*req);
+      rep.status(WS::STATUS_BUSY);
+      rep.message("server " + id + " is busy: " + std::to_string(pool.capacity()) + (load ? " loads" : " requests") +
+                  " queued (" + (load ? "max_queued_loads" : "max_queued_plans") + "); retry later");
+      finish(key, *req, std::move(rep), prefix, t0);
+    }
   }
 
   Reply make_reply(const Request& req) {
@@ -299,7 +307,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   void finish(const std::string& key, const Request& req, Reply rep, GuidPrefix_t prefix, Clock::time_point t0) {
     rep.server_ms(ms_since(t0));
     (rep.status() == WS::STATUS_OK ? n_ok : n_error)++;
-    if (rep.status() != WS::STATUS_OK) {
+    if (rep.status() == WS::STATUS_BUSY) {  // one line per refusal would make a flood fill the log
+      spdlog::debug("{} {}#{}: busy", kind_name(req.kind()), req.client_id(), req.request_id());
+    } else if (rep.status() != WS::STATUS_OK) {
       spdlog::info("{} {}#{}: {}: {}", kind_name(req.kind()), req.client_id(), req.request_id(),
                    wire_status_name(wire::from_wire(rep.status())), rep.message());
     } else {
@@ -310,8 +320,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     {
       std::lock_guard<std::mutex> lk(recent_mu);
       in_progress.erase(key);
-      // C-map replies are big and cheap to recompute: not kept.
-      if (req.kind() != RequestKind::KIND_CMAP) {
+      // C-map replies are big and cheap to recompute, busy ones must not stick: neither is kept.
+      if (req.kind() != RequestKind::KIND_CMAP && shared->status() != WS::STATUS_BUSY) {
         recent[key] = shared;
         recent_order.push_back(key);
         while (recent_order.size() > cfg.reply_cache) {
@@ -337,7 +347,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
     pq.partition().push_back(dds::client_partition(client).c_str());
     rw->pub = participant->create_publisher(pq);
-    if (rw->pub) rw->writer = rw->pub->create_datawriter(rep_topic, dds::rpc_writer_qos(), rw.get());
+    if (rw->pub) rw->writer = rw->pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), rw.get());
     if (!rw->writer) {
       spdlog::warn("cannot create the reply writer of client {}", client);
       if (rw->pub) participant->delete_publisher(rw->pub);
@@ -474,21 +484,18 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     if (po.name == "c2g") po.name = "c2g-server-" + id;
     participant = dds::create_participant(po, error, this);
     if (!participant) return false;
-    const dds::Topics topics = dds::create_topics(participant);
-    req_topic = topics.request;
-    rep_topic = topics.reply;
-    status_topic = topics.status;
+    topics = dds::create_topics(participant);
     pub = participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     sub = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    if (!req_topic || !rep_topic || !status_topic || !pub || !sub) {
+    if (!topics.ok() || !pub || !sub) {
       *error = "cannot create DDS topics";
       return false;
     }
     int n = cfg.workers > 0 ? cfg.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
-    plan_pool.start(n);
-    load_pool.start(cfg.load_workers);
-    status_writer = pub->create_datawriter(status_topic, dds::status_writer_qos());
-    default_replies.writer = pub->create_datawriter(rep_topic, dds::rpc_writer_qos(), &default_replies);
+    plan_pool.start(n, cfg.max_queued_plans);
+    load_pool.start(cfg.load_workers, cfg.max_queued_loads);
+    status_writer = pub->create_datawriter(topics.status, dds::status_writer_qos());
+    default_replies.writer = pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), &default_replies);
     // Requests routed to another server are dropped in on_data_available(); no content filter (Fast DDS 2.9 lost
     // fragmented samples with writer-side filtering: docs/service.md).
     accepting = true;
@@ -497,8 +504,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
     sq.partition().push_back(dds::server_partition(id).c_str());
     routed_sub = participant->create_subscriber(sq);
-    if (routed_sub) routed_reader = routed_sub->create_datareader(req_topic, dds::rpc_reader_qos(), this);
-    req_reader = sub->create_datareader(req_topic, dds::rpc_reader_qos(), this);
+    if (routed_sub) routed_reader = routed_sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
+    req_reader = sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
     if (!status_writer || !default_replies.writer || !req_reader || !routed_reader) {
       *error = "cannot create DDS readers/writers";
       return false;
@@ -539,8 +546,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     }
     dds::delete_participant(participant);  // the writers' listeners (default_replies, client_writers) outlive it
     participant = nullptr;
-    spdlog::info("c2g server {} stopped ({} requests, {} ok, {} errors)", id, n_requests.load(), n_ok.load(),
-                 n_error.load());
+    spdlog::info("c2g server {} stopped ({} requests, {} ok, {} errors, {} of them busy)", id, n_requests.load(),
+                 n_ok.load(), n_error.load(), n_busy.load());
   }
 };
 
