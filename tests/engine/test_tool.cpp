@@ -289,11 +289,11 @@ TEST_F(Tool, WithoutAServerPlansInProcessAtOnceAndSaysSo) {
   // The quick decision (no DDS participant of the domain on this machine), not the connect timeout.
   EXPECT_TRUE(contains(r.err, "no DDS participant of domain " + std::to_string(domain))) << r.err;
   EXPECT_FALSE(contains(r.err, "within")) << r.err;
-  // --remote still refuses to plan here, with the reason.
-  const ToolRunErr remote = run_env(
-      "C2G_DOMAIN_ID=" + std::to_string(domain),
-      "plan --remote --robot planar2 --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json",
-      dir_);
+  // --remote waits for a server (it may be starting) and refuses to plan here, with the reason.
+  const ToolRunErr remote = run_env("C2G_DOMAIN_ID=" + std::to_string(domain),
+                                    "plan --remote --connect-timeout 0.5 --robot planar2 --workspace " + image_ +
+                                        " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json",
+                                    dir_);
   EXPECT_NE(remote.status, 0);
   EXPECT_TRUE(contains(nlohmann::json::parse(remote.out)["message"].get<std::string>(), "no c2g server")) << remote.out;
 }

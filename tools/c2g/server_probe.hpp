@@ -48,7 +48,11 @@ inline LocalParticipants local_dds_participants(int domain) {
 
 // A connected client when a server answers; nullptr (with a line on stderr saying that this process does the
 // work, and why) when the command may run here. Throws InputError under --remote when no server answers.
+// The quick decision is skipped under --remote or a --connect-timeout above the fallback default (2 s): then the
+// user is waiting for a server that may still be starting.
 inline std::unique_ptr<Client> find_server(const RemoteOptions& ro, const std::string& command) {
+  constexpr double kFallbackConnectTimeoutS = 2.0;  // RemoteOptions::add_for_fallback's default
+  const bool quick = !ro.require && ro.connect_timeout_s <= kFallbackConnectTimeoutS;
   const char* profile = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   const bool loopback_defaults = profile == nullptr || *profile == '\0';
   int domain = 0;
@@ -57,10 +61,9 @@ inline std::unique_ptr<Client> find_server(const RemoteOptions& ro, const std::s
   } catch (const std::exception& e) {
     throw InputError(e.what());
   }
-  if (loopback_defaults && local_dds_participants(domain) == LocalParticipants::kNone) {
+  if (quick && loopback_defaults && local_dds_participants(domain) == LocalParticipants::kNone) {
     const std::string why =
         "no c2g server: no DDS participant of domain " + std::to_string(domain) + " runs on this machine";
-    if (ro.require) throw InputError(why + " (start one with `c2g serve`)");
     std::cerr << "c2g " << command << ": in-process (" << why << ")\n";
     return nullptr;
   }
