@@ -77,13 +77,20 @@ int CollisionChecker::body_clearances(const Config& q, double* out) const {
   const double h = field_.spacing();
   for (int i = 0; i < n; ++i) {
     const Capsule& c = bodies[static_cast<std::size_t>(i)];
-    // Axis samples at most h apart: every axis point is within half a gap of one (the field is 1-Lipschitz).
+    // Walk the axis with steps of max(h, d/2) where d is the clearance at the last sample (sphere tracing): open space
+    // takes a few samples. Between samples d_k and d_k+1 a distance s apart the 1-Lipschitz field is at least
+    // (d_k + d_k+1 - s) / 2, which bounds the whole axis.
     const double len = (c.b - c.a).norm();
-    const int k = std::max(1, static_cast<int>(std::ceil(len / h)));
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int s = 0; s <= k && lowest > 0; ++s)
-      lowest = std::min(lowest, field_.clearance(c.a + (c.b - c.a) * (s / double(k))));
-    out[i] = std::min(out[i], lowest - 0.5 * len / k - c.radius);
+    const Eigen::Vector3d dir = len > 0 ? Eigen::Vector3d((c.b - c.a) / len) : Eigen::Vector3d::Zero();
+    double at = 0, d = field_.clearance(c.a), lowest = d;
+    while (at < len && lowest > c.radius) {
+      const double next = std::min(len, at + std::max(h, 0.5 * d));
+      const double dn = field_.clearance(c.a + next * dir);
+      lowest = std::min(lowest, 0.5 * (d + dn - (next - at)));
+      at = next;
+      d = dn;
+    }
+    out[i] = std::min(out[i], lowest - c.radius);
   }
   return n;
 }

@@ -116,6 +116,7 @@ DistanceField::DistanceField(const Workspace& ws)
     : origin_(ws.origin),
       voxel_(ws.voxel),
       hi_(ws.origin + ws.voxel.cwiseProduct(ws.size.cast<double>())),
+      inv_voxel_(ws.voxel.cwiseInverse()),
       size_(ws.size),
       occupied_(ws.occupied) {
   spacing_ = kInf;
@@ -154,14 +155,25 @@ double DistanceField::clearance(const Eigen::Vector3d& x) const {
   if (!has_obstacles_) return kInf;
   // Every box lies in the grid's bounding box G, so |x - b|^2 >= |x - P(x)|^2 + |P(x) - b|^2 for the projection P
   // onto G; and within G the field is 1-Lipschitz from the voxel centre (along a one-voxel axis it is constant).
-  const Eigen::Vector3d p = x.cwiseMax(origin_).cwiseMin(hi_);
-  Eigen::Vector3d c;
-  const std::size_t i = voxel_of(p, &c);
-  double off2 = 0;
-  for (int a = 0; a < 3; ++a)
-    if (size_[a] > 1) off2 += (p[a] - c[a]) * (p[a] - c[a]);
+  double outside2 = 0, off2 = 0;
+  std::size_t i = 0, stride = 1;
+  for (int a = 0; a < 3; ++a) {
+    double p = x[a];
+    if (p < origin_[a]) {
+      outside2 += (origin_[a] - p) * (origin_[a] - p);
+      p = origin_[a];
+    } else if (p > hi_[a]) {
+      outside2 += (p - hi_[a]) * (p - hi_[a]);
+      p = hi_[a];
+    }
+    const double u = (p - origin_[a]) * inv_voxel_[a];
+    const int k = std::min(static_cast<int>(u), size_[a] - 1);  // u >= 0 here
+    if (size_[a] > 1) off2 += (u - k - 0.5) * (u - k - 0.5) * voxel_[a] * voxel_[a];
+    i += static_cast<std::size_t>(k) * stride;
+    stride *= static_cast<std::size_t>(size_[a]);
+  }
   const double inner = std::max(0.0, static_cast<double>(outside_[i]) - std::sqrt(off2));
-  return std::sqrt((x - p).squaredNorm() + inner * inner);
+  return outside2 > 0 ? std::sqrt(outside2 + inner * inner) : inner;
 }
 
 double DistanceField::signed_upper(const Eigen::Vector3d& x) const {

@@ -57,7 +57,8 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
 // corners off, so where the gradient step collides we take, among the free steps turned up to 90 degrees away from
 // it, the one that ends lowest on the learned cost-to-go: the descent slides along the boundary instead of cutting
 // through it. Within join_cells of the goal we join it with a straight segment when that is free: the network learned
-// from a grid, so its minimum can sit up to about a cell away from the true goal.
+// from a grid, so its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to
+// the goal that the distance field certifies free whole also ends the descent.
 Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
                         const C2GSettings& set, const Termination& stop) {
   const RobotModel& robot = scene.robot();
@@ -87,7 +88,11 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       out.why = stop.cancelled() ? "cancelled" : "deadline reached";
       return out;
     }
-    if ((q - goal).norm() <= set.join_cells * cell && checker.segment_free(q, goal)) {
+    // Near the goal any free straight segment joins it; farther away (every fourth step) only one the distance
+    // field certifies whole, which costs a few lookups and never an FCL sweep.
+    const double to_goal = (q - goal).norm();
+    if ((to_goal <= set.join_cells * cell && checker.segment_free(q, goal)) ||
+        (to_goal > set.join_cells * cell && k % 4 == 0 && checker.certified_fraction(q, goal) >= 1)) {
       out.path.push_back(goal);
       out.reached = true;
       return out;

@@ -27,7 +27,7 @@ class DistanceField {
 
  private:
   std::size_t voxel_of(const Eigen::Vector3d& p, Eigen::Vector3d* centre) const;
-  Eigen::Vector3d origin_, voxel_, hi_;
+  Eigen::Vector3d origin_, voxel_, hi_, inv_voxel_;
   Eigen::Vector3i size_;
   std::vector<float> outside_;  // distance from the centre to the nearest occupied box (0 for occupied voxels)
   std::vector<float> inside_;   // distance from the centre to the nearest free point (0 for free voxels)
