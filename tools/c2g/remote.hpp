@@ -49,12 +49,7 @@ struct RemoteOptions {
 
   // nullptr when no server answered and the caller may fall back; throws InputError when --remote was given.
   std::unique_ptr<Client> try_connect() const {
-    ClientOptions o;
-    o.dds.domain = domain;
-    o.dds.security_dir = security;
-    o.server_id = server;
-    o.request_timeout_s = call_timeout_s;
-    auto c = std::make_unique<Client>(o);
+    auto c = client();
     if (c->connect(connect_timeout_s)) return c;
     if (require) throw InputError(c->last_error());
     std::cerr << "note: no c2g server answered within " << connect_timeout_s << " s; running in this process\n";
@@ -63,15 +58,20 @@ struct RemoteOptions {
 
   // Throws InputError when no server answers.
   std::unique_ptr<Client> connect() const {
+    auto c = client();
+    if (!c->connect(connect_timeout_s))
+      throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
+    return c;
+  }
+
+ private:
+  std::unique_ptr<Client> client() const {
     ClientOptions o;
     o.dds.domain = domain;
     o.dds.security_dir = security;
     o.server_id = server;
     o.request_timeout_s = call_timeout_s;
-    auto c = std::make_unique<Client>(o);
-    if (!c->connect(connect_timeout_s))
-      throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
-    return c;
+    return std::make_unique<Client>(o);
   }
 };
 
