@@ -112,6 +112,7 @@ struct Client::Impl {
 
   mutable std::mutex mu;
   std::condition_variable cv;
+  std::minstd_rand jitter{std::random_device{}()};  // busy-retry waits; guarded by mu
   int writer_matched = 0;
   int reader_matched = 0;
   uint64_t next_request = 1;
@@ -277,6 +278,8 @@ struct Client::Impl {
     const auto deadline = Clock::now() + seconds(timeout_s);
     double gap_s = opt->first_resend_s + static_cast<double>(request_bytes(req)) / kResendBytesPerS;
     int sends = 0;
+    const auto busy_until = std::min(deadline, Clock::now() + seconds(opt->busy_retry_s));
+    double busy_wait_s = 0.05;
     std::unique_lock<std::mutex> lk(mu);
     while (true) {
       req.server_id(opt->server_id.empty() ? route_locked(route_key) : opt->server_id);
@@ -289,6 +292,14 @@ struct Client::Impl {
       lk.lock();
       if (cv.wait_until(lk, until, [&] { return pending[rid].has_value(); })) {
         Reply r = std::move(*pending[rid]);
+        const auto wait = seconds(busy_wait_s * std::uniform_real_distribution<double>(0.5, 1.0)(jitter));
+        if (r.status() == msg::Status::STATUS_BUSY && Clock::now() + wait < busy_until) {
+          // The server keeps no busy reply: the same request id gets a fresh chance.
+          cv.wait_for(lk, wait, [] { return false; });
+          pending[rid].reset();  // also a busy reply to an earlier send that came meanwhile
+          busy_wait_s = std::min(2 * busy_wait_s, 1.0);
+          continue;
+        }
         pending.erase(rid);
         return r;
       }

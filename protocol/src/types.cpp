@@ -6,11 +6,10 @@ namespace c2g {
 
 namespace {
 // Index = WireStatus value = wire value (idl/c2g.idl).
-constexpr const char* kStatusNames[] = {"ok",          "start_in_collision", "goal_in_collision", "out_of_limits",
-                                        "unreachable", "no_solution",        "bad_request",       "unknown_workspace",
-                                        "timeout",     "internal_error"};
-static_assert(std::size(kStatusNames) == static_cast<std::size_t>(WireStatus::STATUS_INTERNAL_ERROR) + 1,
-              "one name per status");
+constexpr const char* kStatusNames[] = {
+    "ok",          "start_in_collision", "goal_in_collision", "out_of_limits",  "unreachable", "no_solution",
+    "bad_request", "unknown_workspace",  "timeout",           "internal_error", "busy"};
+static_assert(std::size(kStatusNames) == static_cast<std::size_t>(WireStatus::STATUS_BUSY) + 1, "one name per status");
 }  // namespace
 
 const char* wire_status_name(WireStatus s) {

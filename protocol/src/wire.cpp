@@ -4,14 +4,15 @@ namespace c2g::wire {
 
 static_assert(static_cast<int>(msg::Status::STATUS_OK) == static_cast<int>(WireStatus::STATUS_OK) &&
                   static_cast<int>(msg::Status::STATUS_INTERNAL_ERROR) ==
-                      static_cast<int>(WireStatus::STATUS_INTERNAL_ERROR),
+                      static_cast<int>(WireStatus::STATUS_INTERNAL_ERROR) &&
+                  static_cast<int>(msg::Status::STATUS_BUSY) == static_cast<int>(WireStatus::STATUS_BUSY),
               "WireStatus follows the order of idl/c2g.idl's Status");
 
 msg::Status to_wire(WireStatus s) { return static_cast<msg::Status>(static_cast<int>(s)); }
 
 WireStatus from_wire(msg::Status s) {
   const int v = static_cast<int>(s);
-  if (v < 0 || v > static_cast<int>(WireStatus::STATUS_INTERNAL_ERROR)) return WireStatus::STATUS_INTERNAL_ERROR;
+  if (v < 0 || v > static_cast<int>(WireStatus::STATUS_BUSY)) return WireStatus::STATUS_INTERNAL_ERROR;
   return static_cast<WireStatus>(v);
 }
 

@@ -31,6 +31,8 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(s, "id", &cfg->id, "server.");
   get(s, "workers", &cfg->workers, "server.");
   get(s, "load_workers", &cfg->load_workers, "server.");
+  get(s, "max_queued_plans", &cfg->max_queued_plans, "server.");
+  get(s, "max_queued_loads", &cfg->max_queued_loads, "server.");
   double cache_mb = -1;
   get(s, "cache_mb", &cache_mb, "server.");
   if (cache_mb >= 0) cfg->cache_bytes = static_cast<std::size_t>(cache_mb * 1024.0 * 1024.0);
@@ -62,6 +64,10 @@ void ServerFlags::add_to(CLI::App& app) {
   app.add_option("--domain", v_.dds.domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
   app.add_option("--workers", v_.workers, "planning threads (0 = max(2, cores))");
   app.add_option("--load-workers", v_.load_workers, "workspace load threads")->check(CLI::PositiveNumber);
+  app.add_option("--max-queued-plans", v_.max_queued_plans,
+                 "plan/C-map requests waiting for a worker before new ones are answered busy (0 = no bound)");
+  app.add_option("--max-queued-loads", v_.max_queued_loads,
+                 "workspace loads waiting for a worker before new ones are answered busy (0 = no bound)");
   app.add_option("--cache-mb", v_.cache_bytes, "workspace cache bound in MiB")->transform([](std::string s) {
     return std::to_string(static_cast<std::size_t>(std::stod(s) * 1048576.0));
   });
@@ -87,6 +93,8 @@ ServerConfig ServerFlags::apply() const {
   if (given("--domain")) cfg.dds.domain = v_.dds.domain;
   if (given("--workers")) cfg.workers = v_.workers;
   if (given("--load-workers")) cfg.load_workers = v_.load_workers;
+  if (given("--max-queued-plans")) cfg.max_queued_plans = v_.max_queued_plans;
+  if (given("--max-queued-loads")) cfg.max_queued_loads = v_.max_queued_loads;
   if (given("--cache-mb")) cfg.cache_bytes = v_.cache_bytes;
   if (given("--robots-dir")) cfg.robots_dir = v_.robots_dir;
   if (given("--models-dir")) cfg.models_dir = v_.models_dir;

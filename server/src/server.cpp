@@ -150,7 +150,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   std::deque<std::string> recent_order;
   std::set<std::string> in_progress;
 
-  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0};
+  std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0}, n_busy{0};
 
   explicit Impl(ServerConfig c)
       : cfg(std::move(c)),
@@ -222,18 +222,28 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       finish(key, *req, std::move(rep), prefix, t0);
     };
     if (!accepting) return refuse();
-    WorkerPool& pool = req->kind() == RequestKind::KIND_LOAD_WORKSPACE ? load_pool : plan_pool;
-    pool.push({[this, req, prefix, key, t0] {
-                 Reply rep = make_reply(*req);
-                 try {
-                   handle(*req, &rep);
-                 } catch (const std::exception& e) {
-                   rep.status(WS::STATUS_INTERNAL_ERROR);
-                   rep.message(std::string("internal error: ") + e.what());
-                 }
-                 finish(key, *req, std::move(rep), prefix, t0);
-               },
-               refuse});
+    const bool load = req->kind() == RequestKind::KIND_LOAD_WORKSPACE;
+    WorkerPool& pool = load ? load_pool : plan_pool;
+    const auto pushed = pool.push_bounded({[this, req, prefix, key, t0] {
+                                             Reply rep = make_reply(*req);
+                                             try {
+                                               handle(*req, &rep);
+                                             } catch (const std::exception& e) {
+                                               rep.status(WS::STATUS_INTERNAL_ERROR);
+                                               rep.message(std::string("internal error: ") + e.what());
+                                             }
+                                             finish(key, *req, std::move(rep), prefix, t0);
+                                           },
+                                           refuse});
+    if (pushed == WorkerPool::Push::kFull) {
+      // Answered at once, from this (listener) thread; not kept in the reply cache, so a resend gets a new chance.
+      ++n_busy;
+      Reply rep = make_reply(*req);
+      rep.status(WS::STATUS_BUSY);
+      rep.message("server " + id + " is busy: " + std::to_string(pool.capacity()) + (load ? " loads" : " requests") +
+                  " queued (" + (load ? "max_queued_loads" : "max_queued_plans") + "); retry later");
+      finish(key, *req, std::move(rep), prefix, t0);
+    }
   }
 
   Reply make_reply(const Request& req) {
@@ -297,7 +307,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   void finish(const std::string& key, const Request& req, Reply rep, GuidPrefix_t prefix, Clock::time_point t0) {
     rep.server_ms(ms_since(t0));
     (rep.status() == WS::STATUS_OK ? n_ok : n_error)++;
-    if (rep.status() != WS::STATUS_OK) {
+    if (rep.status() == WS::STATUS_BUSY) {  // one line per refusal would make a flood fill the log
+      spdlog::debug("{} {}#{}: busy", kind_name(req.kind()), req.client_id(), req.request_id());
+    } else if (rep.status() != WS::STATUS_OK) {
       spdlog::info("{} {}#{}: {}: {}", kind_name(req.kind()), req.client_id(), req.request_id(),
                    wire_status_name(wire::from_wire(rep.status())), rep.message());
     } else {
@@ -308,8 +320,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     {
       std::lock_guard<std::mutex> lk(recent_mu);
       in_progress.erase(key);
-      // C-map replies are big and cheap to recompute: not kept.
-      if (req.kind() != RequestKind::KIND_CMAP) {
+      // C-map replies are big and cheap to recompute, busy ones must not stick: neither is kept.
+      if (req.kind() != RequestKind::KIND_CMAP && shared->status() != WS::STATUS_BUSY) {
         recent[key] = shared;
         recent_order.push_back(key);
         while (recent_order.size() > cfg.reply_cache) {
@@ -480,8 +492,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       return false;
     }
     int n = cfg.workers > 0 ? cfg.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
-    plan_pool.start(n);
-    load_pool.start(cfg.load_workers);
+    plan_pool.start(n, cfg.max_queued_plans);
+    load_pool.start(cfg.load_workers, cfg.max_queued_loads);
     status_writer = pub->create_datawriter(topics.status, dds::status_writer_qos());
     default_replies.writer = pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), &default_replies);
     // Requests routed to another server are dropped in on_data_available(); no content filter (Fast DDS 2.9 lost
@@ -534,8 +546,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     }
     dds::delete_participant(participant);  // the writers' listeners (default_replies, client_writers) outlive it
     participant = nullptr;
-    spdlog::info("c2g server {} stopped ({} requests, {} ok, {} errors)", id, n_requests.load(), n_ok.load(),
-                 n_error.load());
+    spdlog::info("c2g server {} stopped ({} requests, {} ok, {} errors, {} of them busy)", id, n_requests.load(),
+                 n_ok.load(), n_error.load(), n_busy.load());
   }
 };
 

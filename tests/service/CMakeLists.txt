@@ -32,6 +32,16 @@ target_compile_options(path_policy_test PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(path_policy_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(path_policy_test PROPERTIES LABELS service DISCOVERY_TIMEOUT 30)
 
+# Bounded work queues: STATUS_BUSY and the client's retry with backoff.
+add_executable(busy_test busy_test.cpp)
+target_include_directories(busy_test PRIVATE ${PROJECT_SOURCE_DIR}/server/src)
+target_link_libraries(busy_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
+target_compile_options(busy_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(busy_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                             C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(busy_test c2g-server)
+gtest_discover_tests(busy_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
+
 # DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
 add_executable(security_test security_test.cpp)
 target_link_libraries(security_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)

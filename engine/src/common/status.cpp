@@ -18,6 +18,7 @@ constexpr Name kNames[] = {
     {Status::kUnknownWorkspace, "unknown_workspace"},
     {Status::kTimeout, "timeout"},
     {Status::kInternalError, "internal_error"},
+    {Status::kBusy, "busy"},
 };
 }  // namespace
 

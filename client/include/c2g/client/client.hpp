@@ -36,6 +36,11 @@ struct ClientOptions {
   double first_resend_s = 0.15;
   double resend_interval_s = 2.0;
   bool keep_uploads = true;  // keep uploads to re-send them after a server restart
+  // A STATUS_BUSY reply (the server's queue was full) is returned at once when 0; otherwise the request is sent
+  // again after 50 ms, then twice as long each time up to 1 s apart, for up to this many seconds (within the
+  // call's timeout). Each wait is drawn between half and all of its length so that clients refused together do
+  // not come back together.
+  double busy_retry_s = 0;
 };
 
 struct LoadReply {

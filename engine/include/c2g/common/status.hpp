@@ -16,6 +16,7 @@ enum class Status {
   kUnknownWorkspace,
   kTimeout,
   kInternalError,
+  kBusy,  // service only: the server's queue was full and the request was not run
 };
 
 // "ok", "start_in_collision", ... as in the contract.

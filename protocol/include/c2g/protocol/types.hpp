@@ -23,6 +23,7 @@ enum class WireStatus {
   STATUS_UNKNOWN_WORKSPACE,
   STATUS_TIMEOUT,
   STATUS_INTERNAL_ERROR,
+  STATUS_BUSY,  // the server's queue for this kind of request was full; nothing was done: retry later
 };
 
 // "ok", "start_in_collision", ... (docs/contract.md); "internal_error" for a value outside the enum.

@@ -15,6 +15,10 @@ struct ServerConfig : ServiceOptions {
   dds::ParticipantOptions dds;  // domain, loopback-only switch, Fast DDS profile, buffers
   int workers = 0;              // plan/cmap threads; 0 = max(2, hardware threads)
   int load_workers = 1;         // workspace loads run apart so they never stall warm queries
+  // Requests waiting for a worker, per kind; one more is answered STATUS_BUSY at once (0 = no bound). A queued
+  // load holds its upload's bytes (up to 256 MB), so loads get the smaller bound.
+  std::size_t max_queued_plans = 1024;  // plan, C-map and drop requests
+  std::size_t max_queued_loads = 16;
   double status_period_s = 1.0;
   double match_wait_s = 5.0;       // how long a reply waits for the client's reply reader to match
   std::size_t reply_cache = 1024;  // replies kept to answer re-sent requests idempotently
