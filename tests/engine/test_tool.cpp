@@ -1,5 +1,7 @@
 // The c2g command-line tool against the contract of docs/contract.md (JSON, exit codes, .npy export).
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <array>
@@ -197,23 +199,28 @@ ToolRunErr run_env(const std::string& env, const std::string& args, const std::s
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// A DDS domain none of whose Fast DDS ports (7400 + 250 d + 10 ...) is bound on this machine.
+// A DDS domain of our own: its lock file taken as the service tests take theirs (/tmp/c2g-domain-N.lock, kept open
+// until exit) and none of its Fast DDS ports (7400 + 250 d + 10 ...) bound on this machine.
 int unused_domain() {
   std::string bound;
   for (const char* t : {"/proc/net/udp", "/proc/net/udp6"}) {
     std::ifstream in(t);
     bound.append(std::istreambuf_iterator<char>(in), {});
   }
-  for (int d = 150 + getpid() % 60; d < 232; ++d) {
+  for (int i = 0; i < 200; ++i) {
+    const int d = 1 + (getpid() + 37 * i) % 200;
     bool used = false;
     for (int port = 7400 + 250 * d + 10; port < 7400 + 250 * d + 250 && !used; ++port) {
       char hex[8];
       std::snprintf(hex, sizeof hex, ":%04X ", port);
       used = contains(bound, hex);
     }
-    if (!used) return d;
+    if (used) continue;
+    const int fd = ::open(("/tmp/c2g-domain-" + std::to_string(d) + ".lock").c_str(), O_RDWR | O_CREAT, 0666);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd stays open: the domain is ours
+    if (fd >= 0) ::close(fd);
   }
-  return 231;
+  return 200;
 }
 
 std::vector<std::string> table_files(const std::string& dir) {

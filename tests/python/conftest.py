@@ -1,8 +1,10 @@
 """Fixtures of the c2g Python tests: the repository, the c2g tool, a workspace image, and a real `c2g serve` on
 loopback (a DDS domain of its own). CTest sets PYTHONPATH (build/python), C2G_BIN and C2G_SOURCE_DIR."""
 
+import fcntl
 import os
 import pathlib
+import random
 import subprocess
 import sys
 import time
@@ -32,8 +34,12 @@ def image_file(tmp_path_factory):
     return path
 
 
+_domain_locks = []  # open lock files: the domains stay ours while the tests run
+
+
 def unused_domain():
-    """A DDS domain none of whose Fast DDS ports (7400 + 250 d + 10 ...) is bound on this machine."""
+    """A DDS domain of our own: its lock file taken as the service tests take theirs (/tmp/c2g-domain-N.lock,
+    server/src/server_process.cpp) and none of its Fast DDS ports (7400 + 250 d + 10 ...) bound on this machine."""
     bound = set()
     for table in ("/proc/net/udp", "/proc/net/udp6"):
         try:
@@ -41,10 +47,20 @@ def unused_domain():
                 bound.add(int(line.split()[1].rsplit(":", 1)[1], 16))
         except OSError:
             pass
-    for d in list(range(100 + os.getpid() % 100, 232)) + list(range(100, 232)):
-        if not any(7400 + 250 * d + p in bound for p in range(10, 250)):
-            return d
-    return 231
+    rng = random.Random(os.getpid() ^ int(time.time() * 1e6))
+    for _ in range(1000):
+        d = rng.randint(1, 200)
+        if any(7400 + 250 * d + p in bound for p in range(10, 250)):
+            continue
+        f = open(f"/tmp/c2g-domain-{d}.lock", "a+")
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            continue
+        _domain_locks.append(f)
+        return d
+    raise RuntimeError("no free DDS domain for the tests")
 
 
 @pytest.fixture(scope="module")
