@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -28,12 +29,12 @@ const std::vector<std::string> kOrder = {"c2g", "c2g-raw", "dijkstra", "astar", 
 
 void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ofstream out(path);
-  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms,message\n";
+  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms,message,straight\n";
   out.precision(10);
   for (const auto& r : rows)
     out << r.workspace << ',' << r.query << ',' << r.planner << ',' << r.regime << ',' << r.status << ',' << r.time_ms
         << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << ',' << r.network_ms << ','
-        << csv_quoted(r.message) << '\n';
+        << csv_quoted(r.message) << ',' << (r.straight ? "true" : "false") << '\n';
 }
 
 std::string machine_description() {
@@ -96,20 +97,29 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
     bar_len_sd.push_back(stddev(norm_astar));
     hist.push_back({p, {}, warm});
   }
+  std::set<std::pair<int, int>> straight_queries;
+  for (const auto& r : rows)
+    if (r.straight) straight_queries.insert({r.workspace, r.query});
   md << "\n## Speed-up of c2g\n\nMedian over queries that both planners solved of (other planner's time / c2g's time), "
-        "warm and cold separately; above 1 means c2g is faster.\n\n| against | warm | cold | queries (warm) "
-        "|\n|---|---|---|---|\n";
+        "warm and cold separately; above 1 means c2g is faster. "
+     << num(100.0 * straight_queries.size() / std::max<std::size_t>(1, by_query.size()), 3)
+     << "% of the queries have a free straight segment from start to goal (every planner may find it quickly; "
+        "c2g's descent takes it when the distance field certifies it): the last columns leave them out.\n\n"
+        "| against | warm | cold | queries (warm) | warm, bent queries only | queries |\n|---|---|---|---|---|---|\n";
   for (const auto& p : planners) {
     if (p == "c2g") continue;
-    std::vector<double> warm, cold;
+    std::vector<double> warm, cold, bent;
     for (const auto& [key, q] : by_query) {
       const auto a = q.find("c2g"), b = q.find(p);
       if (a == q.end() || b == q.end()) continue;
       if (a->second->status != "ok" || b->second->status != "ok" || !a->second->verified || !b->second->verified)
         continue;
-      (a->second->regime == "cold" ? cold : warm).push_back(b->second->time_ms / std::max(1e-6, a->second->time_ms));
+      const double ratio = b->second->time_ms / std::max(1e-6, a->second->time_ms);
+      (a->second->regime == "cold" ? cold : warm).push_back(ratio);
+      if (a->second->regime == "warm" && !straight_queries.count(key)) bent.push_back(ratio);
     }
-    md << "| " << p << " | " << num(median(warm)) << "x | " << num(median(cold)) << "x | " << warm.size() << " |\n";
+    md << "| " << p << " | " << num(median(warm)) << "x | " << num(median(cold)) << "x | " << warm.size() << " | "
+       << num(median(bent)) << "x | " << bent.size() << " |\n";
   }
   for (const std::string p : {"c2g", "c2g-raw"}) {
     std::vector<double> net, rest;

@@ -11,9 +11,10 @@ struct BenchRow {
   std::string planner, regime, status;
   double time_ms, length;
   bool verified;
-  double optimum;       // Dijkstra grid optimum (plus snap segments) of the same query, radians
-  double network_ms;    // c2g: encoder (cold) and goal head, i.e. what a new goal costs; 0 for other planners
-  std::string message;  // why a query failed (empty when ok)
+  double optimum;         // Dijkstra grid optimum (plus snap segments) of the same query, radians
+  double network_ms;      // c2g: encoder (cold) and goal head, i.e. what a new goal costs; 0 for other planners
+  std::string message;    // why a query failed (empty when ok)
+  bool straight = false;  // the straight segment from start to goal is free (no planner needs to search)
 };
 
 struct BenchInfo {

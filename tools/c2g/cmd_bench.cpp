@@ -21,6 +21,7 @@ namespace {
 struct Query {
   Config start, goal;
   double optimum;
+  bool straight;  // the straight segment start -> goal is free
 };
 
 std::vector<Query> make_queries(PlanningScene& scene, int count, std::mt19937_64& rng) {
@@ -35,6 +36,7 @@ std::vector<Query> make_queries(PlanningScene& scene, int count, std::mt19937_64
     const CostField f = dijkstra(m, static_cast<std::size_t>(g));
     q.optimum = f.cost[static_cast<std::size_t>(s)] + (q.start - m.center(static_cast<std::size_t>(s))).norm() +
                 (q.goal - m.center(static_cast<std::size_t>(g))).norm();
+    q.straight = scene.checker().segment_free(q.start, q.goal);
     out.push_back(q);
   }
   return out;
@@ -112,7 +114,8 @@ void register_bench(CLI::App& app, Registry& reg) {
                                      r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
                rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"), r.length,
                                verified, queries[static_cast<std::size_t>(k)].optimum,
-                               r.time_ms.count("network") ? r.time_ms.at("network") : 0.0, r.message});
+                               r.time_ms.count("network") ? r.time_ms.at("network") : 0.0, r.message,
+                               queries[static_cast<std::size_t>(k)].straight});
              }
            }
            bar.update(static_cast<std::size_t>(w + 1));
