@@ -51,7 +51,7 @@ target_compile_definitions(security_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c
 add_dependencies(security_test c2g-server)
 gtest_discover_tests(security_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
-# The example project builds against the installed package (find_package(c2g)).
+# A client-only build of this tree (-DC2G_BUILD_ENGINE=OFF), installed, and the example project built against it.
 add_test(NAME service_client_example_builds
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/example_check -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
