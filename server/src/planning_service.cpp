@@ -243,6 +243,14 @@ PlanOutcome PlanningService::plan(const GoalsQuery& q) {
   std::size_t failed = 0;
   out.status = Status::kOk;
   std::string first_message;
+  // Many goals of the learned planner: their goal heads in one batch (one matrix product instead of one per goal).
+  if (q.goals.size() > 1 && pr.planner.rfind("c2g", 0) == 0) {
+    try {
+      entry->scene->prefetch_goals(q.goals);
+    } catch (const std::exception&) {
+      // plan() below reports the same failure per goal, as a status
+    }
+  }
   for (const auto& g : q.goals) {
     PlanResult res;
     if (shutting_down_) {

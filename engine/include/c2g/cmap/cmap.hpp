@@ -1,6 +1,6 @@
 #pragma once
 // Configuration-space occupancy map over the joint limits. Cell i of joint j is centred at
-// min_j + (i + 0.5) * (max_j - min_j) / n_j (DESIGN.md section 2). Joint 0 varies slowest in `cells`.
+// min_j + (i + 0.5) * (max_j - min_j) / n_j (docs/contract.md). Joint 0 varies slowest in `cells`.
 #include <cstdint>
 #include <vector>
 

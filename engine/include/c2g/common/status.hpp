@@ -1,5 +1,5 @@
 #pragma once
-// Outcome of a planning call. The names are the contract of DESIGN.md section 2 (CLI JSON and wire enum).
+// Outcome of a planning call. The names are the contract of docs/contract.md (CLI JSON and wire enum).
 #include <stdexcept>
 #include <string>
 
