@@ -10,8 +10,10 @@ layers: 3
 trunk: 32
 branch: 64
 latent: 64
+goal_head: first_layer
+goal_hidden: 64
 training:
-  steps: 28662
+  steps: 19135
   batch: 16
   points: 512
   seed: 1
@@ -20,6 +22,7 @@ training:
   clearance_penalty: 0.5
   image_side: 128
   narrow_share: 0.5
-  seconds: 3000.11
-  final_train_loss: 0.00342674
-  final_val_loss: 0.00447745
+  shapes: mixed
+  seconds: 3121.41
+  final_train_loss: 0.00871685
+  final_val_loss: 0.00842337
