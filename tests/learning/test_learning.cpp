@@ -1,5 +1,6 @@
 // The learned cost-to-go: the Eigen evaluator against LibTorch autograd, a tiny model that overfits one workspace
-// and then plans through it, dataset determinism, and refusal of corrupt or mismatched model files.
+// and then plans through it, dataset determinism, refusal of corrupt or mismatched model files, the shipped models'
+// quality without the A* repair (also on an OctoMap workspace), and concurrent plans on one PlanningScene.
 #include <gtest/gtest.h>
 #include <octomap/octomap.h>
 
