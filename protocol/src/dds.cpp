@@ -32,6 +32,8 @@ bool client_of_partition(const std::string& partition, std::string* client_id) {
 }
 
 int resolve_domain(int flag) {
+  // 232 is the largest domain whose well-known ports stay below 65535.
+  if (flag > 232) throw std::invalid_argument("DDS domain " + std::to_string(flag) + " is out of range (0-232)");
   if (flag >= 0) return flag;
   const char* env = std::getenv("C2G_DOMAIN_ID");
   if (env == nullptr || *env == '\0') return 0;
