@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/cmap/distance_field.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -89,6 +90,57 @@ void BM_Planner(benchmark::State& state, const std::string& planner) {
   state.counters["success"] = static_cast<double>(ok) / static_cast<double>(n);
 }
 
+// The checker's set-up: FCL's box tree plus the distance field (both modes build the field; kFclOnly skips using it).
+void BM_CheckerBuild(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  for (auto _ : state) benchmark::DoNotOptimize(CollisionChecker(r, ws));
+}
+
+void BM_DistanceField(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  for (auto _ : state) benchmark::DoNotOptimize(DistanceField(ws));
+}
+
+// Random segments of 0.1 rad in every joint direction from random free states: the certified checker against FCL
+// alone at the verification resolution, on the same segments.
+void BM_Segment(benchmark::State& state, const std::string& name, CollisionChecker::Mode mode) {
+  auto r = robot(name);
+  const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
+  const CollisionChecker checker(r, ws, mode);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(0, 1);
+  std::vector<std::pair<Config, Config>> segments;
+  while (segments.size() < 256) {
+    Config a(r->dof()), d(r->dof());
+    for (int j = 0; j < a.size(); ++j) {
+      const auto& l = r->limits()[static_cast<std::size_t>(j)];
+      a[j] = l.min + 0.05 + uni(rng) * (l.max - l.min - 0.1);
+      d[j] = uni(rng) - 0.5;
+    }
+    if (!checker.in_collision(a)) segments.push_back({a, a + 0.1 * d / d.cwiseAbs().maxCoeff()});
+  }
+  std::size_t i = 0, free = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = segments[i++ % segments.size()];
+    free += checker.segment_free(a, b);
+  }
+  state.counters["free_share"] = static_cast<double>(free) / static_cast<double>(std::max<std::size_t>(1, i));
+}
+
+BENCHMARK_CAPTURE(BM_CheckerBuild, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckerBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DistanceField, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DistanceField, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Segment, planar2_certified, std::string("planar2"), CollisionChecker::Mode::kCertified)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Segment, planar2_fcl_only, std::string("planar2"), CollisionChecker::Mode::kFclOnly)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Segment, arm3_certified, std::string("arm3"), CollisionChecker::Mode::kCertified)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Segment, arm3_fcl_only, std::string("arm3"), CollisionChecker::Mode::kFclOnly)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CMapFast, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))

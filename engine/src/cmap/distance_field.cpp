@@ -117,24 +117,31 @@ DistanceField::DistanceField(const Workspace& ws)
       voxel_(ws.voxel),
       hi_(ws.origin + ws.voxel.cwiseProduct(ws.size.cast<double>())),
       inv_voxel_(ws.voxel.cwiseInverse()),
-      size_(ws.size),
-      occupied_(ws.occupied) {
+      size_(ws.size) {
+  grid_.origin = ws.origin;
+  grid_.voxel = ws.voxel;
+  grid_.size = ws.size;
+  grid_.occupied = ws.occupied;
   spacing_ = kInf;
   for (int a = 0; a < 3; ++a)
     if (size_[a] > 1) spacing_ = std::min(spacing_, voxel_[a]);
   if (!std::isfinite(spacing_)) spacing_ = voxel_.minCoeff();
-  has_obstacles_ = std::find(occupied_.begin(), occupied_.end(), 1) != occupied_.end();
-  if (!has_obstacles_) return;
-  outside_ = box_distance(ws, occupied_);
-  std::vector<uint8_t> free(occupied_.size());
-  for (std::size_t i = 0; i < free.size(); ++i) free[i] = occupied_[i] ? 0 : 1;
-  inside_ = box_distance(ws, free);
+  const auto& occ = grid_.occupied;
+  has_obstacles_ = std::find(occ.begin(), occ.end(), 1) != occ.end();
+  if (has_obstacles_) outside_ = box_distance(grid_, occ);
+}
+
+void DistanceField::build_inside() const {
+  const auto& occ = grid_.occupied;
+  std::vector<uint8_t> free(occ.size());
+  for (std::size_t i = 0; i < free.size(); ++i) free[i] = occ[i] ? 0 : 1;
+  inside_ = box_distance(grid_, free);
   // Outside the grid is free too: an occupied centre is no deeper than its distance to the grid's faces.
   for (int z = 0; z < size_.z(); ++z)
     for (int y = 0; y < size_.y(); ++y)
       for (int x = 0; x < size_.x(); ++x) {
-        const std::size_t i = ws.index(x, y, z);
-        if (!occupied_[i]) continue;
+        const std::size_t i = grid_.index(x, y, z);
+        if (!occ[i]) continue;
         const Eigen::Vector3d c = origin_ + voxel_.cwiseProduct(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5));
         const double face = std::min((c - origin_).minCoeff(), (hi_ - c).minCoeff());
         inside_[i] = std::min(inside_[i], static_cast<float>(face));
@@ -180,9 +187,10 @@ double DistanceField::signed_upper(const Eigen::Vector3d& x) const {
   if (!has_obstacles_) return kInf;
   for (int a = 0; a < 3; ++a)
     if (x[a] < origin_[a] || x[a] > hi_[a]) return kInf;
+  std::call_once(inside_once_, [this] { build_inside(); });
   Eigen::Vector3d c;
   const std::size_t i = voxel_of(x, &c);
-  const double at_centre = occupied_[i] ? -static_cast<double>(inside_[i]) : static_cast<double>(outside_[i]);
+  const double at_centre = grid_.occupied[i] ? -static_cast<double>(inside_[i]) : static_cast<double>(outside_[i]);
   return at_centre + (x - c).norm();
 }
 

@@ -4,6 +4,7 @@
 // outside the grid). Distances are to the boxes themselves, not to their centres, so the bounds below lose nothing to
 // voxel size beyond the offset of a query point from its voxel's centre. Both fields are 1-Lipschitz.
 #include <Eigen/Core>
+#include <mutex>
 #include <vector>
 
 #include "c2g/workspace/workspace.hpp"
@@ -17,21 +18,25 @@ class DistanceField {
   // Lower bound of the distance (metres) from x to the nearest occupied box; 0 where x may be inside one.
   double clearance(const Eigen::Vector3d& x) const;
   // Upper bound of the signed distance at x (negative inside the boxes: minus the depth); +infinity outside the grid,
-  // where nothing can be proven occupied.
+  // where nothing can be proven occupied. The depth field is built on the first call (only proofs need it).
   double signed_upper(const Eigen::Vector3d& x) const;
   // Spacing (metres) at which a segment is sampled for clearance(): the smallest voxel edge of the axes the grid varies
   // along.
   double spacing() const { return spacing_; }
   bool has_obstacles() const { return has_obstacles_; }
-  std::size_t memory_bytes() const { return (outside_.size() + inside_.size()) * sizeof(float); }
+  std::size_t memory_bytes() const {
+    return (outside_.size() + inside_.size()) * sizeof(float) + grid_.occupied.size();
+  }
 
  private:
   std::size_t voxel_of(const Eigen::Vector3d& p, Eigen::Vector3d* centre) const;
   Eigen::Vector3d origin_, voxel_, hi_, inv_voxel_;
   Eigen::Vector3i size_;
   std::vector<float> outside_;  // distance from the centre to the nearest occupied box (0 for occupied voxels)
-  std::vector<float> inside_;   // distance from the centre to the nearest free point (0 for free voxels)
-  std::vector<uint8_t> occupied_;
+  void build_inside() const;
+  Workspace grid_;  // geometry and occupancy, kept for the lazily built depth field
+  mutable std::once_flag inside_once_;
+  mutable std::vector<float> inside_;  // distance from the centre to the nearest free point (0 for free voxels)
   double spacing_ = 0;
   bool has_obstacles_ = false;
 };
