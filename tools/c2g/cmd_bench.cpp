@@ -95,9 +95,18 @@ void register_bench(CLI::App& app, Registry& reg) {
          for (int w = 0; w < a->workspaces; ++w) {
            std::seed_seq seq{static_cast<std::uint32_t>(a->seed), static_cast<std::uint32_t>(w)};
            std::mt19937_64 rng(seq);
-           const Workspace ws = random_workspace(*robot, data, rng);
-           PlanningScene reference(robot, ws);
-           const auto queries = make_queries(reference, a->queries, rng);
+           // A workspace too full for random free queries is drawn again from the same stream (reproducible).
+           Workspace ws;
+           std::vector<Query> queries;
+           for (int attempt = 0; queries.empty(); ++attempt) {
+             ws = random_workspace(*robot, data, rng);
+             PlanningScene reference(robot, ws);
+             try {
+               queries = make_queries(reference, a->queries, rng);
+             } catch (const InputError&) {
+               if (attempt >= 20) throw;
+             }
+           }
            for (const auto& p : planners) {
              // A new scene per planner: its first query pays for the C-map (and the encoding).
              PlanningScene scene(robot, ws);
