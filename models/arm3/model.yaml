@@ -11,8 +11,10 @@ layers: 3
 trunk: 32
 branch: 64
 latent: 256
+goal_head: first_layer
+goal_hidden: 64
 training:
-  steps: 4400
+  steps: 5585
   batch: 16
   points: 512
   seed: 2
@@ -21,6 +23,7 @@ training:
   clearance_penalty: 0.5
   image_side: 128
   narrow_share: 0.5
-  seconds: 272.814
-  final_train_loss: 0.00482692
-  final_val_loss: 0.00307995
+  shapes: rects
+  seconds: 1980.55
+  final_train_loss: 0.0040846
+  final_val_loss: 0.00241799
