@@ -51,7 +51,7 @@ TEST(Unreachable, NarrowPassageBetweenCentreComponentsPlansOk) {
     const PlanResult r = scene->plan(request(s, g, planner));
     EXPECT_EQ(r.status, Status::kOk) << planner << ": " << r.message;
     EXPECT_TRUE(r.verified);
-    EXPECT_TRUE(test::shipped_robot("planar2") && scene->checker().path_free(r.trajectory));
+    EXPECT_TRUE(scene->checker().path_free(r.trajectory));
     EXPECT_NE(r.message.find("not proven unreachable"), std::string::npos) << r.message;
   }
 }

@@ -85,25 +85,33 @@ constexpr std::size_t kGoalCacheMin = 16, kGoalCacheBytes = 4u << 20;
 
 }  // namespace
 
+long PlanningScene::find_goal_locked(const Config& goal) const {
+  for (std::size_t i = 0; i < functions_.size(); ++i)
+    if (functions_[i].first.size() == goal.size() && functions_[i].first == goal) return static_cast<long>(i);
+  return -1;
+}
+
+void PlanningScene::trim_goal_cache_locked(std::size_t at_least) const {
+  std::size_t bytes = 0, keep = 0;
+  while (keep < functions_.size() &&
+         (keep < at_least || bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
+    bytes += functions_[keep++].second->own_bytes();
+  functions_.resize(keep);
+}
+
 std::shared_ptr<const C2GFunction> PlanningScene::c2g_function(const Config& goal) const {
   std::lock_guard<std::mutex> lock(mu_);
   auto enc = encoding_locked();
   if (!enc) return nullptr;
-  for (std::size_t i = 0; i < functions_.size(); ++i) {
-    if (functions_[i].first.size() == goal.size() && functions_[i].first == goal) {
-      auto hit = functions_[i];
-      functions_.erase(functions_.begin() + static_cast<long>(i));
-      functions_.insert(functions_.begin(), hit);
-      return hit.second;
-    }
+  if (const long i = find_goal_locked(goal); i >= 0) {
+    auto hit = functions_[static_cast<std::size_t>(i)];
+    functions_.erase(functions_.begin() + i);
+    functions_.insert(functions_.begin(), hit);
+    return hit.second;
   }
   auto fn = model_->function(*enc, goal);
   functions_.insert(functions_.begin(), {goal, fn});
-  std::size_t bytes = 0, keep = 0;
-  while (keep < functions_.size() &&
-         (keep < kGoalCacheMin || bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
-    bytes += functions_[keep++].second->own_bytes();
-  functions_.resize(keep);
+  trim_goal_cache_locked(kGoalCacheMin);
   return fn;
 }
 
@@ -112,18 +120,11 @@ void PlanningScene::prefetch_goals(const std::vector<Config>& goals) const {
   auto enc = encoding_locked();
   if (!enc || goals.empty()) return;
   std::vector<Config> missing;
-  for (const auto& g : goals) {
-    bool have = false;
-    for (const auto& f : functions_) have = have || (f.first.size() == g.size() && f.first == g);
-    if (!have) missing.push_back(g);
-  }
+  for (const auto& g : goals)
+    if (find_goal_locked(g) < 0) missing.push_back(g);
   const auto fns = model_->functions(*enc, missing);
   for (std::size_t k = 0; k < fns.size(); ++k) functions_.insert(functions_.begin(), {missing[k], fns[k]});
-  std::size_t bytes = 0, keep = 0;
-  while (keep < functions_.size() && (keep < std::max(kGoalCacheMin, goals.size()) ||
-                                      bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
-    bytes += functions_[keep++].second->own_bytes();
-  functions_.resize(keep);
+  trim_goal_cache_locked(std::max(kGoalCacheMin, goals.size()));
 }
 
 std::size_t PlanningScene::memory_bytes() const {

@@ -68,6 +68,9 @@ class PlanningScene {
   PlanResult plan_checked(Planner& planner, const PlanRequest& req, const Termination& stop) const;
   void build_cmap_locked() const;
   std::shared_ptr<const WorkspaceEncoding> encoding_locked() const;
+  // Goal cache (mu_ held): index of a cached goal or -1; drop the oldest beyond the byte bound, keeping at_least.
+  long find_goal_locked(const Config& goal) const;
+  void trim_goal_cache_locked(std::size_t at_least) const;
   std::shared_ptr<const RobotModel> robot_;
   Workspace ws_;
   std::unique_ptr<CollisionChecker> checker_;
