@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
   auto r = client.plan(ws.workspace_id, parse(argv[3]), {parse(argv[4])}, params);
   std::cout << c2g::wire_status_name(r.status) << " (" << r.round_trip_ms << " ms)";
   if (!r.results.empty())
-    std::cout << ": " << r.results[0].trajectory.size() << " waypoints, length " << r.results[0].length;
+    std::cout << ": " << r.results[0].trajectory.size() << " waypoints, length " << r.results[0].length
+              << (r.results[0].verified ? ", verified" : ", not verified")
+              << (r.results[0].repaired ? ", repaired" : "");
   std::cout << "\n";
   return r.status == c2g::WireStatus::STATUS_OK ? 0 : 1;
 }

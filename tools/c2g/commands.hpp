@@ -22,6 +22,7 @@ void register_bench(CLI::App& app, Registry& reg);
 void register_bench_service(CLI::App& app, Registry& reg);
 void register_serve(CLI::App& app, Registry& reg);
 void register_load(CLI::App& app, Registry& reg);
+void register_status(CLI::App& app, Registry& reg);
 void register_dataset(CLI::App& app, Registry& reg);
 
 // `c2g train` re-executes itself with tuned malloc settings before anything else runs.

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 #ifdef C2G_WITH_SERVICE
   c2g::tool::register_serve(app, reg);
   c2g::tool::register_load(app, reg);
+  c2g::tool::register_status(app, reg);
   c2g::tool::register_bench_service(app, reg);
 #endif
   CLI11_PARSE(app, argc, argv);
