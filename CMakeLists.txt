@@ -18,6 +18,23 @@ option(C2G_BUILD_SERVICE "Build the DDS service, client and tool" ON)
 
 # Warnings as errors for the project's own code only (applied per target).
 set(C2G_WARNINGS -Wall -Wextra -Werror -Wno-unused-parameter)
+
+# Sanitizer builds, each in its own build folder: C2G_SANITIZE puts AddressSanitizer and UndefinedBehaviorSanitizer
+# into the project's code (scripts/test_sanitizers.sh, build-asan/); C2G_FUZZ adds libFuzzer's coverage (clang only)
+# and builds the harnesses in fuzz/ (scripts/fuzz.sh, build-fuzz/). Debian's libraries stay uninstrumented.
+option(C2G_SANITIZE "Build the project's code with -fsanitize=address,undefined" OFF)
+option(C2G_FUZZ "Build the libFuzzer harnesses of fuzz/ (needs clang; implies C2G_SANITIZE)" OFF)
+if(C2G_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "C2G_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(C2G_SANITIZE ON)
+endif()
+if(C2G_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 find_package(Threads REQUIRED)
 
 # The client alone (-DC2G_BUILD_ENGINE=OFF) needs Fast DDS, fastddsgen and OpenSSL's libcrypto, nothing else.
@@ -44,6 +61,9 @@ if(C2G_BUILD_SERVICE)
       add_subdirectory(${dir})
     endif()
   endforeach()
+endif()
+if(C2G_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 add_subdirectory(tools)
 if(C2G_BUILD_BENCHMARKS)

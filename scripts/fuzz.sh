@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of fuzz/ into build-fuzz/ (clang 14, -fsanitize=fuzzer,address,undefined) and runs
+# each for SECONDS (default 15) from its seed corpus, one after another. Fails when a harness crashes, leaks, times
+# out on one input or reports undefined behaviour; the input that did it is left in build-fuzz/findings/.
+# Prints, per harness, the executions, coverage (cov: edges, ft: features) and corpus size.
+#   scripts/fuzz.sh            # short form (scripts/test.sh)
+#   scripts/fuzz.sh 600        # long form: 10 minutes per harness
+#   scripts/fuzz.sh 600 image  # one harness
+# Extra libFuzzer flags: C2G_FUZZ_FLAGS="-max_len=65536". C2G_FUZZ_JOBS: build jobs (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-15}
+shift || true
+harnesses=("$@")
+((${#harnesses[@]})) || harnesses=(image depth octomap robot_yaml model request)
+
+# clang and libFuzzer from Debian (libclang-rt-14-dev holds libclang_rt.fuzzer and the sanitizer runtimes).
+missing=()
+for p in clang-14 libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "fuzz.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# -O1 with assertions on (Eigen's index checks included); only the harnesses and the libraries they need.
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug \
+  -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DC2G_FUZZ=ON -DC2G_BUILD_TESTS=OFF -DC2G_BUILD_BENCHMARKS=OFF \
+  -DC2G_BUILD_PYTHON=OFF >/dev/null
+cmake --build build-fuzz -j"${C2G_FUZZ_JOBS:-2}" --target fuzz_all
+
+# LibTorch, OpenCV and Fast DDS are not instrumented; ASan still checks their calls into malloc and memcpy.
+# LibTorch's static initialisers leave allocations that LeakSanitizer cannot follow (one report at exit, none per
+# input): leaks are checked per input only (detect_leaks=1 in libFuzzer, which ignores leaks at exit).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export C2G_CACHE_DIR=none
+findings=build-fuzz/findings
+mkdir -p "$findings"
+status=0
+for h in "${harnesses[@]}"; do
+  work=build-fuzz/corpus/$h  # new inputs go here; the committed seeds stay as they are
+  mkdir -p "$work"
+  log=build-fuzz/fuzz_$h.log
+  echo "fuzz.sh: $h for ${seconds} s"
+  rc=0
+  # -timeout: one input may take 10 s (an upload of an 8192 px image); -rss_limit_mb: LibTorch alone is ~1 GB.
+  # shellcheck disable=SC2086
+  build-fuzz/bin/fuzz_"$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="$findings/$h-" ${C2G_FUZZ_FLAGS:-} "$work" "fuzz/corpus/$h" >"$log" 2>&1 || rc=$?
+  last=$(grep -aE '^#[0-9]+' "$log" | tail -1 || true)
+  execs=$(grep -aE '^stat::number_of_executed_units' "$log" | awk '{print $2}' | tail -1 || true)
+  echo "  $h: ${execs:-?} executions; last status: ${last:-none}"
+  if ((rc != 0)); then
+    echo "fuzz.sh: $h FAILED (exit $rc); log $log, input in $findings/:" >&2
+    grep -aE 'ERROR|runtime error|fuzz:|SUMMARY|Test unit written' "$log" | head -20 >&2 || true
+    status=1
+  fi
+done
+exit "$status"
