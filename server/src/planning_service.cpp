@@ -220,60 +220,96 @@ std::shared_ptr<CachedWorkspace> PlanningService::lookup(const std::string& id, 
 
 PlanOutcome PlanningService::plan(const GoalsQuery& q) {
   PlanOutcome out;
+  auto batch = prepare_plan(q, &out);
+  if (!batch) return out;
+  plan_goals(*batch, 0, batch->goals.size());
+  return finish_plan(*batch);
+}
+
+std::shared_ptr<PlanBatch> PlanningService::prepare_plan(const GoalsQuery& q, PlanOutcome* refused) {
   if (q.goals.empty()) {
-    out.status = Status::kBadRequest;
-    out.message = "no goal given";
-    return out;
+    refused->status = Status::kBadRequest;
+    refused->message = "no goal given";
+    return nullptr;
   }
   if (!std::isfinite(q.timeout_s) || q.timeout_s < 0) {
-    out.status = Status::kBadRequest;
-    out.message = "timeout_s must be a finite number >= 0";
-    return out;
+    refused->status = Status::kBadRequest;
+    refused->message = "timeout_s must be a finite number >= 0";
+    return nullptr;
   }
-  auto entry = lookup(q.workspace_id, &out.status, &out.message);
-  if (!entry) return out;
-  out.cache_hit = true;
-  PlanRequest pr;
+  auto entry = lookup(q.workspace_id, &refused->status, &refused->message);
+  if (!entry) return nullptr;
+  auto b = std::make_shared<PlanBatch>();
+  b->entry = std::move(entry);
+  PlanRequest& pr = b->request;
   pr.start = q.start;
   pr.planner = q.planner.empty() ? opt_.default_planner : q.planner;
   pr.options.timeout_s = q.timeout_s > 0 ? std::min(q.timeout_s, opt_.max_timeout_s) : opt_.default_timeout_s;
   pr.options.smooth = q.smooth;
   pr.options.seed = q.seed;
   pr.options.cancel = &shutting_down_;
-  std::size_t failed = 0;
-  out.status = Status::kOk;
-  std::string first_message;
+  b->goals = q.goals;
+  b->results.resize(q.goals.size());
+  return b;
+}
+
+void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t end) {
+  end = std::min(end, b.goals.size());
+  if (begin >= end) return;
+  PlanRequest pr = b.request;
   // Many goals of the learned planner: their goal heads in one batch (one matrix product instead of one per goal).
-  if (q.goals.size() > 1 && pr.planner.rfind("c2g", 0) == 0) {
+  if (end - begin > 1 && pr.planner.rfind("c2g", 0) == 0 && !shutting_down_) {
     try {
-      entry->scene->prefetch_goals(q.goals);
+      b.entry->scene->prefetch_goals(std::vector<Config>(b.goals.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                         b.goals.begin() + static_cast<std::ptrdiff_t>(end)));
     } catch (const std::exception&) {
       // plan() below reports the same failure per goal, as a status
     }
   }
-  for (const auto& g : q.goals) {
-    PlanResult res;
+  for (std::size_t i = begin; i < end; ++i) {
     if (shutting_down_) {
-      res.status = Status::kInternalError;
-      res.message = "server " + name_ + " is shutting down: goal not planned";
-    } else {
-      pr.goal = g;
-      res = entry->scene->plan(pr);
+      refuse_goals(b, i, end);
+      return;
     }
+    pr.goal = b.goals[i];
+    PlanResult res = b.entry->scene->plan(pr);
     if (res.planner.empty()) res.planner = pr.planner;
+    b.results[i] = std::move(res);
+  }
+}
+
+void PlanningService::refuse_goals(PlanBatch& b, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < std::min(end, b.results.size()); ++i) {
+    PlanResult& res = b.results[i];
+    res = PlanResult{};
+    res.status = Status::kInternalError;
+    res.message = "server " + name_ + " is shutting down: goal not planned";
+    res.planner = b.request.planner;
+  }
+}
+
+PlanOutcome PlanningService::finish_plan(PlanBatch& b) {
+  PlanOutcome out;
+  out.cache_hit = true;
+  out.status = Status::kOk;
+  std::size_t failed = 0;
+  std::string first_message;
+  for (const auto& res : b.results) {
     if (res.status != Status::kOk && failed++ == 0) {
       out.status = res.status;
       first_message = res.message;
     }
-    out.results.push_back(std::move(res));
   }
+  out.results = std::move(b.results);
   // Planning may have computed a learned encoding: keep the cache bound honest.
-  for (const auto& ev : cache_.resize(entry->id, entry->scene->memory_bytes())) spdlog::info("cache: evicted {}", ev);
-  if (failed == 1 && q.goals.size() == 1) {
+  for (const auto& ev : cache_.resize(b.entry->id, b.entry->scene->memory_bytes())) {
+    spdlog::info("cache: evicted {}", ev);
+  }
+  if (failed == 1 && out.results.size() == 1) {
     out.message = first_message;
   } else if (failed > 0) {
     out.message =
-        std::to_string(failed) + " of " + std::to_string(q.goals.size()) + " goals failed; first: " + first_message;
+        std::to_string(failed) + " of " + std::to_string(out.results.size()) + " goals failed; first: " + first_message;
   }
   return out;
 }

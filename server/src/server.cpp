@@ -34,6 +34,7 @@
 #include "c2g/protocol/wire.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/planning_service.hpp"
+#include "plan_chunks.hpp"
 #include "worker_pool.hpp"
 
 namespace c2g::server {
@@ -50,6 +51,10 @@ namespace {
 
 // Per-client reply writers that have matched nobody for this long are deleted (the client left).
 constexpr double kIdleWriterS = 30.0;
+
+// Goals per queued task of a multi-goal plan: small enough that another client's request waits at most a few
+// goals' planning for a worker, large enough to keep the learned planner's batched goal heads (plan_chunks.hpp).
+constexpr std::size_t kGoalsPerTask = 8;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
@@ -208,7 +213,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       if (it != recent.end()) {
         ++n_duplicates;
         auto rep = it->second;
-        plan_pool.push({[this, rep, prefix] { send(*rep, prefix); }, nullptr});
+        plan_pool.push({[this, rep, prefix] { send(*rep, prefix); }, nullptr}, req->client_id());
         return;
       }
       in_progress.insert(key);
@@ -222,19 +227,38 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       finish(key, *req, std::move(rep), prefix, t0);
     };
     if (!accepting) return refuse();
+    // Each client is a lane of the pools: served in turn, so one client's backlog cannot starve the others.
+    const std::string& lane = req->client_id();
     const bool load = req->kind() == RequestKind::KIND_LOAD_WORKSPACE;
     WorkerPool& pool = load ? load_pool : plan_pool;
-    const auto pushed = pool.push_bounded({[this, req, prefix, key, t0] {
-                                             Reply rep = make_reply(*req);
-                                             try {
-                                               handle(*req, &rep);
-                                             } catch (const std::exception& e) {
-                                               rep.status(WS::STATUS_INTERNAL_ERROR);
-                                               rep.message(std::string("internal error: ") + e.what());
-                                             }
-                                             finish(key, *req, std::move(rep), prefix, t0);
-                                           },
-                                           refuse});
+    WorkerPool::Push pushed;
+    if (req->kind() == RequestKind::KIND_PLAN) {
+      PlanOutcome refused;
+      auto batch = service.prepare_plan(query_of(*req), &refused);
+      auto answer = [this, req, prefix, key, t0](const PlanOutcome& o) {
+        Reply rep = make_reply(*req);
+        fill_plan(o, &rep);
+        finish(key, *req, std::move(rep), prefix, t0);
+      };
+      if (batch) {
+        pushed = queue_plan(plan_pool, service, lane, std::move(batch), kGoalsPerTask, answer);
+      } else {  // a bad request or an unknown workspace: answered by a worker, without planning
+        pushed = plan_pool.push_bounded({[answer, refused] { answer(refused); }, refuse}, lane);
+      }
+    } else {
+      pushed = pool.push_bounded({[this, req, prefix, key, t0] {
+                                    Reply rep = make_reply(*req);
+                                    try {
+                                      handle(*req, &rep);
+                                    } catch (const std::exception& e) {
+                                      rep.status(WS::STATUS_INTERNAL_ERROR);
+                                      rep.message(std::string("internal error: ") + e.what());
+                                    }
+                                    finish(key, *req, std::move(rep), prefix, t0);
+                                  },
+                                  refuse},
+                                 lane);
+    }
     if (pushed == WorkerPool::Push::kFull) {
       // Answered at once, from this (listener) thread; not kept in the reply cache, so a resend gets a new chance.
       ++n_busy;
@@ -244,6 +268,25 @@ struct Server::Impl : public fdds::DomainParticipantListener {
                   " queued (" + (load ? "max_queued_loads" : "max_queued_plans") + "); retry later");
       finish(key, *req, std::move(rep), prefix, t0);
     }
+  }
+
+  static GoalsQuery query_of(const Request& req) {
+    GoalsQuery q;
+    q.workspace_id = req.workspace_id();
+    q.start = to_config(req.start().v());
+    for (const auto& g : req.goals()) q.goals.push_back(to_config(g.v()));
+    q.planner = req.planner();
+    q.timeout_s = req.timeout_s();
+    q.smooth = req.smooth();
+    q.seed = req.seed();
+    return q;
+  }
+
+  static void fill_plan(const PlanOutcome& o, Reply* rep) {
+    rep->status(wire_of(o.status));
+    rep->message(o.message);
+    rep->cache_hit(o.cache_hit);
+    for (const auto& r : o.results) rep->results().push_back(wire::to_wire(to_goal_result(r)));
   }
 
   Reply make_reply(const Request& req) {
@@ -267,22 +310,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
         rep->load_ms(o.load_ms);
         return;
       }
-      case RequestKind::KIND_PLAN: {
-        GoalsQuery q;
-        q.workspace_id = req.workspace_id();
-        q.start = to_config(req.start().v());
-        for (const auto& g : req.goals()) q.goals.push_back(to_config(g.v()));
-        q.planner = req.planner();
-        q.timeout_s = req.timeout_s();
-        q.smooth = req.smooth();
-        q.seed = req.seed();
-        const PlanOutcome o = service.plan(q);
-        rep->status(wire_of(o.status));
-        rep->message(o.message);
-        rep->cache_hit(o.cache_hit);
-        for (const auto& r : o.results) rep->results().push_back(wire::to_wire(to_goal_result(r)));
+      case RequestKind::KIND_PLAN:  // queued in chunks by dispatch(); here for completeness
+        fill_plan(service.plan(query_of(req)), rep);
         return;
-      }
       case RequestKind::KIND_CMAP: {
         const CMapOutcome o = service.cmap(req.workspace_id());
         rep->status(wire_of(o.status));

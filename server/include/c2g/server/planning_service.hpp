@@ -61,6 +61,16 @@ struct PlanOutcome {
   std::vector<PlanResult> results;
 };
 
+// A plan request checked and bound to its workspace (kept alive while the request runs): planned range by range,
+// disjoint ranges possibly on several threads at once (a multi-goal request split into fairly queued chunks,
+// plan_chunks.hpp), then summarised by finish_plan().
+struct PlanBatch {
+  std::shared_ptr<CachedWorkspace> entry;
+  PlanRequest request;  // start, planner and options; the goal is set per goal
+  std::vector<Config> goals;
+  std::vector<PlanResult> results;  // one per goal
+};
+
 struct CMapOutcome {
   Status status = Status::kInternalError;
   std::string message;
@@ -78,7 +88,17 @@ class PlanningService {
   // Reads the robot and the workspace, derives the workspace id (c2g/protocol/content_hash.hpp) and builds the
   // scene and its C-map once; concurrent loads of one workspace wait for the first.
   LoadOutcome load(const WorkspaceUpload& up);
+  // Plans every goal here: prepare_plan, plan_goals over all goals, finish_plan.
   PlanOutcome plan(const GoalsQuery& q);
+  // The request's checks and its workspace: null with *refused filled (bad request, unknown workspace) when it
+  // cannot be planned.
+  std::shared_ptr<PlanBatch> prepare_plan(const GoalsQuery& q, PlanOutcome* refused);
+  // Goals [begin, end) of the batch (refused "shutting down" once shutdown() was called).
+  void plan_goals(PlanBatch& b, std::size_t begin, std::size_t end);
+  // Goals [begin, end) answered "shutting down" without planning (work cancelled at shutdown).
+  void refuse_goals(PlanBatch& b, std::size_t begin, std::size_t end);
+  // The outcome: ok when every goal was planned, else the first failing goal's status and a summary.
+  PlanOutcome finish_plan(PlanBatch& b);
   CMapOutcome cmap(const std::string& workspace_id);
   // kOk, or kUnknownWorkspace when it was not loaded.
   Status drop(const std::string& workspace_id);

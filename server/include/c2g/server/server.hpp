@@ -18,7 +18,8 @@ class Server {
 
   // Creates the DDS entities and the workers; false (and *error) on failure.
   bool start(std::string* error);
-  // Stops taking requests, finishes the queued ones, announces the shutdown on the status topic, deletes the
+  // Stops taking requests, answers the queued ones "shutting down" (a running multi-goal request stops between
+  // goals, running planners with kTimeout), announces the shutdown on the status topic, deletes the
   // DDS entities. Idempotent; also run by the destructor.
   void stop();
   const std::string& id() const;
