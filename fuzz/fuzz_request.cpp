@@ -5,13 +5,17 @@
 // start-up (so plan and cmap requests reach the planners without a matching content hash in the seed). Planner
 // budgets are capped at 20 ms and requests at 8 goals to keep executions fast. Seeds: fuzz_request_seeds writes
 // valid load, plan, cmap and drop requests.
+#include <spdlog/spdlog.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #include "c2g/msg/c2gPubSubTypes.h"
+#include "c2g/protocol/type_support.hpp"
 #include "c2g/protocol/wire.hpp"
 #include "c2g/server/planning_service.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -56,18 +60,39 @@ void check(Status s, const std::string& message) {
   }
 }
 
-}  // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static PlanningService service(options(), "fuzz");
-  static const WorkspaceUpload preload = preload_upload();
-  static msg::RequestPubSubType type;
-
+bool decode(const uint8_t* data, size_t size, msg::Request* req) {
+  static dds::CheckedType<msg::RequestPubSubType> type;  // the server's type support (protocol/src/dds.cpp)
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
   if (size > 0) std::memcpy(payload.data, data, size);
   payload.length = static_cast<uint32_t>(size);
+  return type.deserialize(&payload, req);
+}
+
+PlanningService& service() {
+  static PlanningService s(options(), "fuzz");
+  return s;
+}
+
+}  // namespace
+
+// Before the first input (outside libFuzzer's per-input timeout): the C-map tables of the seeds' robots and grids
+// (seconds each under the sanitizers) are built by loading every seed load request once.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  spdlog::set_level(spdlog::level::warn);
+  for (const auto& e : std::filesystem::directory_iterator(fuzz::source_path("fuzz/corpus/request"))) {
+    const auto bytes = read_file_bytes(e.path().string());
+    msg::Request req;
+    if (decode(bytes.data(), bytes.size(), &req) && req.kind() == msg::RequestKind::KIND_LOAD_WORKSPACE)
+      service().load(wire::upload_of(std::move(req)));
+  }
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static PlanningService& service = ::service();
+  static const WorkspaceUpload preload = preload_upload();
   msg::Request req;
-  if (!type.deserialize(&payload, &req)) return 0;  // not a Request: the DDS reader drops it
+  if (!decode(data, size, &req)) return 0;  // not a Request: the DDS reader drops it
 
   // The preloaded workspace may have been dropped or evicted by an earlier input: load it again.
   const LoadOutcome pre = service.load(preload);

@@ -37,7 +37,8 @@ cmake --build build-fuzz -j"${C2G_FUZZ_JOBS:-2}" --target fuzz_all
 # input): leaks are checked per input only (detect_leaks=1 in libFuzzer, which ignores leaks at exit).
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export C2G_CACHE_DIR=none
+# The fast C-map builder's per-robot tables (seconds each under the sanitizers) persist between runs here.
+export C2G_CACHE_DIR=$PWD/build-fuzz/cmap-cache
 findings=build-fuzz/findings
 mkdir -p "$findings"
 status=0
@@ -47,9 +48,12 @@ for h in "${harnesses[@]}"; do
   log=build-fuzz/fuzz_$h.log
   echo "fuzz.sh: $h for ${seconds} s"
   rc=0
-  # -timeout: one input may take 10 s (an upload of an 8192 px image); -rss_limit_mb: LibTorch alone is ~1 GB.
+  # -timeout: one input may take 10 s (an 8192 px image), a load with a new grid 60 s (its C-map table under the
+  # sanitizers); -rss_limit_mb: LibTorch alone is ~1 GB.
+  timeout=10
+  [[ $h == request ]] && timeout=60
   # shellcheck disable=SC2086
-  build-fuzz/bin/fuzz_"$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  build-fuzz/bin/fuzz_"$h" -max_total_time="$seconds" -timeout=$timeout -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="$findings/$h-" ${C2G_FUZZ_FLAGS:-} "$work" "fuzz/corpus/$h" >"$log" 2>&1 || rc=$?
   last=$(grep -aE '^#[0-9]+' "$log" | tail -1 || true)
   execs=$(grep -aE '^stat::number_of_executed_units' "$log" | awk '{print $2}' | tail -1 || true)

@@ -14,6 +14,7 @@
 
 #include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/protocol/security.hpp"
+#include "c2g/protocol/type_support.hpp"
 
 namespace c2g {
 namespace dds {
@@ -73,6 +74,15 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
   DomainParticipantQos qos;
   factory->get_default_participant_qos(qos);  // the XML default profile when one is loaded
   qos.name(opt.name);
+  bool shm_on = opt.shared_memory;
+  if (const char* env = std::getenv("C2G_DDS_SHM"); env && *env) {
+    const std::string v = env;
+    if (v != "0" && v != "1") {
+      if (error) *error = "bad C2G_DDS_SHM: " + v + " (0 = UDP on loopback only, 1 = shared memory too)";
+      return nullptr;
+    }
+    shm_on = shm_on && v == "1";
+  }
   if (!use_profile) {
     auto& builtin = qos.wire_protocol().builtin;
     // Shorter lease than the default 20 s: a killed server leaves the matched sets within a few seconds.
@@ -103,7 +113,7 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
     udp->maxInitialPeersRange = 16;
     qos.transport().use_builtin_transports = false;
     qos.transport().user_transports.clear();
-    qos.transport().user_transports.push_back(shm);
+    if (shm_on) qos.transport().user_transports.push_back(shm);
     qos.transport().user_transports.push_back(udp);
     qos.transport().send_socket_buffer_size = opt.socket_buffer_bytes;
     qos.transport().listen_socket_buffer_size = opt.socket_buffer_bytes;
@@ -128,9 +138,10 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
 }
 
 Topics create_topics(DomainParticipant* p) {
-  TypeSupport request(new c2g::msg::RequestPubSubType());
-  TypeSupport reply(new c2g::msg::ReplyPubSubType());
-  TypeSupport status(new c2g::msg::ServerStatusPubSubType());
+  // Checked: a malformed sample from any participant is dropped, not thrown into the listener (type_support.hpp).
+  TypeSupport request(new CheckedType<c2g::msg::RequestPubSubType>());
+  TypeSupport reply(new CheckedType<c2g::msg::ReplyPubSubType>());
+  TypeSupport status(new CheckedType<c2g::msg::ServerStatusPubSubType>());
   Topics t;
   if (request.register_type(p) != ReturnCode_t::RETCODE_OK || reply.register_type(p) != ReturnCode_t::RETCODE_OK ||
       status.register_type(p) != ReturnCode_t::RETCODE_OK)

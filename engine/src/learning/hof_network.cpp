@@ -1,6 +1,7 @@
 // The c2g-HOF network, its files, and the LearnedModel used on the query path (LibTorch TU 1 of 2).
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -358,40 +359,73 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
   } catch (const YAML::Exception& e) {
     throw InputError(yaml_path + ": not valid YAML: " + e.what());
   }
-  if (!y.IsMap() || y["format"].as<std::string>("") != "c2g-hof-1")
+  if (!y.IsMap() || !y["format"] || !y["format"].IsScalar() || y["format"].as<std::string>() != "c2g-hof-1")
     throw InputError(yaml_path + ": not a c2g-hof-1 model description");
+  // Every key is read inside one try (a key of the wrong type names itself) and every size is bounded before
+  // LibTorch allocates a network of it: a model file is outside input too.
+  auto integer = [&](const char* key, int lo, int hi, const int* fallback) {
+    const YAML::Node n = y[key];
+    if (!n && fallback) return *fallback;
+    int v = 0;
+    bool ok = n && n.IsScalar();
+    try {
+      if (ok) v = n.as<int>();
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+    if (!ok) throw InputError(yaml_path + ": key '" + key + "': missing or not an integer");
+    if (v < lo || v > hi)
+      throw InputError(yaml_path + ": key '" + key + "': " + std::to_string(v) + " is outside [" + std::to_string(lo) +
+                       ", " + std::to_string(hi) + "]");
+    return v;
+  };
   HofArchitecture arch;
+  arch.hidden = integer("hidden", 1, C2GFunction::kMaxWidth, nullptr);
+  arch.layers = integer("layers", 1, C2GFunction::kMaxLayers - 1, nullptr);
+  arch.trunk = integer("trunk", 2, 1024, nullptr);
+  arch.branch = integer("branch", 1, 1024, nullptr);
+  arch.latent = integer("latent", 1, 4096, nullptr);
+  arch.goal_hidden = integer("goal_hidden", 1, 4096, &arch.goal_hidden);
+  std::string kind;
+  std::vector<int> cells;
+  std::vector<std::vector<double>> limits;
   try {
-    arch.hidden = y["hidden"].as<int>();
-    arch.layers = y["layers"].as<int>();
-    arch.trunk = y["trunk"].as<int>();
-    arch.branch = y["branch"].as<int>();
-    arch.latent = y["latent"].as<int>();
     arch.goal_head = y["goal_head"].as<std::string>("full");  // models before the first_layer head
-    arch.goal_hidden = y["goal_hidden"].as<int>(arch.goal_hidden);
+    kind = y["robot_kind"].as<std::string>("");
+    if (y["cells"]) cells = y["cells"].as<std::vector<int>>();
+    if (y["limits"]) limits = y["limits"].as<std::vector<std::vector<double>>>();
   } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path + ": missing or bad architecture key: " + e.what());
+    throw InputError(yaml_path + ": key goal_head, robot_kind, cells or limits has the wrong type: " + e.what());
   }
   HofSpec spec = make_hof_spec(robot, arch);
-  const std::string kind = y["robot_kind"].as<std::string>("");
   if (arch.goal_head != "full" && arch.goal_head != "first_layer")
     throw InputError(yaml_path + ": unknown goal_head '" + arch.goal_head + "' (known: full, first_layer)");
   if (kind != robot.kind())
     throw InputError(dir + ": the model is for a '" + kind + "' robot, not '" + robot.kind() + "'");
-  if (y["cells"].as<std::vector<int>>(std::vector<int>{}) != robot.cmap_cells())
+  if (cells != robot.cmap_cells())
     throw InputError(dir + ": the model was trained on a C-map of other cell counts than the robot file's cmap.cells");
-  const auto limits = y["limits"];
   for (std::size_t j = 0; j < spec.limits.size(); ++j) {
-    const auto l = limits && limits.IsSequence() && limits.size() == spec.limits.size()
-                       ? limits[j].as<std::vector<double>>()
-                       : std::vector<double>{};
+    const auto l = limits.size() == spec.limits.size() ? limits[j] : std::vector<double>{};
     if (l.size() != 2 || std::abs(l[0] - spec.limits[j].min) > 1e-6 || std::abs(l[1] - spec.limits[j].max) > 1e-6)
       throw InputError(dir + ": the model's joint limits differ from the robot file's (joint " + std::to_string(j) +
                        ")");
   }
-  spec.value_scale = y["value_scale"].as<float>(spec.value_scale);
-  HofNet net(spec);
   try {
+    spec.value_scale = y["value_scale"].as<float>(spec.value_scale);
+  } catch (const YAML::Exception&) {
+    throw InputError(yaml_path + ": key 'value_scale': not a number");
+  }
+  if (!std::isfinite(spec.value_scale) || !(spec.value_scale > 0))
+    throw InputError(yaml_path + ": key 'value_scale': must be a positive finite number");
+  // The weight generator (latent x MLP parameters) dominates; 64 M parameters is 256 MB, 7x the shipped arm3 model.
+  constexpr double kMaxParameters = 64e6;
+  const double generator = static_cast<double>(arch.latent) * static_cast<double>(spec.mlp_params());
+  if (generator > kMaxParameters)
+    throw InputError(yaml_path + ": keys hidden, layers and latent make a weight generator of " +
+                     std::to_string(static_cast<long>(generator)) + " parameters, above the limit of 64,000,000");
+  HofNet net(nullptr);
+  try {
+    net = HofNet(spec);
     torch::serialize::InputArchive archive;
     archive.load_from(weights_path);
     torch::NoGradGuard ng;

@@ -85,8 +85,9 @@ Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotMod
           rot * Eigen::Vector3d((u + 0.5 - opt.cx) * z / opt.fx, (v + 0.5 - opt.cy) * z / opt.fy, z) + opt.cam_pos;
       if (on_table && p.z() <= table_top) continue;
       const Eigen::Vector3d g = (p - ws.origin) / res;
-      const int x = static_cast<int>(std::floor(g.x())), y = static_cast<int>(std::floor(g.y()));
-      if (x < 0 || y < 0 || x >= ws.size.x() || y >= ws.size.y()) continue;
+      // Compared as doubles before any cast: extreme intrinsics put points far outside the grid (or at inf, NaN).
+      if (!g.allFinite() || g.x() < 0 || g.y() < 0 || g.x() >= ws.size.x() || g.y() >= ws.size.y()) continue;
+      const int x = static_cast<int>(g.x()), y = static_cast<int>(g.y());
       const double gz = std::floor(g.z());
       if (on_table) {
         // Taller than the grid: the whole column is blocked.

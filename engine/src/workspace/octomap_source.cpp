@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "c2g/common/status.hpp"
@@ -15,21 +16,32 @@ namespace c2g {
 
 namespace {
 
-// OctoMap reports progress on stdout; keep it off stdout (the tool prints JSON there).
-class QuietStdout {
+// OctoMap reports progress on stdout (the tool prints JSON there) and every problem of a corrupt file on stderr (our
+// InputError says it once, in a server's log too): both go to a sink while it reads. The streams are process-wide,
+// so concurrent loads take turns; otherwise one load could restore the other's sink, freed by then.
+class QuietOctomap {
  public:
-  QuietStdout() : old_(std::cout.rdbuf(sink_.rdbuf())) {}
-  ~QuietStdout() { std::cout.rdbuf(old_); }
+  QuietOctomap() : lock_(mu()), out_(std::cout.rdbuf(sink_.rdbuf())), err_(std::cerr.rdbuf(sink_.rdbuf())) {}
+  ~QuietOctomap() {
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+  }
 
  private:
+  static std::mutex& mu() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
   std::ostringstream sink_;
-  std::streambuf* old_;
+  std::streambuf* out_;
+  std::streambuf* err_;
 };
 
 std::unique_ptr<octomap::OcTree> parse_octree(const std::vector<uint8_t>& bytes, const std::string& name) {
   const std::string text(bytes.begin(), bytes.end());
   std::istringstream in(text);
-  QuietStdout quiet;
+  QuietOctomap quiet;
   if (text.rfind("# Octomap OcTree binary file", 0) == 0) {
     auto tree = std::make_unique<octomap::OcTree>(0.1);
     if (!tree->readBinary(in)) throw InputError(name + ": corrupt or truncated OctoMap binary (.bt) file");
