@@ -34,4 +34,9 @@ if [ -n "$left" ]; then
   echo "$left" | sed 's/^/  /' >&2
   status=1
 fi
+# The fuzz harnesses, 15 s each from their seed corpora (scripts/fuzz.sh: its own clang build in build-fuzz/, about
+# 5 min the first time); C2G_FUZZ_SECONDS=0 skips them.
+if [ "${C2G_FUZZ_SECONDS:-15}" != 0 ]; then
+  bash scripts/fuzz.sh "${C2G_FUZZ_SECONDS:-15}" || status=1
+fi
 exit "$status"
