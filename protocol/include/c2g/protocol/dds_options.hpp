@@ -14,7 +14,11 @@ struct ParticipantOptions {
   // FASTRTPS_DEFAULT_PROFILES_FILE: the profile's default participant then applies unchanged.
   bool localhost_only = true;
   std::string profile_file;
-  uint32_t shm_segment_bytes = 32u << 20;   // the default 512 kB made a 2 MB sample take 54 ms
+  uint32_t shm_segment_bytes = 32u << 20;  // the default 512 kB made a 2 MB sample take 54 ms
+  // Fast DDS 2.9 creates its shared-memory files 0644: participants of different users match and then exchange
+  // no sample through them. false (or C2G_DDS_SHM=0, as the container image sets) keeps to UDP on loopback, so
+  // that a container's user and the host's users can talk.
+  bool shared_memory = true;
   uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
   bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
   // DDS Security identity folder (security.hpp); "" = C2G_SECURITY_DIR, else no security.
