@@ -2,8 +2,10 @@
 # (no compiler), run as the unprivileged user c2g. scripts/test_container.sh builds and runs it.
 #   docker build -f docker/Dockerfile -t c2g .
 #   podman build --format docker --network host -f docker/Dockerfile -t c2g .   # docker format keeps HEALTHCHECK
-#   docker run --rm --network host --ipc host -e C2G_DOMAIN_ID=0 c2g
-# (--ipc host lets Fast DDS use shared memory between containers and the host; without it, UDP is used.)
+#   docker run --rm --network host -e C2G_DOMAIN_ID=0 c2g
+# DDS stays on loopback UDP (C2G_DDS_SHM=0): Fast DDS 2.9 makes its shared-memory files 0644, so the container's user
+# and a host user could discover each other but exchange no sample. Containers of this image share a uid and may
+# use shared memory between them with -e C2G_DDS_SHM=1 --ipc host.
 
 FROM debian:12 AS build
 ENV DEBIAN_FRONTEND=noninteractive
@@ -33,12 +35,13 @@ RUN bash /tmp/install_deps.sh --runtime && apt-get update -qq && apt-get install
     && useradd --system --uid 10001 --user-group --home-dir /var/lib/c2g --create-home --shell /usr/sbin/nologin c2g
 COPY --from=build /opt/c2g /opt/c2g
 ENV PATH=/opt/c2g/bin:$PATH LD_LIBRARY_PATH=/opt/c2g/lib HOME=/var/lib/c2g C2G_CACHE_DIR=/var/lib/c2g/cache \
+    C2G_DDS_SHM=0 \
     GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296
 USER c2g
 WORKDIR /var/lib/c2g
 EXPOSE 7400-7500/udp
 # Healthy while a server of the container's DDS domain (C2G_DOMAIN_ID) answers on the status topic and accepts work.
-HEALTHCHECK --interval=30s --timeout=10s --start-period=20s --retries=3 CMD ["c2g", "status", "--timeout", "5"]
+HEALTHCHECK --interval=30s --timeout=20s --start-period=20s --retries=3 CMD ["c2g", "status", "--timeout", "5"]
 STOPSIGNAL SIGTERM
 ENTRYPOINT ["/usr/bin/tini", "--"]
 CMD ["c2g", "serve", "--robots-dir", "/opt/c2g/share/c2g/models/robots", "--models-dir", "/opt/c2g/share/c2g/models"]

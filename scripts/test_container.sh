@@ -12,13 +12,13 @@
 # skips). Without a reachable registry the base images debian:12 and debian:12-slim are made from Debian packages
 # (mmdebstrap | podman import). Everything this run creates (containers, the image and its layers, base images it
 # made) is removed at the end, by name or id; C2G_KEEP_IMAGE=1 keeps the images for a faster second run.
-# Environment: C2G_BUILD_DIR (default build), C2G_IMAGE (default localhost/c2g:test), CONTAINERS_CONF (default: one
+# Environment: C2G_BUILD_DIR (default build), C2G_IMAGE (default localhost/c2g:test-PID), CONTAINERS_CONF (default: one
 # written here: runtime runc, ulimits within this machine's hard limits; DESIGN.md section 4).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 BUILD_DIR=$(cd "${C2G_BUILD_DIR:-build}" 2>/dev/null && pwd) || BUILD_DIR=${C2G_BUILD_DIR:-build}
-IMAGE=${C2G_IMAGE:-localhost/c2g:test}
+IMAGE=${C2G_IMAGE:-localhost/c2g:test-$$}
 NAME=c2g-test-$$
 WORK=$(mktemp -d /tmp/c2g-container.XXXXXX)
 
@@ -142,7 +142,8 @@ timeout 3000 nice -n 10 podman build --format docker --network host --layers -f 
 BUILD_S=$(secs "$t" "$(now)")
 record_new_images "$before"
 SIZE_MB=$(($(podman image inspect --format '{{.Size}}' "$IMAGE") / 1000000))
-say "image built in $BUILD_S s (layers reused: $(grep -c 'Using cache' "$WORK/build.log" || true)); runtime image $SIZE_MB MB"
+cached=$(grep -c 'Using cache' "$WORK/build.log" || true)
+say "image built in $BUILD_S s ($cached steps from the layer cache); runtime image $SIZE_MB MB"
 
 # --- Host side: the tool and the client library's example -------------------------------------------------------
 C2G=$BUILD_DIR/bin/c2g
@@ -166,8 +167,9 @@ for d in $(seq 200 -1 1); do
   if flock -n "$domain_fd"; then
     lo=$(printf '%04X' $((7400 + 250 * d + 10)))
     hi=$(printf '%04X' $((7400 + 250 * d + 249)))
-    if ! awk -v lo="$lo" -v hi="$hi" 'NR > 1 { split($2, a, ":"); if (a[2] >= lo && a[2] <= hi) f = 1 } END { exit !f }' \
-      /proc/net/udp /proc/net/udp6 2>/dev/null; then
+    # local_address is HEXIP:HEXPORT; the ports are 4 hex digits, so strings compare as numbers.
+    if ! awk -v lo="$lo" -v hi="$hi" 'NR > 1 { split($2, a, ":"); if (a[2] >= lo && a[2] <= hi) f = 1 }
+        END { exit !f }' /proc/net/udp /proc/net/udp6 2>/dev/null; then
       DOMAIN=$d
       break
     fi
@@ -178,7 +180,8 @@ done
 export C2G_DOMAIN_ID=$DOMAIN
 say "DDS domain $DOMAIN"
 
-crun_img() { timeout 120 podman run --rm --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" "$@"; }
+# One-off commands in the image (no health check: podman schedules those with systemd timers, absent here).
+crun_img() { timeout 120 podman run --rm --no-healthcheck --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" "$@"; }
 uid=$(crun_img "$IMAGE" id -u) || fail "podman run id -u"
 [ "$uid" != 0 ] || fail "the image runs as root"
 compilers=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for c in cc gcc g++ c++ clang cpp ld; do command -v $c; done' ||
@@ -217,10 +220,14 @@ plan_ok() { grep -Eq '^ok \(.* ms\): [0-9]+ waypoints, length [0-9.e+-]+, verifi
 server=$NAME-server
 containers+=("$server")
 t0=$(now)
+# podman logs "unable to get systemd connection to add healthchecks" where systemd is not PID 1: the check then
+# runs only when asked (podman healthcheck run), as below.
 timeout 120 podman run -d --name "$server" --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" "$IMAGE" \
-  >/dev/null || fail "podman run $server"
+  >/dev/null 2>"$WORK/run-server.log" || fail "podman run $server: $(cat "$WORK/run-server.log")"
 first_plan() {
-  timeout 30 "$PLAN_REMOTE" planar2 "$WS" "1.57,0" "-1.57,0.5" c2g >"$WORK/plan1.log" 2>&1 && plan_ok "$WORK/plan1.log"
+  # plan_remote waits 10 s for a server and 30 s for the reply: it ends by itself (a killed participant would
+  # leave its shared memory behind).
+  timeout 60 "$PLAN_REMOTE" planar2 "$WS" "1.57,0" "-1.57,0.5" c2g >"$WORK/plan1.log" 2>&1 && plan_ok "$WORK/plan1.log"
 }
 wait_for 90 first_plan || fail "no ok, verified plan through the client library within 90 s: $(cat "$WORK/plan1.log")
 server: $(podman logs "$server" 2>&1 | tail -n 20)"
@@ -232,17 +239,19 @@ say "first plan from the host $FIRST_S s after podman run (its round trip $FIRST
 timeout 60 "$C2G" plan --remote --connect-timeout 20 --robot models/robots/planar2.yaml --workspace "$WS" \
   --start 0.5,1.0 --goal 2.5,-1.0 --planner c2g --json >"$WORK/plan2.json" 2>"$WORK/plan2.err" ||
   fail "c2g plan --remote: $(cat "$WORK/plan2.json" "$WORK/plan2.err")"
-python3 - "$WORK/plan2.json" <<'EOF' || fail "c2g plan --remote reply: $(cat "$WORK/plan2.json")"
+summary=$(python3 - "$WORK/plan2.json" <<'EOF'
 import json, sys
 r = json.load(open(sys.argv[1]))
 r = r["results"][0] if "results" in r else r
 assert r["status"] == "ok" and r["verified"] is True and len(r["trajectory"]) >= 2, r
+print(r["status"], "verified,", len(r["trajectory"]), "waypoints, round trip", r["time_ms"].get("round_trip"), "ms")
 EOF
-say "c2g plan: $(python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); r=r.get("results",[r])[0]; print(r["status"], "verified" if r["verified"] else "not verified", len(r["trajectory"]), "waypoints, round trip", r.get("time_ms",{}).get("round_trip"), "ms")' "$WORK/plan2.json")"
+) || fail "c2g plan --remote reply: $(cat "$WORK/plan2.json")"
+say "c2g plan: $summary"
 
 wait_for 60 healthy "$server" || fail "HEALTHCHECK did not report healthy within 60 s"
-say "HEALTHCHECK: $(podman inspect --format '{{.State.Health.Status}}' "$server"); $(crun_img "$IMAGE" c2g status \
-  --timeout 5 2>&1 | head -n 1)"
+say "HEALTHCHECK: $(podman inspect --format '{{.State.Health.Status}}' "$server"); c2g status: $(crun_img "$IMAGE" \
+  c2g status --timeout 5 2>&1 | head -n 1)"
 stop_clean "$server"
 
 # --- docker/compose.yaml: its server and demo services, run as `docker compose up` would -----------------------
@@ -253,9 +262,10 @@ timeout 120 podman run -d --name "$compose_server" --network host --ipc host -e 
   -v "$ROOT/docker/server.yaml:/etc/c2g/server.yaml:ro" \
   -v "$ROOT/docker/fastdds_discovery_client.xml:/etc/c2g/fastdds_discovery_client.xml:ro" \
   "$IMAGE" c2g serve --robots-dir /opt/c2g/share/c2g/models/robots --models-dir /opt/c2g/share/c2g/models \
-  --config /etc/c2g/server.yaml >/dev/null || fail "podman run $compose_server"
-timeout 180 podman run --name "$compose_demo" --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" "$IMAGE" \
-  /opt/c2g/share/c2g/demo.sh >"$WORK/demo.log" 2>&1 || fail "compose demo service: $(tail -n 20 "$WORK/demo.log")"
+  --config /etc/c2g/server.yaml >/dev/null 2>"$WORK/run-compose.log" ||
+  fail "podman run $compose_server: $(cat "$WORK/run-compose.log")"
+timeout 180 podman run --no-healthcheck --name "$compose_demo" --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" \
+  "$IMAGE" /opt/c2g/share/c2g/demo.sh >"$WORK/demo.log" 2>&1 || fail "compose demo service: $(tail -n 20 "$WORK/demo.log")"
 grep -Eq '^[1-3] of 3 demo motions planned' "$WORK/demo.log" || fail "compose demo: $(tail -n 20 "$WORK/demo.log")"
 grep -q '"verified":true' "$WORK/demo.log" || fail "compose demo: no verified plan: $(tail -n 20 "$WORK/demo.log")"
 say "compose demo: $(grep -E 'demo motions planned' "$WORK/demo.log")"

@@ -1,8 +1,10 @@
 // c2g status: asks the domain's servers for their status (the status topic) and exits 0 only when a server
 // answered, is matched for requests and replies, and is accepting work. The container's HEALTHCHECK runs it, so
 // it is bounded by --timeout and prints one line per server (or JSON).
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "c2g/client/client.hpp"
 #include "c2g/common/status.hpp"
@@ -38,7 +40,11 @@ nlohmann::json to_json(const ServerStatus& s) {
 }
 
 int run_status(const StatusOptions& o) {
-  if (!(o.timeout_s > 0)) throw InputError("--timeout must be above 0 s (got " + std::to_string(o.timeout_s) + ")");
+  if (!(o.timeout_s > 0)) {
+    std::ostringstream os;
+    os << "--timeout must be above 0 s (got " << o.timeout_s << ")";
+    throw InputError(os.str());
+  }
   ClientOptions co;
   co.dds.domain = o.domain;
   co.dds.security_dir = o.security;
@@ -60,9 +66,10 @@ int run_status(const StatusOptions& o) {
     std::cout << j.dump() << std::endl;
   } else {
     for (const auto& s : servers) {
-      std::cout << s.server_id << ": " << (s.accepting ? "accepting" : "shutting down") << ", up " << s.uptime_s
-                << " s, " << s.workers << " workers, " << s.requests << " requests (" << s.replies_ok << " ok, "
-                << s.replies_error << " errors), " << s.cache.size() << " workspaces cached\n";
+      std::cout << s.server_id << ": " << (s.accepting ? "accepting" : "shutting down") << ", up " << std::fixed
+                << std::setprecision(1) << s.uptime_s << " s, " << s.workers << " workers, " << s.requests
+                << " requests (" << s.replies_ok << " ok, " << s.replies_error << " errors), " << s.cache.size()
+                << " workspaces cached\n";
     }
   }
   if (!answered) {
