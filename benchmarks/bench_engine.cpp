@@ -49,8 +49,9 @@ Workspace arm3_octomap(const RobotModel& r) {
 void BM_CMapFast(benchmark::State& state, const std::string& name) {
   auto r = robot(name);
   const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
-  build_cmap_fast(*r, ws);  // the per-robot table is built once, outside the timing
-  for (auto _ : state) benchmark::DoNotOptimize(build_cmap_fast(*r, ws));
+  CMapTables tables;
+  build_cmap_fast(*r, ws, &tables);  // the per-robot table is built once, outside the timing
+  for (auto _ : state) benchmark::DoNotOptimize(build_cmap_fast(*r, ws, &tables));
   state.counters["cells"] = static_cast<double>(empty_cmap(*r).total());
 }
 

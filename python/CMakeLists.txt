@@ -36,6 +36,6 @@ if(C2G_BUILD_TESTS)
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python_pytest PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;C2G_BIN=$<TARGET_FILE:c2g>;C2G_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;C2G_BIN=$<TARGET_FILE:c2g>;C2G_SOURCE_DIR=${PROJECT_SOURCE_DIR};C2G_CACHE_DIR=${CMAKE_BINARY_DIR}/test-table-cache"
                        TIMEOUT 600 LABELS python)
 endif()

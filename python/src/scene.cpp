@@ -5,8 +5,10 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "bindings.hpp"
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/scene_render.hpp"
@@ -42,6 +44,12 @@ Result to_result(const PlanResult& r, int dof) {
   return out;
 }
 
+// The fast C-map builder's tables of this Python process, shared by its scenes.
+std::shared_ptr<CMapTables> module_tables() {
+  static const auto tables = std::make_shared<CMapTables>();
+  return tables;
+}
+
 class Scene {
  public:
   Scene(const std::string& robot, const py::object& workspace, const std::string& kind, double mpp, int threshold,
@@ -69,7 +77,7 @@ class Scene {
       spec.has_base = true;
       spec.base = Eigen::Vector3d(b[0], b[1], b.size() == 3 ? b[2] : 0.0);
     }
-    scene_ = std::make_shared<PlanningScene>(robot_model, load(workspace, name, *robot_model, &spec));
+    scene_ = std::make_shared<const PlanningScene>(load(workspace, name, robot_model, &spec), module_tables());
     // model: None = the robot's shipped model (loaded on the first learned plan), False = none, else a folder.
     if (model.is_none()) {
       model_dir_ = default_model_dir(robot_file_);
@@ -91,12 +99,13 @@ class Scene {
     req.options.smooth = smooth;
     req.options.seed = seed;
     PlanResult r;
+    std::shared_ptr<const LearnedContext> learned;
     {
       py::gil_scoped_release unlocked;
-      if (planner.rfind("c2g", 0) == 0) ensure_model();
-      r = scene_->plan(req);
+      if (planner.rfind("c2g", 0) == 0) learned = ensure_model();
+      r = scene_->plan(req, learned.get());
     }
-    if (r.status == Status::kBadRequest && !scene_->model() && planner.rfind("c2g", 0) == 0)
+    if (r.status == Status::kBadRequest && !learned && planner.rfind("c2g", 0) == 0)
       r.message += " (give model='DIR' or a 'model:' key in " + robot_file_ + ")";
     return to_result(r, scene_->robot().dof());
   }
@@ -141,8 +150,8 @@ class Scene {
         start.is_none() ? (traj.empty() ? Config() : traj.front()) : to_config(config_from(start, "start"));
     const Config g = goal.is_none() ? (traj.empty() ? Config() : traj.back()) : to_config(config_from(goal, "goal"));
     py::gil_scoped_release unlocked;
-    ensure_model();
-    render_scene_png(path, *scene_, traj, g, s);
+    const auto learned = ensure_model();
+    render_scene_png(path, *scene_, traj, g, s, learned.get());
   }
 
   int dof() const { return scene_->robot().dof(); }
@@ -161,13 +170,13 @@ class Scene {
   }
 
  private:
-  static Workspace load(const py::object& ws, const std::string& name, RobotModel& robot, WorkspaceSpec* spec) {
+  static PlacedWorkspace load(const py::object& ws, const std::string& name, std::shared_ptr<const RobotModel> robot,
+                              WorkspaceSpec* spec) {
     if (py::isinstance<py::array>(ws)) {
       const py::array a = py::reinterpret_borrow<py::array>(ws);
       if (a.ndim() != 2) throw InputError("workspace array: expected a 2-D image (rows x columns)");
       const int rows = static_cast<int>(a.shape(0)), cols = static_cast<int>(a.shape(1));
       spec->name = name.empty() ? "array" : name;
-      if (spec->has_base) robot.set_base(spec->base);
       if (a.dtype().is(py::dtype::of<bool>()) || a.dtype().is(py::dtype::of<uint8_t>())) {
         // bool: True = obstacle; uint8: grey, below `threshold` = obstacle (as an image file).
         const bool occupancy = a.dtype().is(py::dtype::of<bool>());
@@ -177,7 +186,8 @@ class Scene {
           for (auto& g : gray) g = g ? 0 : 255;
         if (!spec->kind.empty() && spec->kind != "image")
           throw InputError("workspace array: a uint8 or bool array is an image");
-        return workspace_from_gray(gray, rows, cols, robot, spec->image, spec->name);
+        auto placed = place_robot(robot, *spec);
+        return {placed, workspace_from_gray(gray, rows, cols, *placed, spec->image, spec->name)};
       }
       if (a.dtype().is(py::dtype::of<uint16_t>())) {  // a depth image in millimetres
         auto c = py::array_t<uint16_t, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -202,14 +212,18 @@ class Scene {
     return load_workspace(read_file_bytes(path), robot, *spec);
   }
 
-  void ensure_model() {
+  // The learned context, made with the model on first use; null without a model.
+  std::shared_ptr<const LearnedContext> ensure_model() {
     std::lock_guard<std::mutex> lock(model_mu_);
-    if (!scene_->model() && !model_dir_.empty()) scene_->set_model(LearnedModel::load(model_dir_, scene_->robot()));
+    if (!learned_ && !model_dir_.empty())
+      learned_ = std::make_shared<const LearnedContext>(scene_, LearnedModel::load(model_dir_, scene_->robot()));
+    return learned_;
   }
 
   std::string robot_file_, model_dir_;
-  std::shared_ptr<PlanningScene> scene_;
+  std::shared_ptr<const PlanningScene> scene_;
   std::mutex model_mu_;
+  std::shared_ptr<const LearnedContext> learned_;
 };
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/protocol/content_hash.hpp"
 #include "c2g/robot/robot_model.hpp"
@@ -32,6 +34,11 @@ bool valid_robot_name(const std::string& s) {
                      [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; });
 }
 
+// Everything one workspace holds: its scene and its learned context.
+std::size_t entry_bytes(const CachedWorkspace& e) {
+  return e.scene->memory_bytes() + (e.learned ? e.learned->memory_bytes() : 0);
+}
+
 }  // namespace
 
 // The outcome of one load, shared with the concurrent requests for the same workspace.
@@ -41,7 +48,10 @@ struct PlanningService::Loaded {
 };
 
 PlanningService::PlanningService(ServiceOptions opt, std::string name)
-    : opt_(std::move(opt)), name_(std::move(name)), cache_(opt_.cache_bytes) {}
+    : opt_(std::move(opt)),
+      name_(std::move(name)),
+      cache_(opt_.cache_bytes),
+      tables_(std::make_shared<CMapTables>(opt_.cache_bytes / 2)) {}
 
 PlanningService::~PlanningService() = default;
 
@@ -179,18 +189,18 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
   LoadOutcome out;
   try {
     const WorkspaceSpec spec = to_spec(canon, name);
-    std::shared_ptr<RobotModel> robot = parse_robot_yaml(text, robot_name);
-    Workspace ws = load_workspace(bytes, *robot, spec);
-    auto scene = std::make_shared<PlanningScene>(robot, std::move(ws));
+    std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, robot_name);
+    auto scene = std::make_shared<const PlanningScene>(load_workspace(bytes, robot, spec), tables_);
     scene->cmap();  // the first plan should not pay for it
-    if (auto m = model_for(robot_name, *robot)) scene->set_model(m);
     auto e = std::make_shared<CachedWorkspace>();
+    if (auto m = model_for(robot_name, scene->robot())) e->learned = std::make_shared<const LearnedContext>(scene, m);
     e->id = id;
     e->robot = robot_name;
     e->description = spec.kind + " " + spec.name;
     e->scene = scene;
-    e->bytes = scene->memory_bytes();
+    e->bytes = entry_bytes(*e);
     for (const auto& ev : cache_.put(e)) spdlog::info("cache: evicted {}", ev);
+    for (const auto& ev : cache_.set_shared_bytes(tables_->memory_bytes(), id)) spdlog::info("cache: evicted {}", ev);
     *entry = e;
     out.status = Status::kOk;
     spdlog::info("loaded {} ({}, robot {}, {} bytes in, {:.1f} MB cached) in {:.1f} ms", id, e->description, robot_name,
@@ -258,10 +268,10 @@ void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t en
   if (begin >= end) return;
   PlanRequest pr = b.request;
   // Many goals of the learned planner: their goal heads in one batch (one matrix product instead of one per goal).
-  if (end - begin > 1 && pr.planner.rfind("c2g", 0) == 0 && !shutting_down_) {
+  if (end - begin > 1 && b.entry->learned && pr.planner.rfind("c2g", 0) == 0 && !shutting_down_) {
     try {
-      b.entry->scene->prefetch_goals(std::vector<Config>(b.goals.begin() + static_cast<std::ptrdiff_t>(begin),
-                                                         b.goals.begin() + static_cast<std::ptrdiff_t>(end)));
+      b.entry->learned->prefetch(std::vector<Config>(b.goals.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                     b.goals.begin() + static_cast<std::ptrdiff_t>(end)));
     } catch (const std::exception&) {
       // plan() below reports the same failure per goal, as a status
     }
@@ -272,7 +282,7 @@ void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t en
       return;
     }
     pr.goal = b.goals[i];
-    PlanResult res = b.entry->scene->plan(pr);
+    PlanResult res = b.entry->scene->plan(pr, b.entry->learned.get());
     if (res.planner.empty()) res.planner = pr.planner;
     b.results[i] = std::move(res);
   }
@@ -301,8 +311,8 @@ PlanOutcome PlanningService::finish_plan(PlanBatch& b) {
     }
   }
   out.results = std::move(b.results);
-  // Planning may have computed a learned encoding: keep the cache bound honest.
-  for (const auto& ev : cache_.resize(b.entry->id, b.entry->scene->memory_bytes())) {
+  // Planning may have computed an encoding, goal functions or the depth field of a proof: keep the bound honest.
+  for (const auto& ev : cache_.resize(b.entry->id, entry_bytes(*b.entry))) {
     spdlog::info("cache: evicted {}", ev);
   }
   if (failed == 1 && out.results.size() == 1) {

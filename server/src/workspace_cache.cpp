@@ -44,10 +44,16 @@ std::vector<std::string> WorkspaceCache::resize(const std::string& id, std::size
   return evict_locked(id);
 }
 
+std::vector<std::string> WorkspaceCache::set_shared_bytes(std::size_t bytes, const std::string& keep) {
+  std::lock_guard<std::mutex> lk(mu_);
+  shared_ = bytes;
+  return evict_locked(keep);
+}
+
 std::vector<std::string> WorkspaceCache::evict_locked(const std::string& keep) {
   std::vector<std::string> out;
   auto it = lru_.end();
-  while (bytes_ > capacity_ && it != lru_.begin()) {
+  while (bytes_ + shared_ > capacity_ && it != lru_.begin()) {
     --it;
     if ((*it)->id == keep) continue;
     bytes_ -= (*it)->bytes;
@@ -75,11 +81,13 @@ CacheStats WorkspaceCache::stats() const {
   s.hits = hits_;
   s.misses = misses_;
   s.evictions = evictions_;
-  s.bytes = bytes_;
+  s.bytes = bytes_ + shared_;
+  s.shared_bytes = shared_;
   s.capacity = capacity_;
   for (const auto& e : lru_) {
     CachedWorkspace c = *e;
     c.scene.reset();
+    c.learned.reset();
     s.entries.push_back(std::move(c));
   }
   return s;

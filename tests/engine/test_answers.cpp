@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planners.hpp"
 #include "c2g/planning/planning_scene.hpp"
@@ -104,14 +105,14 @@ TEST(Verification, SceneRejectsACollidingPlannerPath) {
 
 TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   auto scene = test::random_scene("planar2", 5000001);
-  scene->set_model(LearnedModel::load(test::source_path("models/planar2"), scene->robot()));
+  const LearnedContext learned(scene, LearnedModel::load(test::source_path("models/planar2"), scene->robot()));
   std::mt19937_64 rng(7);
   const Config s = test::random_free_config(*scene, rng);
   const Config g = test::random_free_config(*scene, rng, s);
   C2GSettings broken;
   broken.budget_tours = 0;            // the descent stops at once
   broken.repair.max_lazy_rounds = 0;  // and the grid repair gives up
-  auto planner = make_c2g_planner(true, broken);
+  auto planner = make_c2g_planner(&learned, true, broken);
   const PlanResult r = scene->plan_with(*planner, request(s, g, "c2g"));
   ASSERT_EQ(r.status, Status::kOk) << r.message;
   EXPECT_TRUE(r.verified);
@@ -119,14 +120,14 @@ TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   EXPECT_NE(r.message.find("RRT-Connect"), std::string::npos);
   EXPECT_TRUE(scene->checker().path_free(r.trajectory));
   broken.sampling_fallback = false;
-  const PlanResult none = scene->plan_with(*make_c2g_planner(true, broken), request(s, g, "c2g"));
+  const PlanResult none = scene->plan_with(*make_c2g_planner(&learned, true, broken), request(s, g, "c2g"));
   EXPECT_EQ(none.status, Status::kNoSolution) << none.message;
 }
 
 TEST(Deadline, EveryPlannerStopsWithTimeout) {
   // A large arm3 workspace and far-apart queries; a deadline of a microsecond passes before any planner finishes.
   auto scene = test::random_scene("arm3", 5000002);
-  scene->set_model(LearnedModel::load(test::source_path("models/arm3"), scene->robot()));
+  const LearnedContext learned(scene, LearnedModel::load(test::source_path("models/arm3"), scene->robot()));
   scene->cmap();
   std::mt19937_64 rng(3);
   Config s, g;
@@ -136,7 +137,7 @@ TEST(Deadline, EveryPlannerStopsWithTimeout) {
     if ((s - g).norm() > 2.5) break;
   }
   for (const auto& name : planner_names()) {
-    const PlanResult r = scene->plan(request(s, g, name, 1e-6));
+    const PlanResult r = scene->plan(request(s, g, name, 1e-6), &learned);
     EXPECT_EQ(r.status, Status::kTimeout) << name << ": " << to_string(r.status) << " " << r.message;
   }
   // A raised cancel flag stops them the same way.

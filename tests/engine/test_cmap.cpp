@@ -51,6 +51,45 @@ TEST(CMapBuilders, FastAgreesWithReferenceOnRandomArm3Workspaces) {
   }
 }
 
+// The tables object keys a table by the robot's whole definition (base included) and the grid geometry, keeps the
+// most recent ones within its bounds and counts their bytes.
+TEST(CMapTables, KeyedByRobotDefinitionAndGridWithinTheirBounds) {
+  const auto robot = test::shipped_robot("planar2");
+  const auto same = test::shipped_robot("planar2");
+  const auto moved = robot->at_base(Eigen::Vector3d(0.55, 0.5, 0));
+  EXPECT_EQ(robot->definition(), same->definition());
+  EXPECT_NE(robot->definition(), moved->definition());
+  EXPECT_NE(robot->definition(), test::shipped_robot("arm3")->definition());
+  std::vector<uint8_t> gray(64 * 64, 255);
+  for (int r = 10; r < 20; ++r)
+    for (int c = 40; c < 50; ++c) gray[static_cast<std::size_t>(r) * 64 + c] = 0;
+  ImageOptions opt;
+  opt.mpp = 1.0 / 64;
+  const Workspace ws = workspace_from_gray(gray, 64, 64, *robot, opt);
+  const Workspace wider = workspace_from_gray(std::vector<uint8_t>(64 * 80, 255), 64, 80, *robot, opt);
+
+  CMapTables tables;
+  const auto t = tables.table(*robot, ws);
+  EXPECT_EQ(tables.table(*same, ws), t) << "the same definition and grid share one table";
+  EXPECT_EQ(tables.memory_bytes(), t->memory_bytes());
+  const auto t_moved = tables.table(*moved, ws);
+  EXPECT_NE(t_moved, t) << "another base is another table";
+  EXPECT_NE(tables.table(*robot, wider), t) << "another grid is another table";
+  EXPECT_EQ(tables.size(), 3u);
+  EXPECT_EQ(build_cmap_fast(*robot, ws, &tables).cells, build_cmap_fast(*robot, ws).cells);
+  EXPECT_NE(build_cmap_fast(*moved, ws, &tables).cells, build_cmap_fast(*robot, ws, &tables).cells);
+
+  CMapTables two(std::size_t(1) << 40, 2);
+  two.table(*robot, ws);
+  two.table(*moved, ws);
+  two.table(*robot, wider);
+  EXPECT_EQ(two.size(), 2u) << "at most max_tables, the least recent out";
+  CMapTables none(t->memory_bytes() - 1);
+  EXPECT_NE(none.table(*robot, ws), nullptr) << "a table above max_bytes is used";
+  EXPECT_EQ(none.size(), 0u) << "and not kept";
+  EXPECT_EQ(none.memory_bytes(), 0u);
+}
+
 TEST(CMapBuilders, EmptyWorkspaceIsFreeForThePlanarArm) {
   auto robot = test::shipped_robot("planar2");
   std::vector<uint8_t> white(64 * 64, 255);

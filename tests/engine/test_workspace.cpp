@@ -85,7 +85,10 @@ class TableRobot : public RobotModel {
     *hi = Eigen::Vector3d::Ones();
   }
   Eigen::Vector3d base() const override { return Eigen::Vector3d::Zero(); }
-  void set_base(const Eigen::Vector3d&) override {}
+  std::shared_ptr<const RobotModel> at_base(const Eigen::Vector3d&) const override {
+    return std::make_shared<TableRobot>(*this);
+  }
+  std::string definition() const override { return kind(); }
   double table_z() const override { return 0.3; }
 };
 
@@ -159,13 +162,30 @@ TEST(OctomapSource, RefusesCorruptAndTruncatedFiles) {
   EXPECT_THROW(workspace_from_octomap({text.begin(), text.end()}, *robot), InputError);
 }
 
+// A base in the spec places a copy of the robot: the robot passed in (shared by other scenes) keeps its base.
+TEST(LoadWorkspace, TheBaseTravelsWithTheWorkspace) {
+  const std::shared_ptr<const RobotModel> robot = test::shipped_robot("planar2");
+  const Eigen::Vector3d home = robot->base();
+  WorkspaceSpec spec;
+  spec.kind = "image";
+  spec.name = "white.png";
+  spec.has_base = true;
+  spec.base = Eigen::Vector3d(0.3, 0.6, 0);
+  const auto bytes = png_of(cv::Mat(256, 256, CV_8UC1, cv::Scalar(255)));
+  const PlacedWorkspace placed = load_workspace(bytes, robot, spec);
+  EXPECT_EQ(robot->base(), home);
+  EXPECT_EQ(placed.robot->base(), spec.base);
+  EXPECT_EQ(placed.robot->bodies(Config::Zero(2))[0].a, spec.base);
+  spec.has_base = false;
+  EXPECT_EQ(load_workspace(bytes, robot, spec).robot, robot) << "no base: the robot itself";
+}
+
 TEST(OctomapSource, RealScanGeb079) {
   const std::string path = test::source_path("../shared/data/geb079.bt");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared/data/geb079.bt not present";
-  auto robot = test::shipped_robot("arm3");
   // Stand the arm in the corridor on the floor of the scan, whose top is z = 0 at the origin (the scan spans
   // z -0.32 .. 2.8 m; the floor voxels there are [-0.08, 0)).
-  robot->set_base(Eigen::Vector3d(0.0, 0.0, 0.0));
+  const auto robot = test::shipped_robot("arm3")->at_base(Eigen::Vector3d(0.0, 0.0, 0.0));
   Workspace ws = workspace_from_octomap(read_file_bytes(path), *robot, "geb079");
   EXPECT_NEAR(ws.voxel.x(), 0.08, 1e-6);
   // The crop is the reach box (base +- (0.45 m of links + 0.03 m radius); z from the base - 0.03 m to the shoulder

@@ -13,6 +13,7 @@
 #include "c2g/common/status.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/learning/hof_training.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "hof_torch.hpp"
@@ -101,16 +102,17 @@ struct Query {
 struct LearnedQuality {
   int raw_ok = 0, c2g_ok = 0, unrepaired = 0;
 };
-LearnedQuality learned_quality(PlanningScene& scene, const std::vector<Query>& queries) {
+LearnedQuality learned_quality(const PlanningScene& scene, const LearnedContext& learned,
+                               const std::vector<Query>& queries) {
   LearnedQuality out;
   for (const Query& q : queries) {
     PlanRequest req;
     req.start = q.start;
     req.goal = q.goal;
     req.planner = "c2g-raw";
-    const PlanResult raw = scene.plan(req);
+    const PlanResult raw = scene.plan(req, &learned);
     req.planner = "c2g";
-    const PlanResult full = scene.plan(req);
+    const PlanResult full = scene.plan(req, &learned);
     EXPECT_EQ(full.status, Status::kOk) << full.message;
     EXPECT_TRUE(full.verified);
     if (raw.status == Status::kOk) {
@@ -154,13 +156,13 @@ TEST(Training, TinyModelOverfitsOneWorkspaceAndPlansThroughIt) {
   Workspace ws;
   const Sample s = make_sample(*robot, opt.data, opt.seed, 0, &ws);
   auto scene = std::make_shared<PlanningScene>(robot, ws);
-  scene->set_model(LearnedModel::load(opt.out_dir, *robot));
+  const LearnedContext learned(scene, LearnedModel::load(opt.out_dir, *robot));
   std::mt19937_64 rng(9);
   const int n = 10;
   const long comp = scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(s.goal))];
   std::vector<Query> queries;
   for (int k = 0; k < n; ++k) queries.push_back({random_free_config(*scene, rng, comp), s.goal});
-  const LearnedQuality q = learned_quality(*scene, queries);
+  const LearnedQuality q = learned_quality(*scene, learned, queries);
   std::printf("overfitted: c2g ok %d, unrepaired %d, c2g-raw ok %d of %d\n", q.c2g_ok, q.unrepaired, q.raw_ok, n);
   EXPECT_EQ(q.c2g_ok, n);  // A* repairs whatever the descent misses
   // The repair hides an untrained network: the descent alone must mostly reach the goal.
@@ -224,14 +226,14 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
     auto model = shipped_model(name);
     if (!model) continue;
     auto scene = test::random_scene(name, 77);
-    scene->set_model(model);
+    const LearnedContext learned(scene, model);
     std::mt19937_64 rng(10);
     std::vector<Query> queries;
     for (int k = 0; k < 10; ++k) {
       const Config start = test::random_free_config(*scene, rng);
       queries.push_back({start, test::random_free_config(*scene, rng, start)});
     }
-    const LearnedQuality q = learned_quality(*scene, queries);
+    const LearnedQuality q = learned_quality(*scene, learned, queries);
     std::printf("%s: c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", name.c_str(), q.c2g_ok, q.unrepaired, q.raw_ok);
     EXPECT_EQ(q.c2g_ok, 10) << name;
     // The shipped models reach about 96% with c2g-raw on held-out workspaces (models/*/MODEL_CARD.md).
@@ -249,14 +251,14 @@ TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
     int ok = 0, n = 0;
     for (std::uint64_t seed = 300; seed < 305; ++seed) {
       auto scene = test::random_scene(name, seed);
-      scene->set_model(model);
+      const LearnedContext learned(scene, model);
       std::mt19937_64 rng(seed);
       for (int k = 0; k < 4; ++k, ++n) {
         PlanRequest req;
         req.start = test::random_free_config(*scene, rng);
         req.goal = test::random_free_config(*scene, rng, req.start);
         req.planner = "c2g-raw";
-        const PlanResult r = scene->plan(req);
+        const PlanResult r = scene->plan(req, &learned);
         if (r.status != Status::kOk) continue;
         EXPECT_TRUE(r.verified) << name;
         EXPECT_EQ(r.trajectory.back(), req.goal);
@@ -298,33 +300,33 @@ TEST(ShippedModels, LearnedPlannerOnAnOctomapWorkspace) {
   spec.name = path;
   spec.kind = guess_workspace_kind(path);
   ASSERT_EQ(spec.kind, "octomap");
-  auto scene = std::make_shared<PlanningScene>(robot, load_workspace(read_file_bytes(path), *robot, spec));
+  auto scene = std::make_shared<PlanningScene>(load_workspace(read_file_bytes(path), robot, spec));
   const double free_share = scene->cmap().free_fraction();
   EXPECT_GT(free_share, 0.3);
   EXPECT_LT(free_share, 0.95) << "the boxes should block part of the C-map";
-  scene->set_model(model);
+  const LearnedContext learned(scene, model);
   std::mt19937_64 qrng(22);
   std::vector<Query> queries;
   for (int k = 0; k < 10; ++k) {
     const Config start = test::random_free_config(*scene, qrng);
     queries.push_back({start, test::random_free_config(*scene, qrng, start)});
   }
-  const LearnedQuality q = learned_quality(*scene, queries);
+  const LearnedQuality q = learned_quality(*scene, learned, queries);
   std::printf("arm3 on an OctoMap (%.0f%% free): c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", 100 * free_share,
               q.c2g_ok, q.unrepaired, q.raw_ok);
   EXPECT_EQ(q.c2g_ok, 10);
   EXPECT_GE(q.raw_ok, 7);
 }
 
-// PlanningScene promises that plan() may run on several threads at once. Threads start together on a fresh scene
-// (C-map, components, encoding and the goal cache are built while they race; more goals than the cache keeps) and
-// must get exactly the answers that the same queries get one after another on an identical scene.
+// PlanningScene and LearnedContext promise that plan() may run on several threads at once. Threads start together on
+// a fresh scene and context (C-map, components, encoding and the goal cache are built while they race; more goals
+// than the cache keeps) and must get exactly the answers that the same queries get one after another on an identical
+// scene.
 TEST(PlanningSceneThreads, ConcurrentPlansMatchSequentialOnes) {
   auto model = shipped_model("planar2");
   if (!model) return;
   auto concurrent = test::random_scene("planar2", 31), sequential = test::random_scene("planar2", 31);
-  concurrent->set_model(model);
-  sequential->set_model(model);
+  const LearnedContext concurrent_learned(concurrent, model), sequential_learned(sequential, model);
   std::mt19937_64 rng(32);
   std::vector<PlanRequest> requests;
   const char* planners[] = {"c2g", "c2g-raw", "astar", "dijkstra"};
@@ -336,7 +338,7 @@ TEST(PlanningSceneThreads, ConcurrentPlansMatchSequentialOnes) {
     requests.push_back(req);
   }
   std::vector<PlanResult> expected;
-  for (const auto& req : requests) expected.push_back(sequential->plan(req));
+  for (const auto& req : requests) expected.push_back(sequential->plan(req, &sequential_learned));
 
   constexpr int kThreads = 6;
   std::vector<PlanResult> got(requests.size());
@@ -350,9 +352,10 @@ TEST(PlanningSceneThreads, ConcurrentPlansMatchSequentialOnes) {
       for (std::size_t i = 0; i < requests.size(); ++i) {
         const std::size_t k = (i + static_cast<std::size_t>(t) * 8) % requests.size();
         if (k % kThreads != static_cast<std::size_t>(t) && i % 3 != 0) continue;
-        PlanResult r = concurrent->plan(requests[k]);
+        PlanResult r = concurrent->plan(requests[k], &concurrent_learned);
         if (k % kThreads == static_cast<std::size_t>(t)) got[k] = std::move(r);
-        concurrent->memory_bytes();  // the server calls it between plans
+        // The server measures both between plans.
+        static_cast<void>(concurrent->memory_bytes() + concurrent_learned.memory_bytes());
       }
     });
   }

@@ -16,6 +16,14 @@ target_compile_definitions(planning_service_test PRIVATE C2G_SOURCE_DIR="${PROJE
                                                          C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
 gtest_discover_tests(planning_service_test PROPERTIES LABELS service)
 
+# The cache bound covers everything a workspace costs; resident memory stays within it (in this process, no DDS).
+add_executable(cache_bound_test cache_bound_test.cpp)
+target_link_libraries(cache_bound_test PRIVATE c2g_server c2g_server_process c2g_client GTest::gtest_main)
+target_compile_options(cache_bound_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(cache_bound_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
+gtest_discover_tests(cache_bound_test PROPERTIES TIMEOUT 600 LABELS service)
+
 add_executable(service_test service_test.cpp)
 target_link_libraries(service_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
 target_compile_options(service_test PRIVATE ${C2G_WARNINGS})

@@ -22,6 +22,13 @@
 
 namespace c2g::test {
 
+// The fast C-map builder's disk cache of these tests (and the servers they start) goes to a folder under /tmp, not
+// the user's ~/.cache/c2g (cmap_table_cache.hpp); a C2G_CACHE_DIR set by the caller wins. Set before main().
+inline const bool kTestCacheDirSet = [] {
+  const std::string dir = (std::filesystem::temp_directory_path() / "c2g-test-table-cache").string();
+  return ::setenv("C2G_CACHE_DIR", dir.c_str(), 0) == 0;
+}();
+
 // The test process's DDS domain (server_process.hpp: C2G_DOMAIN_ID, else a free one held for the process).
 inline int test_domain() { return server::pick_free_domain(); }
 

@@ -4,9 +4,21 @@
 #include <filesystem>
 #include <fstream>
 
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/learning/dataset.hpp"
 
 namespace c2g::test {
+
+namespace {
+
+// The fast C-map builder's disk cache of these tests goes to a folder under /tmp, not the user's ~/.cache/c2g
+// (cmap_table_cache.hpp); a C2G_CACHE_DIR set by the caller wins. Set before main(), so tool runs inherit it.
+const bool kCacheDirSet = [] {
+  const std::string dir = (std::filesystem::temp_directory_path() / "c2g-test-table-cache").string();
+  return ::setenv("C2G_CACHE_DIR", dir.c_str(), 0) == 0;
+}();
+
+}  // namespace
 
 std::string source_path(const std::string& relative) { return std::string(C2G_TEST_SOURCE_DIR) + "/" + relative; }
 
@@ -40,7 +52,9 @@ std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint6
   std::mt19937_64 rng(seed);
   DatasetOptions opt;
   opt.image_side = 128;
-  return std::make_shared<PlanningScene>(r, random_workspace(*r, opt, rng));
+  // The random scenes of one robot share one grid geometry: one C-map table for this test process.
+  static const auto tables = std::make_shared<CMapTables>();
+  return std::make_shared<PlanningScene>(r, random_workspace(*r, opt, rng), tables);
 }
 
 Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other) {

@@ -23,23 +23,23 @@ class Backend {
   // The centre-state C-map (docs/contract.md).
   virtual CMap cmap() = 0;
   // The scene in this process (loaded on first use also for a remote backend: rendering needs it).
-  std::shared_ptr<PlanningScene> scene() {
-    if (!scene_) scene_ = so_.load();
+  const LocalScene& scene() {
+    if (!scene_.scene) scene_ = so_.load();
     return scene_;
   }
 
  protected:
   explicit Backend(SceneOptions& so) : so_(so) {}
   SceneOptions& so_;
-  std::shared_ptr<PlanningScene> scene_;
+  LocalScene scene_;
 };
 
 class LocalBackend : public Backend {
  public:
   explicit LocalBackend(SceneOptions& so) : Backend(so) {}
   bool remote() const override { return false; }
-  PlanResult plan(const PlanRequest& req) override { return scene()->plan(req); }
-  CMap cmap() override { return scene()->cmap(); }
+  PlanResult plan(const PlanRequest& req) override { return scene().plan(req); }
+  CMap cmap() override { return scene().scene->cmap(); }
 };
 
 #ifdef C2G_WITH_SERVICE

@@ -5,11 +5,13 @@
 #include <sstream>
 
 #include "bench_report.hpp"
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/progress.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "commands.hpp"
@@ -87,6 +89,7 @@ void register_bench(CLI::App& app, Registry& reg) {
            if (p.rfind("c2g", 0) == 0 && !model)
              throw InputError("--planners includes " + p + ": give --model DIR (or leave it out of --planners)");
          std::filesystem::create_directories(a->out);
+         auto tables = std::make_shared<CMapTables>();  // every workspace shares one grid geometry
          DatasetOptions data;
          data.shapes = a->shapes;
          std::vector<BenchRow> rows;
@@ -100,7 +103,7 @@ void register_bench(CLI::App& app, Registry& reg) {
            std::vector<Query> queries;
            for (int attempt = 0; queries.empty(); ++attempt) {
              ws = random_workspace(*robot, data, rng);
-             PlanningScene reference(robot, ws);
+             PlanningScene reference(robot, ws, tables);
              try {
                queries = make_queries(reference, a->queries, rng);
              } catch (const InputError&) {
@@ -109,18 +112,19 @@ void register_bench(CLI::App& app, Registry& reg) {
            }
            for (const auto& p : planners) {
              // A new scene per planner: its first query pays for the C-map (and the encoding).
-             PlanningScene scene(robot, ws);
-             if (p.rfind("c2g", 0) == 0) scene.set_model(model);
+             const auto scene = std::make_shared<const PlanningScene>(robot, ws, tables);
+             const auto learned =
+                 p.rfind("c2g", 0) == 0 ? std::make_shared<const LearnedContext>(scene, model) : nullptr;
              for (int k = 0; k < a->queries; ++k) {
                PlanRequest req;
                req.start = queries[static_cast<std::size_t>(k)].start;
                req.goal = queries[static_cast<std::size_t>(k)].goal;
                req.planner = p;
                req.options.timeout_s = a->timeout;
-               const PlanResult r = scene.plan(req);
+               const PlanResult r = scene->plan(req, learned.get());
                // Verified again here by the engine's checker, for every planner alike.
                const bool verified = r.trajectory.size() >= 2 && r.trajectory.front() == req.start &&
-                                     r.trajectory.back() == req.goal && scene.checker().path_free(r.trajectory);
+                                     r.trajectory.back() == req.goal && scene->checker().path_free(r.trajectory);
                rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"), r.length,
                                verified, queries[static_cast<std::size_t>(k)].optimum,
                                r.time_ms.count("network") ? r.time_ms.at("network") : 0.0, r.message,

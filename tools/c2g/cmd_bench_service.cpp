@@ -14,10 +14,12 @@
 #include "bench_report.hpp"
 #include "bench_stats.hpp"
 #include "c2g/client/client.hpp"
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/progress.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/plot.hpp"
@@ -25,6 +27,7 @@
 #include "c2g/server/server_process.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
+#include "scene_options.hpp"
 
 namespace c2g::tool {
 
@@ -34,6 +37,7 @@ namespace fs = std::filesystem;
 
 struct Args {
   std::string robot, model, planner, out, clients = "1,4,16", sizes = "128,256,512,1024", goals = "1,10,100";
+  std::string security;  // keystore of scripts/make_security.sh with identities "server" and "client"; "" = none
   int queries = 200, loads = 5, repeats = 5, workers = 0, domain = -1;
   std::uint64_t seed = 5000001;
   bool quick = false;
@@ -95,7 +99,7 @@ struct Query {
   Config start;
   std::vector<Config> goals;
 };
-std::vector<Query> make_queries(PlanningScene& scene, int count, int goals, std::mt19937_64& rng) {
+std::vector<Query> make_queries(const PlanningScene& scene, int count, int goals, std::mt19937_64& rng) {
   std::vector<Query> out;
   for (int k = 0; k < count; ++k) {
     Query q;
@@ -143,6 +147,15 @@ class Bench {
                                   "warn"};
     if (model_) args.insert(args.end(), {"--models-dir", fs::absolute(a_.model).parent_path().string()});
     if (a_.workers > 0) args.insert(args.end(), {"--workers", std::to_string(a_.workers)});
+    if (!a_.security.empty()) {
+      for (const char* name : {"server", "client"}) {
+        if (!fs::is_directory(fs::path(a_.security) / name))
+          throw InputError("--security " + a_.security + ": no identity folder '" + name +
+                           "' (make it with scripts/make_security.sh " + a_.security + " server:server client:client)");
+      }
+      args.insert(args.end(), {"--security", (fs::absolute(a_.security) / "server").string()});
+      co_.dds.security_dir = (fs::absolute(a_.security) / "client").string();
+    }
     std::cerr << "bench-service: server on loopback DDS domain " << domain << ", planner " << planner_ << "\n";
     server::ServerProcess server(args, a_.out + "/server.log");  // SIGTERM when this returns
     std::string error;
@@ -154,8 +167,7 @@ class Bench {
     const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
     if (ws.status != WireStatus::STATUS_OK) throw InputError("workspace upload failed: " + ws.message);
     ws_id_ = ws.workspace_id;
-    scene_ = std::make_shared<PlanningScene>(robot_, load_workspace(main_.bytes, *robot_, main_.spec));
-    scene_->set_model(model_);
+    scene_ = local_scene(main_);
 
     for (int c : parse_ints(a_.clients, "--clients")) warm(client, c);
     for (int side : parse_ints(a_.sizes, "--sizes")) cold(client, side);
@@ -167,6 +179,13 @@ class Bench {
   }
 
  private:
+  // The in-process scene of an image, with the learned context when there is a model.
+  LocalScene local_scene(const Image& im) const {
+    LocalScene out;
+    out.scene = std::make_shared<const PlanningScene>(load_workspace(im.bytes, robot_, im.spec), tables_);
+    if (model_) out.learned = std::make_shared<const LearnedContext>(out.scene, model_);
+    return out;
+  }
   PlanRequest request(const Config& start, const Config& goal) const {
     PlanRequest r;
     r.start = start;
@@ -180,8 +199,8 @@ class Bench {
     return p;
   }
   // Plans every goal of `q` in this process, one after another: the in-process row of a measurement.
-  Row in_process(const std::string& section, const std::string& setting, int rep, PlanningScene& scene, const Query& q,
-                 double extra_ms = 0) const {
+  Row in_process(const std::string& section, const std::string& setting, int rep, const LocalScene& scene,
+                 const Query& q, double extra_ms = 0) const {
     Timer t;
     std::string status = "ok";
     for (const auto& g : q.goals) {
@@ -194,12 +213,12 @@ class Bench {
   // Warm queries: the same queries in this process (one thread) and through the service with `clients`
   // concurrent clients, each with its own DDS participant, connected before the clock starts.
   void warm(Client& first, int clients) {
-    const auto qs = make_queries(*scene_, a_.queries, 1, rng_);
+    const auto qs = make_queries(*scene_.scene, a_.queries, 1, rng_);
     const std::string setting = std::to_string(clients) + (clients == 1 ? " client" : " clients");
     Progress bar("warm, " + setting, qs.size() * 2);
     Timer wall;
     for (std::size_t i = 0; i < qs.size(); ++i) {
-      rows_.push_back(in_process("warm", setting, static_cast<int>(i), *scene_, qs[i]));
+      rows_.push_back(in_process("warm", setting, static_cast<int>(i), scene_, qs[i]));
       bar.update(i + 1);
     }
     throughput_[{"in-process", setting}] = 1000.0 * static_cast<double>(qs.size()) / wall.ms();
@@ -251,13 +270,12 @@ class Bench {
       if (rep == 0) cold_bytes_[side] = im.bytes.size();
       const std::string name = std::to_string(side) + " px";
       // The query comes from an untimed scene of the same workspace.
-      auto ref = std::make_shared<PlanningScene>(robot_, load_workspace(im.bytes, *robot_, im.spec));
+      auto ref = std::make_shared<const PlanningScene>(load_workspace(im.bytes, robot_, im.spec), tables_);
       const Query q = make_queries(*ref, 1, 1, rng_)[0];
       Timer t;
-      auto scene = std::make_shared<PlanningScene>(robot_, load_workspace(im.bytes, *robot_, im.spec));
-      scene->set_model(model_);
+      const LocalScene scene = local_scene(im);
       const double load_ms = t.ms();
-      const Row local = in_process("cold", name, rep, *scene, q, load_ms);
+      const Row local = in_process("cold", name, rep, scene, q, load_ms);
       t.reset();
       const LoadReply l = client.load_workspace(upload_of(im, robot_name_));
       const double upload_ms = t.ms();
@@ -279,11 +297,11 @@ class Bench {
 
   // One request with `goals` goals from one start on the warm workspace, against planning them one by one here.
   void multi_goal(Client& client, int goals) {
-    const auto qs = make_queries(*scene_, a_.repeats, goals, rng_);
+    const auto qs = make_queries(*scene_.scene, a_.repeats, goals, rng_);
     const std::string setting = std::to_string(goals) + (goals == 1 ? " goal" : " goals");
     Progress bar("multi-goal, " + setting, qs.size());
     for (std::size_t i = 0; i < qs.size(); ++i) {
-      rows_.push_back(in_process("goals", setting, static_cast<int>(i), *scene_, qs[i]));
+      rows_.push_back(in_process("goals", setting, static_cast<int>(i), scene_, qs[i]));
       std::vector<std::vector<double>> gs;
       for (const auto& g : qs[i].goals) gs.push_back(to_vec(g));
       Timer t;
@@ -329,7 +347,11 @@ class Bench {
        << a_.goals << " --seed " << a_.seed << "`\n- machine: " << machine_description()
        << "\n- model: " << (model_ ? model_->description() : "none")
        << "\n- server: `c2g serve` child process, loopback DDS domain " << domain
-       << " (UDP on 127.0.0.1 and shared memory)\n- warm workspace: a random 128 px overhead image (1 m x 1 m), "
+       << " (UDP on 127.0.0.1 and shared memory)"
+       << (a_.security.empty()
+               ? ", no DDS Security"
+               : ", DDS Security on (authentication, access control, encrypted payloads; keystore " + a_.security + ")")
+       << "\n- warm workspace: a random 128 px overhead image (1 m x 1 m), "
           "queries random free start/goal pairs in one component\n\n"
           "Times are wall-clock milliseconds per request as the caller sees them; the in-process path calls "
           "PlanningScene::plan on one thread.\n\n## Warm queries\n\n"
@@ -399,12 +421,13 @@ class Bench {
 
   Args a_;
   std::mt19937_64 rng_;
-  std::shared_ptr<RobotModel> robot_;
+  std::shared_ptr<const RobotModel> robot_;
   std::string robot_name_, planner_, ws_id_;
   std::shared_ptr<const LearnedModel> model_;
   Image main_;
   ClientOptions co_;
-  std::shared_ptr<PlanningScene> scene_;
+  std::shared_ptr<CMapTables> tables_ = std::make_shared<CMapTables>();  // shared by the in-process scenes
+  LocalScene scene_;
   std::vector<Row> rows_;
   std::map<std::pair<std::string, std::string>, double> throughput_;
   std::map<int, std::size_t> cold_bytes_;
@@ -428,6 +451,8 @@ void register_bench_service(CLI::App& app, Registry& reg) {
   cmd->add_option("--workers", a->workers, "server planning threads (0: the server's default)")->capture_default_str();
   cmd->add_option("--domain", a->domain, "DDS domain (default: C2G_DOMAIN_ID, else random 1-200)");
   cmd->add_option("--seed", a->seed, "seed of workspaces and queries")->capture_default_str();
+  cmd->add_option("--security", a->security,
+                  "DDS Security on: a scripts/make_security.sh keystore with identities 'server' and 'client'");
   cmd->add_flag("--quick", a->quick, "small run for tests: 20 queries, 1 and 4 clients, 64/128 px, 1 and 10 goals");
   reg.push_back({cmd, [a] {
                    if (a->quick) {

@@ -31,9 +31,9 @@ void register_cmap(CLI::App& app, Registry& reg) {
                    const bool done = backend->remote();
                    if (!done) backend->scene();  // time the C-map, not the workspace decoding
                    t.reset();                    // nor discovery
-                   const CMap m = *reference
-                                      ? build_cmap_reference(backend->scene()->robot(), backend->scene()->checker())
-                                      : backend->cmap();
+                   const CMap m = *reference ? build_cmap_reference(backend->scene().scene->robot(),
+                                                                    backend->scene().scene->checker())
+                                             : backend->cmap();
                    const double ms = t.ms();
                    write_npy_u8(*out, m.cells, m.n);
                    if (!png->empty()) render_cmap_png(*png, m, load_robot(so->robot)->kind());

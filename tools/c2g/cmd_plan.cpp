@@ -32,7 +32,7 @@ void register_plan(CLI::App& app, Registry& reg) {
   bo->add(cmd);
   reg.push_back({cmd, [=] {
                    PlanResult r;
-                   std::shared_ptr<PlanningScene> scene;
+                   LocalScene scene;
                    Config start_q, goal_q;  // for the picture
                    try {
                      PlanRequest req;
@@ -48,7 +48,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                      if (!png->empty()) scene = backend->scene();
                      // A robot file of the user's own has no shipped model: say how to give one.
                      if (!backend->remote() && r.status == Status::kBadRequest && so->model.empty() &&
-                         !backend->scene()->model() && planner->rfind("c2g", 0) == 0)
+                         !backend->scene().learned && planner->rfind("c2g", 0) == 0)
                        r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;
@@ -63,7 +63,8 @@ void register_plan(CLI::App& app, Registry& reg) {
                    } else {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
-                   if (!png->empty() && scene) render_scene_png(*png, *scene, r.trajectory, goal_q, start_q);
+                   if (!png->empty() && scene.scene)
+                     render_scene_png(*png, *scene.scene, r.trajectory, goal_q, start_q, scene.learned.get());
                    return r.status == Status::kOk ? 0 : 1;
                  }});
 }

@@ -28,11 +28,11 @@ void register_render(CLI::App& app, Registry& reg) {
                      req.start = s;
                      req.goal = g;
                      req.planner = *planner;
-                     const PlanResult r = scene->plan(req);
+                     const PlanResult r = scene.plan(req);
                      std::cerr << to_string(r.status) << " " << r.message << "\n";
                      path = r.trajectory;
                    }
-                   render_scene_png(*out, *scene, path, g, s);
+                   render_scene_png(*out, *scene.scene, path, g, s, scene.learned.get());
                    return 0;
                  }});
 }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "c2g/common/status.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/robot/robot_files.hpp"
 
@@ -89,19 +90,19 @@ WorkspaceSpec SceneOptions::resolved_spec() {
   return s;
 }
 
-std::shared_ptr<PlanningScene> SceneOptions::load() {
+LocalScene SceneOptions::load() {
   resolve();
   robot_model = load_robot(robot);
   bytes = read_file_bytes(workspace);
-  Workspace ws;
+  LocalScene out;
   try {
-    ws = load_workspace(bytes, *robot_model, resolved_spec());
+    out.scene = std::make_shared<const PlanningScene>(load_workspace(bytes, robot_model, resolved_spec()));
   } catch (const InputError& e) {
     throw InputError(with_flags(e.what()));
   }
-  auto scene = std::make_shared<PlanningScene>(robot_model, std::move(ws));
-  if (!model.empty()) scene->set_model(LearnedModel::load(model, *robot_model));
-  return scene;
+  if (!model.empty())
+    out.learned = std::make_shared<const LearnedContext>(out.scene, LearnedModel::load(model, out.scene->robot()));
+  return out;
 }
 
 Config parse_config(const std::string& text, const std::string& option) {

@@ -8,7 +8,18 @@
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
+namespace c2g {
+class LearnedContext;
+}
+
 namespace c2g::tool {
+
+// A scene loaded in this process and, when a model was given or shipped, its learned context.
+struct LocalScene {
+  std::shared_ptr<const PlanningScene> scene;
+  std::shared_ptr<const LearnedContext> learned;
+  PlanResult plan(const PlanRequest& req) const { return scene->plan(req, learned.get()); }
+};
 
 struct SceneOptions {
   std::string robot, workspace, kind, model;
@@ -23,9 +34,9 @@ struct SceneOptions {
   void resolve();
   // True when --model was given on the command line (only this process has that model; a server has its own).
   bool model_given() const { return model_opt_ != nullptr && model_opt_->count() > 0; }
-  // Loads the robot, reads and converts the workspace; throws InputError with the problem named.
-  std::shared_ptr<PlanningScene> load();
-  std::shared_ptr<RobotModel> robot_model;
+  // Loads the robot, reads and converts the workspace, loads the model; throws InputError with the problem named.
+  LocalScene load();
+  std::shared_ptr<const RobotModel> robot_model;
   std::vector<uint8_t> bytes;
   WorkspaceSpec resolved_spec();
 

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <list>
-#include <mutex>
 #include <sstream>
 
 #include "c2g/cmap/cmap_table_cache.hpp"
@@ -218,51 +216,64 @@ CMap CMapTable::build(const Workspace& ws) const {
   return m;
 }
 
-namespace {
-
-std::string table_key(const RobotModel& robot, const Workspace& ws) {
+std::string cmap_table_key(const RobotModel& robot, const Workspace& grid) {
   std::ostringstream key;
   key.precision(17);
-  key << robot.kind();
-  Config mid(robot.dof());
-  for (int j = 0; j < robot.dof(); ++j) mid[j] = 0.3 * j + 0.1;
-  for (const auto& c : robot.bodies(mid)) key << ' ' << c.a.transpose() << ' ' << c.b.transpose() << ' ' << c.radius;
-  for (const auto& l : robot.limits()) key << ' ' << l.min << ' ' << l.max;
-  for (int n : robot.cmap_cells()) key << ' ' << n;
-  key << '|' << ws.origin.transpose() << ' ' << ws.voxel.transpose() << ' ' << ws.size.transpose();
+  key << robot.definition() << " | grid " << grid.origin.transpose() << ' ' << grid.voxel.transpose() << ' '
+      << grid.size.transpose();
   return key.str();
 }
 
-}  // namespace
+CMapTables::CMapTables(std::size_t max_bytes, std::size_t max_tables)
+    : max_bytes_(max_bytes), max_tables_(max_tables) {}
 
-CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws) {
-  // Tables for the most recently used robot + grid geometries (training and services reuse a handful).
-  static std::mutex mu;
-  static std::list<std::pair<std::string, std::shared_ptr<const CMapTable>>> cache;
-  constexpr std::size_t kMaxTables = 4;
-  const std::string key = table_key(robot, ws);
-  std::shared_ptr<const CMapTable> table;
+std::shared_ptr<const CMapTable> CMapTables::table(const RobotModel& robot, const Workspace& grid) {
+  const std::string key = cmap_table_key(robot, grid);
   {
-    std::lock_guard<std::mutex> lock(mu);
-    for (auto it = cache.begin(); it != cache.end(); ++it) {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (auto it = tables_.begin(); it != tables_.end(); ++it) {
       if (it->first == key) {
-        table = it->second;
-        cache.splice(cache.begin(), cache, it);
-        break;
+        tables_.splice(tables_.begin(), tables_, it);
+        return it->second;
       }
     }
   }
+  // Built outside the lock (seconds for big grids); two threads may both build a new key, one copy is kept.
+  std::shared_ptr<const CMapTable> table = load_cached_table(key);  // another process may have built it
   if (!table) {
-    table = load_cached_table(key);  // another process may have built it (a one-shot `c2g plan`)
-    if (!table) {
-      table = std::make_shared<const CMapTable>(robot, ws);
-      store_cached_table(key, *table);
-    }
-    std::lock_guard<std::mutex> lock(mu);
-    cache.emplace_front(key, table);
-    if (cache.size() > kMaxTables) cache.pop_back();
+    table = std::make_shared<const CMapTable>(robot, grid);
+    store_cached_table(key, *table);
   }
-  return table->build(ws);
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const auto& [k, t] : tables_)
+    if (k == key) return t;
+  tables_.emplace_front(key, table);
+  bytes_ += table->memory_bytes();
+  trim_locked();
+  return table;
+}
+
+void CMapTables::trim_locked() {
+  while (!tables_.empty() && (tables_.size() > max_tables_ || bytes_ > max_bytes_)) {
+    bytes_ -= tables_.back().second->memory_bytes();
+    tables_.pop_back();
+  }
+}
+
+std::size_t CMapTables::memory_bytes() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return bytes_;
+}
+
+std::size_t CMapTables::size() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return tables_.size();
+}
+
+CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables) {
+  if (tables) return tables->table(robot, ws)->build(ws);
+  CMapTables once(std::size_t(1) << 62, 1);
+  return once.table(robot, ws)->build(ws);
 }
 
 }  // namespace c2g

@@ -146,6 +146,7 @@ void DistanceField::build_inside() const {
         const double face = std::min((c - origin_).minCoeff(), (hi_ - c).minCoeff());
         inside_[i] = std::min(inside_[i], static_cast<float>(face));
       }
+  inside_bytes_.store(inside_.capacity() * sizeof(float), std::memory_order_release);
 }
 
 std::size_t DistanceField::voxel_of(const Eigen::Vector3d& p, Eigen::Vector3d* centre) const {

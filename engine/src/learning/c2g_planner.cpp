@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "c2g/common/timer.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planners.hpp"
 #include "c2g/planning/planning_scene.hpp"
@@ -162,20 +163,26 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
 
 class C2GPlanner : public Planner {
  public:
-  C2GPlanner(bool repair, C2GSettings settings) : repair_(repair), settings_(settings) {}
+  C2GPlanner(const LearnedContext* learned, bool repair, C2GSettings settings)
+      : learned_(learned), repair_(repair), settings_(settings) {}
   std::string name() const override { return repair_ ? "c2g" : "c2g-raw"; }
 
   PlanResult plan(const PlanningScene& scene, const PlanQuery& query) override {
     PlanResult out;
     out.status = Status::kNoSolution;
-    if (!scene.model()) {
+    if (!learned_) {
       out.status = Status::kBadRequest;
       out.message = name() + " needs a trained model for the " + scene.robot().kind() + " robot";
       return out;
     }
+    if (&learned_->scene() != &scene) {
+      out.status = Status::kInternalError;
+      out.message = name() + " was given the learned context of another scene";
+      return out;
+    }
     const Config &start = query.start, &goal = query.goal;
     Timer t;
-    auto fn = scene.c2g_function(goal);
+    auto fn = learned_->function(goal);
     out.time_ms["network"] = t.ms();
     t.reset();
     Descent d = follow_gradient(*fn, scene, start, goal, settings_, query.stop);
@@ -199,8 +206,8 @@ class C2GPlanner : public Planner {
     t.reset();
     for (int keep = static_cast<int>(d.path.size()) - 1; keep >= 0 && !query.stop();
          keep = keep > 8 ? keep - 8 : keep - 1) {
-      PlanResult rest = lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false, query.stop,
-                                        settings_.repair);
+      PlanResult rest =
+          lazy_grid_astar(scene, d.path[static_cast<std::size_t>(keep)], goal, false, query.stop, settings_.repair);
       if (rest.status == Status::kTimeout) break;
       if (rest.status != Status::kOk) continue;
       out.trajectory.assign(d.path.begin(), d.path.begin() + keep);
@@ -243,14 +250,15 @@ class C2GPlanner : public Planner {
     out->time_ms["smooth"] = t.ms();
   }
 
+  const LearnedContext* learned_;
   bool repair_;
   C2GSettings settings_;
 };
 
 }  // namespace
 
-std::unique_ptr<Planner> make_c2g_planner(bool repair, C2GSettings settings) {
-  return std::make_unique<C2GPlanner>(repair, settings);
+std::unique_ptr<Planner> make_c2g_planner(const LearnedContext* learned, bool repair, C2GSettings settings) {
+  return std::make_unique<C2GPlanner>(learned, repair, settings);
 }
 
 }  // namespace c2g

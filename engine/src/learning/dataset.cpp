@@ -6,7 +6,6 @@
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/planning/planning_scene.hpp"
-#include "c2g/robot/arms.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
@@ -127,8 +126,7 @@ std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, d
 Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng) {
   ImageOptions io;
   io.mpp = 1.0 / opt.image_side;
-  const auto* arm = dynamic_cast<const Arm3*>(&robot);
-  if (!arm) {
+  if (!robot.has_table()) {
     const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng, opt.shapes);
     return workspace_from_gray(img, opt.image_side, opt.image_side, robot, io, "random");
   }
@@ -139,7 +137,7 @@ Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, s
   const auto heights = random_height_levels(robot, opt.image_side, opt.narrow_share, levels, rng, opt.shapes);
   Workspace ws;
   ws.description = "random boxes";
-  ws.origin = Eigen::Vector3d(0, 0, arm->table_z());
+  ws.origin = Eigen::Vector3d(0, 0, robot.table_z());
   ws.voxel = Eigen::Vector3d(io.mpp, io.mpp, kLayer);
   ws.size = Eigen::Vector3i(opt.image_side, opt.image_side, levels);
   ws.occupied.assign(static_cast<std::size_t>(opt.image_side) * opt.image_side * levels, 0);
@@ -164,7 +162,7 @@ CostField clearance_dijkstra(const CMap& m, std::size_t goal, double penalty) {
   return dijkstra_weighted(m, goal, &weight);
 }
 
-Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long component) {
+Config random_free_config(const PlanningScene& scene, std::mt19937_64& rng, long component) {
   const auto& lim = scene.robot().limits();
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   for (int attempt = 0; attempt < 200000; ++attempt) {
@@ -180,7 +178,7 @@ Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long compo
 }
 
 Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index,
-                   Workspace* workspace) {
+                   Workspace* workspace, CMapTables* tables) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(index >> 32)};
   std::mt19937_64 rng(seq);
@@ -189,7 +187,7 @@ Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint
   std::vector<std::size_t> free;
   for (int attempt = 0;; ++attempt) {
     Workspace ws = random_workspace(robot, opt, rng);
-    s.cmap = build_cmap_fast(robot, ws);
+    s.cmap = build_cmap_fast(robot, ws, tables);
     if (workspace) *workspace = std::move(ws);
     free.clear();
     for (std::size_t c = 0; c < s.cmap.total(); ++c)

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/progress.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
@@ -62,8 +63,8 @@ torch::Tensor batch_loss(HofNet& net, const Batch& b) {
 // Bounded queue fed by one producer thread.
 class SampleStream {
  public:
-  SampleStream(const RobotModel& robot, const TrainOptions& opt, int first_step)
-      : robot_(robot), opt_(opt), next_step_(first_step), worker_([this] { run(); }) {}
+  SampleStream(const RobotModel& robot, const TrainOptions& opt, int first_step, CMapTables* tables)
+      : robot_(robot), opt_(opt), tables_(tables), next_step_(first_step), worker_([this] { run(); }) {}
   ~SampleStream() {
     {
       std::lock_guard<std::mutex> l(mu_);
@@ -88,7 +89,7 @@ class SampleStream {
       const int step = next_step_++;
       for (int i = 0; i < opt_.batch; ++i) {
         const std::uint64_t index = opt_.overfit_one ? 0 : static_cast<std::uint64_t>(step) * opt_.batch + i;
-        batch.push_back(make_sample(robot_, opt_.data, opt_.seed, index));
+        batch.push_back(make_sample(robot_, opt_.data, opt_.seed, index, nullptr, tables_));
       }
       std::unique_lock<std::mutex> l(mu_);
       cv_.wait(l, [&] { return stop_ || queue_.size() < 4; });
@@ -99,6 +100,7 @@ class SampleStream {
   }
   const RobotModel& robot_;
   TrainOptions opt_;
+  CMapTables* tables_;
   int next_step_;
   std::mutex mu_;
   std::condition_variable cv_;
@@ -163,9 +165,10 @@ TrainReport train_hof(const TrainOptions& opt) {
     while (st >> split >> s >> l) (split == 't' ? report.train_curve : report.val_curve).push_back({s, l});
   }
   // Held-out validation batch (seed never used for training).
+  CMapTables tables;  // every sample shares one grid geometry: one table
   std::vector<Sample> val_samples;
   for (int i = 0; i < opt.val_samples; ++i) {
-    val_samples.push_back(make_sample(*robot, opt.data, opt.val_seed, static_cast<std::uint64_t>(i)));
+    val_samples.push_back(make_sample(*robot, opt.data, opt.val_seed, static_cast<std::uint64_t>(i), nullptr, &tables));
   }
   const Batch val = make_batch(spec, val_samples, opt.data.points);
   auto validate = [&] {
@@ -185,7 +188,7 @@ TrainReport train_hof(const TrainOptions& opt) {
     for (const auto& [s, l] : report.val_curve) st << "v " << s << " " << l << "\n";
   };
 
-  SampleStream stream(*robot, opt, start);
+  SampleStream stream(*robot, opt, start, &tables);
   Timer timer;
   Progress bar("train " + spec.robot_kind, static_cast<std::size_t>(opt.steps), opt.progress);
   double running = 0, wait_ms = 0, compute_ms = 0;  // where the time goes: waiting for data vs the network

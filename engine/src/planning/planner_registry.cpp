@@ -17,19 +17,19 @@ double Termination::seconds_left() const {
 const std::vector<PlannerInfo>& planner_table() {
   static const std::vector<PlannerInfo> table = {
       {"c2g", "learned cost-to-go descent, verified, repaired by A* (then RRT-Connect) where it stalls, shortcut",
-       [] { return make_c2g_planner(true); }},
+       [](const LearnedContext* l) { return make_c2g_planner(l, true); }},
       {"c2g-raw", "gradient following alone (every step checked); no_solution where it stalls",
-       [] { return make_c2g_planner(false); }},
+       [](const LearnedContext* l) { return make_c2g_planner(l, false); }},
       {"dijkstra", "full grid cost-to-go from the goal on the C-map, lazy edge checks",
-       [] { return make_grid_planner(GridSearch::kDijkstra); }},
+       [](const LearnedContext*) { return make_grid_planner(GridSearch::kDijkstra); }},
       {"astar", "grid A* on the C-map, lazy edge checks, shortcut",
-       [] { return make_grid_planner(GridSearch::kAStar); }},
+       [](const LearnedContext*) { return make_grid_planner(GridSearch::kAStar); }},
       {"astar-lazy", "grid A* with collision checks during the search (no C-map), the paper's A* baseline",
-       [] { return make_grid_planner(GridSearch::kAStarLazy); }},
+       [](const LearnedContext*) { return make_grid_planner(GridSearch::kAStarLazy); }},
       {"rrt", "OMPL RRT with the product's checker and OMPL's simplifier",
-       [] { return make_ompl_planner(SamplingPlanner::kRRT); }},
+       [](const LearnedContext*) { return make_ompl_planner(SamplingPlanner::kRRT); }},
       {"rrtconnect", "OMPL RRT-Connect with the product's checker and OMPL's simplifier",
-       [] { return make_ompl_planner(SamplingPlanner::kRRTConnect); }},
+       [](const LearnedContext*) { return make_ompl_planner(SamplingPlanner::kRRTConnect); }},
   };
   return table;
 }
@@ -40,9 +40,9 @@ std::vector<std::string> planner_names() {
   return names;
 }
 
-std::unique_ptr<Planner> make_planner(const std::string& name) {
+std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedContext* learned) {
   for (const auto& p : planner_table())
-    if (p.name == name) return p.make();
+    if (p.name == name) return p.make(learned);
   return nullptr;
 }
 

@@ -7,13 +7,19 @@
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
-#include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planners.hpp"
+#include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
 
-PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace ws)
-    : robot_(std::move(robot)), ws_(std::move(ws)), checker_(std::make_unique<CollisionChecker>(robot_, ws_)) {}
+PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace ws, std::shared_ptr<CMapTables> tables)
+    : robot_(std::move(robot)),
+      ws_(std::move(ws)),
+      checker_(std::make_unique<CollisionChecker>(robot_, ws_)),
+      tables_(std::move(tables)) {}
+
+PlanningScene::PlanningScene(PlacedWorkspace placed, std::shared_ptr<CMapTables> tables)
+    : PlanningScene(std::move(placed.robot), std::move(placed.workspace), std::move(tables)) {}
 
 void PlanningScene::build_cmap_locked() const {
   if (have_cmap_) return;
@@ -21,7 +27,7 @@ void PlanningScene::build_cmap_locked() const {
   // a 256^2 image, 11 s for an arm3 OctoMap crop of 553 k voxels at 1 cm, 60 s for a 3240^2 image). Past half a
   // million voxels one exact FCL check per C-map cell (0.3 s for arm3) is cheaper than tabulating.
   constexpr std::size_t kFastTableMaxVoxels = 1u << 19;
-  cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_)
+  cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_, tables_.get())
                                                      : build_cmap_reference(*robot_, *checker_);
   components_ = connected_components(cmap_);
   have_cmap_ = true;
@@ -54,87 +60,11 @@ const std::vector<int>& PlanningScene::proven_components() const {
   return proven_;
 }
 
-void PlanningScene::set_model(std::shared_ptr<const LearnedModel> model) {
-  std::lock_guard<std::mutex> lock(mu_);
-  model_ = std::move(model);
-  encoding_.reset();
-  functions_.clear();
-}
-
-std::shared_ptr<const LearnedModel> PlanningScene::model() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return model_;
-}
-
-std::shared_ptr<const WorkspaceEncoding> PlanningScene::encoding_locked() const {
-  build_cmap_locked();
-  if (!encoding_ && model_) encoding_ = model_->encode(cmap_);
-  return encoding_;
-}
-
-std::shared_ptr<const WorkspaceEncoding> PlanningScene::encoding() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return encoding_locked();
-}
-
-namespace {
-
-// Goal functions kept per scene: at least kGoalCacheMin, more while they fit in kGoalCacheBytes (a first-layer goal
-// costs 2.5 kB, a fully generated one 135 kB).
-constexpr std::size_t kGoalCacheMin = 16, kGoalCacheBytes = 4u << 20;
-
-}  // namespace
-
-long PlanningScene::find_goal_locked(const Config& goal) const {
-  for (std::size_t i = 0; i < functions_.size(); ++i)
-    if (functions_[i].first.size() == goal.size() && functions_[i].first == goal) return static_cast<long>(i);
-  return -1;
-}
-
-void PlanningScene::trim_goal_cache_locked(std::size_t at_least) const {
-  std::size_t bytes = 0, keep = 0;
-  while (keep < functions_.size() &&
-         (keep < at_least || bytes + functions_[keep].second->own_bytes() <= kGoalCacheBytes))
-    bytes += functions_[keep++].second->own_bytes();
-  functions_.resize(keep);
-}
-
-std::shared_ptr<const C2GFunction> PlanningScene::c2g_function(const Config& goal) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  auto enc = encoding_locked();
-  if (!enc) return nullptr;
-  if (const long i = find_goal_locked(goal); i >= 0) {
-    auto hit = functions_[static_cast<std::size_t>(i)];
-    functions_.erase(functions_.begin() + i);
-    functions_.insert(functions_.begin(), hit);
-    return hit.second;
-  }
-  auto fn = model_->function(*enc, goal);
-  functions_.insert(functions_.begin(), {goal, fn});
-  trim_goal_cache_locked(kGoalCacheMin);
-  return fn;
-}
-
-void PlanningScene::prefetch_goals(const std::vector<Config>& goals) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  auto enc = encoding_locked();
-  if (!enc || goals.empty()) return;
-  std::vector<Config> missing;
-  for (const auto& g : goals)
-    if (find_goal_locked(g) < 0) missing.push_back(g);
-  const auto fns = model_->functions(*enc, missing);
-  for (std::size_t k = 0; k < fns.size(); ++k) functions_.insert(functions_.begin(), {missing[k], fns[k]});
-  trim_goal_cache_locked(std::max(kGoalCacheMin, goals.size()));
-}
-
 std::size_t PlanningScene::memory_bytes() const {
   const CMap& m = cmap();
   std::lock_guard<std::mutex> lock(mu_);
   std::size_t bytes = ws_.occupied.size() + m.cells.size() + (components_.size() + proven_.size()) * sizeof(int);
-  bytes += checker_->memory_bytes();
-  if (encoding_) bytes += encoding_->memory_bytes();
-  for (const auto& f : functions_) bytes += f.second->own_bytes();
-  return bytes;
+  return bytes + checker_->memory_bytes();
 }
 
 long PlanningScene::snap_to_free_cell(const Config& q) const {
@@ -208,8 +138,8 @@ Status check_config(const RobotModel& robot, const Config& q, const char* what, 
 
 }  // namespace
 
-PlanResult PlanningScene::plan(const PlanRequest& req) const {
-  auto planner = make_planner(req.planner);
+PlanResult PlanningScene::plan(const PlanRequest& req, const LearnedContext* learned) const {
+  auto planner = make_planner(req.planner, learned);
   if (!planner) {
     std::string names;
     for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;

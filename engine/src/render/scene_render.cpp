@@ -8,6 +8,7 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 
 namespace c2g {
@@ -216,7 +217,7 @@ void draw_path_cmap(cv::Mat& img, const CMap& m, const Path& path, const Config&
 
 // Top view (x right, y up) or side view (x right, z up) of the workspace with capsules at poses along the path
 // (blue at the start to red at the goal), start and goal poses labelled at the tip of the last link.
-Cell workspace_cell(PlanningScene& scene, const Path& path, const Config& start, const Config& goal, bool side,
+Cell workspace_cell(const PlanningScene& scene, const Path& path, const Config& start, const Config& goal, bool side,
                     const std::string& title) {
   const Workspace& ws = scene.workspace();
   Eigen::Vector3d lo, hi;
@@ -326,8 +327,8 @@ void render_cmap_png(const std::string& path, const CMap& m, const std::string& 
   save(path, out);
 }
 
-void render_scene_png(const std::string& path, PlanningScene& scene, const Path& trajectory, const Config& goal_in,
-                      const Config& start_in) {
+void render_scene_png(const std::string& path, const PlanningScene& scene, const Path& trajectory,
+                      const Config& goal_in, const Config& start_in, const LearnedContext* learned) {
   const CMap& m = scene.cmap();
   const RobotModel& robot = scene.robot();
   const Config start = start_in.size() > 0 ? start_in : (trajectory.empty() ? Config() : trajectory.front());
@@ -353,7 +354,7 @@ void render_scene_png(const std::string& path, PlanningScene& scene, const Path&
     Cell c = make_cell(img, "Dijkstra cost-to-go" + over + ", path", ax, ay, true);
     colour_bar(c, lo, hi, "cost-to-go (rad)");
     cells.push_back(c.img);
-    if (auto fn = scene.model() ? scene.c2g_function(goal) : nullptr) {
+    if (auto fn = learned ? learned->function(goal) : nullptr) {
       std::vector<float> learned(m.total());
       for (std::size_t i = 0; i < m.total(); ++i) learned[i] = static_cast<float>(fn->value(m.center(i)));
       cv::Mat li = field_image(m, &learned, &lo, &hi);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace c2g {
 
@@ -43,6 +44,21 @@ PlanarArm::PlanarArm(Eigen::Vector2d base, std::vector<Link> links, std::vector<
     : base_(base), links_(std::move(links)) {
   limits_ = std::move(limits);
   cells_ = std::move(cells);
+}
+
+std::shared_ptr<const RobotModel> PlanarArm::at_base(const Eigen::Vector3d& b) const {
+  auto moved = std::make_shared<PlanarArm>(*this);
+  moved->base_ = b.head<2>();
+  return moved;
+}
+
+std::string PlanarArm::definition() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << kind() << " base " << base_.x() << ' ' << base_.y() << " links";
+  for (const auto& l : links_) s << ' ' << l.length << ' ' << l.radius;
+  s << ' ' << limits_definition();
+  return s.str();
 }
 
 std::vector<Capsule> PlanarArm::bodies(const Config& q) const {
@@ -101,6 +117,21 @@ Arm3::Arm3(Eigen::Vector3d base, Link column, std::vector<Link> links, double ta
     : base_(base), column_(column), links_(std::move(links)), table_z_(table_z) {
   limits_ = std::move(limits);
   cells_ = std::move(cells);
+}
+
+std::shared_ptr<const RobotModel> Arm3::at_base(const Eigen::Vector3d& b) const {
+  auto moved = std::make_shared<Arm3>(*this);
+  moved->base_ = b;
+  return moved;
+}
+
+std::string Arm3::definition() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << kind() << " base " << base_.transpose() << " column " << column_.length << ' ' << column_.radius << " links";
+  for (const auto& l : links_) s << ' ' << l.length << ' ' << l.radius;
+  s << " table " << table_z_ << ' ' << limits_definition();
+  return s.str();
 }
 
 std::vector<Capsule> Arm3::bodies(const Config& q) const {

@@ -1,5 +1,7 @@
 #include "c2g/robot/robot_model.hpp"
 
+#include <sstream>
+
 namespace c2g {
 
 std::vector<std::vector<double>> RobotModel::body_lever_arms() const {
@@ -9,6 +11,16 @@ std::vector<std::vector<double>> RobotModel::body_lever_arms() const {
 
 void RobotModel::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {
   for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = 0.0;
+}
+
+std::string RobotModel::limits_definition() const {
+  std::ostringstream s;
+  s.precision(17);
+  s << "limits";
+  for (const auto& l : limits_) s << ' ' << l.min << ' ' << l.max;
+  s << " cells";
+  for (int n : cells_) s << ' ' << n;
+  return s.str();
 }
 
 }  // namespace c2g

@@ -55,13 +55,25 @@ std::string guess_workspace_kind(const std::string& name) {
   return "image";
 }
 
-Workspace load_workspace(const std::vector<uint8_t>& bytes, RobotModel& robot, const WorkspaceSpec& spec) {
-  if (spec.has_base) robot.set_base(spec.base);
+std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> robot, const WorkspaceSpec& spec) {
+  return spec.has_base ? robot->at_base(spec.base) : robot;
+}
+
+PlacedWorkspace load_workspace(const std::vector<uint8_t>& bytes, std::shared_ptr<const RobotModel> robot,
+                               const WorkspaceSpec& spec) {
+  PlacedWorkspace out{place_robot(std::move(robot), spec), {}};
+  const RobotModel& placed = *out.robot;
   const std::string kind = spec.kind.empty() ? guess_workspace_kind(spec.name) : spec.kind;
-  if (kind == "image") return workspace_from_image(bytes, robot, spec.image, spec.name);
-  if (kind == "depth") return workspace_from_depth(bytes, robot, spec.depth, spec.name);
-  if (kind == "octomap") return workspace_from_octomap(bytes, robot, spec.name);
-  throw InputError("unknown workspace kind '" + kind + "' (image, depth or octomap)");
+  if (kind == "image") {
+    out.workspace = workspace_from_image(bytes, placed, spec.image, spec.name);
+  } else if (kind == "depth") {
+    out.workspace = workspace_from_depth(bytes, placed, spec.depth, spec.name);
+  } else if (kind == "octomap") {
+    out.workspace = workspace_from_octomap(bytes, placed, spec.name);
+  } else {
+    throw InputError("unknown workspace kind '" + kind + "' (image, depth or octomap)");
+  }
+  return out;
 }
 
 }  // namespace c2g

@@ -1,6 +1,11 @@
 #pragma once
 // Two C-map builders that must agree: the reference (FCL at every cell centre) and the fast table sweep.
+#include <cstddef>
+#include <list>
 #include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
 
 #include "c2g/cmap/cmap.hpp"
 #include "c2g/cmap/collision_checker.hpp"
@@ -42,9 +47,32 @@ class CMapTable {
   double build_ms_ = 0;
 };
 
-// Builds (and caches per robot + grid geometry, process-wide and on disk: cmap_table_cache.hpp) the table, then
-// sweeps. Thread-safe.
-CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws);
+// The key of a table: the robot's definition (RobotModel::definition(), base included) and the grid geometry.
+std::string cmap_table_key(const RobotModel& robot, const Workspace& grid);
+
+// The fast builder's tables kept in memory by key, the most recently used first, at most `max_tables` of them and
+// `max_bytes` in all (a table larger than that is used once and not kept); a table not in memory is read from the
+// disk cache (cmap_table_cache.hpp) or built and written there. An explicit object owned by whoever builds C-maps
+// (the service counts its bytes in its cache bound; the tool, training and the Python module hold one each).
+// Thread-safe.
+class CMapTables {
+ public:
+  explicit CMapTables(std::size_t max_bytes = std::size_t(1) << 30, std::size_t max_tables = 4);
+  std::shared_ptr<const CMapTable> table(const RobotModel& robot, const Workspace& grid);
+  std::size_t memory_bytes() const;
+  std::size_t size() const;
+
+ private:
+  void trim_locked();
+  const std::size_t max_bytes_, max_tables_;
+  mutable std::mutex mu_;
+  std::list<std::pair<std::string, std::shared_ptr<const CMapTable>>> tables_;  // most recent first
+  std::size_t bytes_ = 0;
+};
+
+// The table of `ws`'s robot and grid geometry (from `tables`, or, without, from the disk cache or built for this
+// call), then the sweep.
+CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables = nullptr);
 
 // Exact capsule vs axis-aligned box overlap (distance from segment to box <= radius).
 bool capsule_overlaps_box(const Capsule& c, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);

@@ -3,11 +3,11 @@
 // table of its robot and grid geometry instead of spending about 0.6 s building it.
 //
 // Folder: $C2G_CACHE_DIR, else $XDG_CACHE_HOME/c2g, else $HOME/.cache/c2g; C2G_CACHE_DIR=none turns the cache
-// off. One file per table, named by a hash of its key (the robot's geometry, limits and cell counts and the grid
-// geometry, see build_cmap_fast) with the whole key stored inside and compared on reading; a checksum covers the
-// file. Files are written whole and renamed into place, so concurrent processes never see a partial file; a file
-// that does not match or does not check is ignored (and replaced). The least recently used files go when the
-// folder's tables pass 1 GB.
+// off. One file per table, named by a hash of its key (cmap_table_key: the robot's definition, base included, and
+// the grid geometry) with the whole key stored inside and compared on reading; a checksum covers the file. The
+// in-memory tables are a CMapTables object of the caller's (cmap_builder.hpp). Files are written whole and renamed
+// into place, so concurrent processes never see a partial file; a file that does not match or does not check is
+// ignored (and replaced). The least recently used files go when the folder's tables pass 1 GB.
 //
 // kTableFormat below must change whenever CMapTable's construction changes, so that no process reads a table made
 // by an older builder.

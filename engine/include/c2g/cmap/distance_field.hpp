@@ -4,6 +4,7 @@
 // outside the grid). Distances are to the boxes themselves, not to their centres, so the bounds below lose nothing to
 // voxel size beyond the offset of a query point from its voxel's centre. Both fields are 1-Lipschitz.
 #include <Eigen/Core>
+#include <atomic>
 #include <mutex>
 #include <vector>
 
@@ -24,8 +25,10 @@ class DistanceField {
   // along.
   double spacing() const { return spacing_; }
   bool has_obstacles() const { return has_obstacles_; }
+  // Bytes held, the depth field included once it is built (safe while another thread builds it).
   std::size_t memory_bytes() const {
-    return (outside_.size() + inside_.size()) * sizeof(float) + grid_.occupied.size();
+    return outside_.capacity() * sizeof(float) + inside_bytes_.load(std::memory_order_acquire) +
+           grid_.occupied.capacity();
   }
 
  private:
@@ -37,6 +40,7 @@ class DistanceField {
   Workspace grid_;  // geometry and occupancy, kept for the lazily built depth field
   mutable std::once_flag inside_once_;
   mutable std::vector<float> inside_;  // distance from the centre to the nearest free point (0 for free voxels)
+  mutable std::atomic<std::size_t> inside_bytes_{0};  // set when inside_ is complete
   double spacing_ = 0;
   bool has_obstacles_ = false;
 };

@@ -47,11 +47,13 @@ CostField clearance_dijkstra(const CMap& cmap, std::size_t goal, double penalty)
 // A random collision-free configuration whose C-map cell lies in component `component` (-1: any); throws if none
 // is found. Used for benchmark and test queries.
 class PlanningScene;
-Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, long component = -1);
+Config random_free_config(const PlanningScene& scene, std::mt19937_64& rng, long component = -1);
 
 // Sample number `index` of the stream seeded by `seed`: the same (seed, index) always gives the same sample.
-// `workspace`, when given, receives the workspace the sample was drawn from.
+// `workspace`, when given, receives the workspace the sample was drawn from. `tables` keeps the C-map table that
+// every sample of the stream shares (cmap_builder.hpp; without it, each call reads it from the disk cache).
+class CMapTables;
 Sample make_sample(const RobotModel& robot, const DatasetOptions& opt, std::uint64_t seed, std::uint64_t index,
-                   Workspace* workspace = nullptr);
+                   Workspace* workspace = nullptr, CMapTables* tables = nullptr);
 
 }  // namespace c2g

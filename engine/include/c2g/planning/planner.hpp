@@ -16,6 +16,7 @@
 namespace c2g {
 
 class PlanningScene;
+class LearnedContext;  // learning/learned_context.hpp: the learned planners' state for one scene
 
 struct PlanOptions {
   double timeout_s = 5.0;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
@@ -71,11 +72,12 @@ class Planner {
 struct PlannerInfo {
   std::string name;
   std::string summary;
-  std::function<std::unique_ptr<Planner>()> make;
+  std::function<std::unique_ptr<Planner>(const LearnedContext*)> make;
 };
 const std::vector<PlannerInfo>& planner_table();
 std::vector<std::string> planner_names();
-// Creates the planner of that name with its default settings, or nullptr for an unknown name.
-std::unique_ptr<Planner> make_planner(const std::string& name);
+// Creates the planner of that name with its default settings, or nullptr for an unknown name. The learned planners
+// use `learned` (the context of the scene they will plan on, which must outlive them); the others ignore it.
+std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedContext* learned = nullptr);
 
 }  // namespace c2g

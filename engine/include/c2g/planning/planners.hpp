@@ -21,7 +21,8 @@ struct SamplingSettings {
 std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind, SamplingSettings settings = {});
 
 // Learned planner: gradient following of the model's cost-to-go; with `repair`, completed by lazy A* and, where the
-// grid has no path, by RRT-Connect within the deadline.
+// grid has no path, by RRT-Connect within the deadline. `learned` holds the model and the scene's encoding and goal
+// cache (it must outlive the planner); without one the planner answers bad_request.
 struct C2GSettings {
   double step_cells = 0.5;        // normalised descent step, in C-map cells (below the resolution the model learned)
   double max_step_cells = 4.0;    // steps grow up to this where the learned value keeps falling along them
@@ -31,7 +32,7 @@ struct C2GSettings {
   bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
   GridSettings repair;            // the lazy A* that completes a stalled descent
 };
-std::unique_ptr<Planner> make_c2g_planner(bool repair, C2GSettings settings = {});
+std::unique_ptr<Planner> make_c2g_planner(const LearnedContext* learned, bool repair, C2GSettings settings = {});
 
 // Grid A* between free cells of `scene`'s C-map whose straight edges are checked lazily: a path is searched,
 // its edges are verified, failing edges are removed and the search repeats. `from` and `to` are exact

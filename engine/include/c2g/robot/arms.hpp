@@ -19,7 +19,8 @@ class PlanarArm : public RobotModel {
   void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
   Eigen::Vector3d base() const override { return {base_.x(), base_.y(), 0.0}; }
-  void set_base(const Eigen::Vector3d& b) override { base_ = b.head<2>(); }
+  std::shared_ptr<const RobotModel> at_base(const Eigen::Vector3d& b) const override;
+  std::string definition() const override;
   const std::vector<Link>& links() const { return links_; }
 
  private:
@@ -45,7 +46,8 @@ class Arm3 : public RobotModel {
   void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
   Eigen::Vector3d base() const override { return base_; }
-  void set_base(const Eigen::Vector3d& b) override { base_ = b; }
+  std::shared_ptr<const RobotModel> at_base(const Eigen::Vector3d& b) const override;
+  std::string definition() const override;
   double table_z() const override { return table_z_; }
 
  private:

@@ -47,9 +47,13 @@ class RobotModel {
   virtual void internal_clearances(const std::vector<Capsule>& bodies, double* out) const;
   // Axis-aligned box that contains every body at every configuration (crop region for big workspaces).
   virtual void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const = 0;
-  // Base position; workspace sources may override it (robot standing elsewhere in a scan).
+  // Base position. Robots are immutable once loaded (scenes share them): a robot standing elsewhere, e.g. in a scan,
+  // is a copy made by at_base().
   virtual Eigen::Vector3d base() const = 0;
-  virtual void set_base(const Eigen::Vector3d& base) = 0;
+  virtual std::shared_ptr<const RobotModel> at_base(const Eigen::Vector3d& base) const = 0;
+  // Every parameter that shapes the bodies, the limits and the C-map grid, base included, as text: two robots with
+  // the same definition build the same C-maps (the key of the C-map table caches).
+  virtual std::string definition() const = 0;
   // Height of the table plane the robot stands on (metres), NaN for a robot without one. Workspace sources put
   // obstacles on it and do not count the table itself as one.
   virtual double table_z() const { return std::numeric_limits<double>::quiet_NaN(); }
@@ -59,6 +63,8 @@ class RobotModel {
   bool within_limits(const Config& q) const;
 
  protected:
+  // The limits and cell counts, for definition().
+  std::string limits_definition() const;
   std::vector<JointLimit> limits_;
   std::vector<int> cells_;
 };

@@ -60,6 +60,16 @@ struct WorkspaceSpec {
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  // robot base override
 };
 std::string guess_workspace_kind(const std::string& name);
-Workspace load_workspace(const std::vector<uint8_t>& bytes, RobotModel& robot, const WorkspaceSpec& spec);
+
+// The robot standing where `spec` puts it: a copy at spec.base when has_base, else `robot` itself (never changed).
+std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> robot, const WorkspaceSpec& spec);
+
+// A workspace and the robot placed in it: the base travels with the workspace into the scene.
+struct PlacedWorkspace {
+  std::shared_ptr<const RobotModel> robot;
+  Workspace workspace;
+};
+PlacedWorkspace load_workspace(const std::vector<uint8_t>& bytes, std::shared_ptr<const RobotModel> robot,
+                               const WorkspaceSpec& spec);
 
 }  // namespace c2g

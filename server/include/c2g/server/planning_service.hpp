@@ -18,6 +18,7 @@
 #include "c2g/server/workspace_cache.hpp"
 
 namespace c2g {
+class CMapTables;
 class LearnedModel;
 class RobotModel;
 }  // namespace c2g
@@ -25,7 +26,7 @@ class RobotModel;
 namespace c2g::server {
 
 struct ServiceOptions {
-  std::size_t cache_bytes = 512u << 20;      // bound of the workspace cache (C-maps, encodings, geometry)
+  std::size_t cache_bytes = 512u << 20;      // bound of everything workspaces cost (workspace_cache.hpp)
   std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
   std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
   bool allow_paths = false;                  // loads may name a server file under path_roots (path_policy.hpp)
@@ -125,6 +126,9 @@ class PlanningService {
   const ServiceOptions opt_;
   const std::string name_;
   WorkspaceCache cache_;
+  // The fast C-map builder's tables, shared by the scenes of one robot and grid geometry; at most half the cache
+  // bound, and counted in it.
+  std::shared_ptr<CMapTables> tables_;
   std::atomic<bool> shutting_down_{false};
 
   // Loads in flight by workspace id: later uploads of the same workspace wait for the first one's outcome.

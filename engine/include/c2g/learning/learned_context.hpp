@@ -1,0 +1,54 @@
+#pragma once
+// The learned planners' state for one scene: the model, the scene's workspace encoding (computed on first use) and
+// the generated cost-to-go functions of recent goals, bounded in bytes. It lives beside the scene, with whoever holds
+// the scene (the service's workspace entry, the tool, the Python Scene), and is handed to PlanningScene::plan(); the
+// scene itself stays a view of the workspace. Thread-safe: every method may be called from several threads at once.
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include "c2g/common/types.hpp"
+
+namespace c2g {
+
+class C2GFunction;
+class LearnedModel;
+class PlanningScene;
+class WorkspaceEncoding;
+
+class LearnedContext {
+ public:
+  // Goal functions kept: at least kMinGoals, more while they fit in kGoalBytes (a first-layer goal costs 2.5 kB, a
+  // fully generated one 135 kB).
+  static constexpr std::size_t kMinGoals = 16, kGoalBytes = 4u << 20;
+
+  LearnedContext(std::shared_ptr<const PlanningScene> scene, std::shared_ptr<const LearnedModel> model);
+  LearnedContext(const LearnedContext&) = delete;
+  LearnedContext& operator=(const LearnedContext&) = delete;
+
+  const PlanningScene& scene() const { return *scene_; }
+  const LearnedModel& model() const { return *model_; }
+  std::shared_ptr<const WorkspaceEncoding> encoding() const;
+  // The generated cost-to-go for a goal; recent goals are cached.
+  std::shared_ptr<const C2GFunction> function(const Config& goal) const;
+  // Generates the functions of many goals in one batch (one matrix product) into the cache (a multi-goal request).
+  void prefetch(const std::vector<Config>& goals) const;
+  // Bytes held: the encoding and the cached goal functions.
+  std::size_t memory_bytes() const;
+
+ private:
+  std::shared_ptr<const WorkspaceEncoding> encoding_locked() const;
+  long find_locked(const Config& goal) const;
+  // Drops the oldest goals beyond the byte bound, keeping at least `at_least`.
+  void trim_locked(std::size_t at_least) const;
+
+  const std::shared_ptr<const PlanningScene> scene_;
+  const std::shared_ptr<const LearnedModel> model_;
+  mutable std::mutex mu_;
+  mutable std::shared_ptr<const WorkspaceEncoding> encoding_;
+  mutable std::vector<std::pair<Config, std::shared_ptr<const C2GFunction>>> functions_;  // most recent first
+};
+
+}  // namespace c2g
