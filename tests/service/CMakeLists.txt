@@ -76,3 +76,12 @@ if(TARGET c2g)
   add_dependencies(service_cli_test c2g-server c2g)
   gtest_discover_tests(service_cli_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 endif()
+
+# A malformed request sample (fuzz/corpus/request/regress_bad_bool) is dropped; the server keeps serving.
+add_executable(malformed_sample_test malformed_sample_test.cpp)
+target_link_libraries(malformed_sample_test PRIVATE c2g_client c2g_protocol c2g_server_process GTest::gtest_main)
+target_compile_options(malformed_sample_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(malformed_sample_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                                         C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(malformed_sample_test c2g-server)
+gtest_discover_tests(malformed_sample_test PROPERTIES TIMEOUT 120 LABELS service DISCOVERY_TIMEOUT 30)
