@@ -102,6 +102,17 @@ struct Query {
 struct LearnedQuality {
   int raw_ok = 0, c2g_ok = 0, unrepaired = 0;
 };
+// `n` random queries whose start and goal share a component, from a generator seeded by `seed`.
+std::vector<Query> random_queries(PlanningScene& scene, int n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Query> out;
+  for (int k = 0; k < n; ++k) {
+    const Config start = test::random_free_config(scene, rng);
+    out.push_back({start, test::random_free_config(scene, rng, start)});
+  }
+  return out;
+}
+
 LearnedQuality learned_quality(const PlanningScene& scene, const LearnedContext& learned,
                                const std::vector<Query>& queries) {
   LearnedQuality out;
@@ -227,13 +238,7 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
     if (!model) continue;
     auto scene = test::random_scene(name, 77);
     const LearnedContext learned(scene, model);
-    std::mt19937_64 rng(10);
-    std::vector<Query> queries;
-    for (int k = 0; k < 10; ++k) {
-      const Config start = test::random_free_config(*scene, rng);
-      queries.push_back({start, test::random_free_config(*scene, rng, start)});
-    }
-    const LearnedQuality q = learned_quality(*scene, learned, queries);
+    const LearnedQuality q = learned_quality(*scene, learned, random_queries(*scene, 10, 10));
     std::printf("%s: c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", name.c_str(), q.c2g_ok, q.unrepaired, q.raw_ok);
     EXPECT_EQ(q.c2g_ok, 10) << name;
     // The shipped models reach about 96% with c2g-raw on held-out workspaces (models/*/MODEL_CARD.md).
@@ -305,13 +310,7 @@ TEST(ShippedModels, LearnedPlannerOnAnOctomapWorkspace) {
   EXPECT_GT(free_share, 0.3);
   EXPECT_LT(free_share, 0.95) << "the boxes should block part of the C-map";
   const LearnedContext learned(scene, model);
-  std::mt19937_64 qrng(22);
-  std::vector<Query> queries;
-  for (int k = 0; k < 10; ++k) {
-    const Config start = test::random_free_config(*scene, qrng);
-    queries.push_back({start, test::random_free_config(*scene, qrng, start)});
-  }
-  const LearnedQuality q = learned_quality(*scene, learned, queries);
+  const LearnedQuality q = learned_quality(*scene, learned, random_queries(*scene, 10, 22));
   std::printf("arm3 on an OctoMap (%.0f%% free): c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", 100 * free_share,
               q.c2g_ok, q.unrepaired, q.raw_ok);
   EXPECT_EQ(q.c2g_ok, 10);
