@@ -11,7 +11,8 @@
 # Exit status: 0 passed, 1 failed, 77 containers cannot run on this machine (the reason is printed; test.sh then
 # skips). Without a reachable registry the base images debian:12 and debian:12-slim are made from Debian packages
 # (mmdebstrap | podman import). Everything this run creates (containers, the image and its layers, base images it
-# made) is removed at the end, by name or id; C2G_KEEP_IMAGE=1 keeps the images for a faster second run.
+# made) is removed at the end, by name or id; C2G_KEEP_IMAGE=1 keeps the images for a faster second run, and
+# C2G_REUSE_IMAGE=1 with C2G_IMAGE naming a kept image skips the build.
 # Environment: C2G_BUILD_DIR (default build), C2G_IMAGE (default localhost/c2g:test-PID), CONTAINERS_CONF (default: one
 # written here: runtime runc, ulimits within this machine's hard limits; DESIGN.md section 4).
 set -euo pipefail
@@ -36,7 +37,7 @@ secs() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
 # --- Clean-up: only what this run created -------------------------------------------------------------------------
 containers=()
-made_images=() # ids
+made_images=() # ids or names, in the order made
 domain_fd=
 cleanup() {
   local c
@@ -47,10 +48,16 @@ cleanup() {
     fi
   done
   if [ "${C2G_KEEP_IMAGE:-0}" != 1 ] && ((${#made_images[@]})); then
-    # Newest first: children before their parents.
-    local i
-    for ((i = ${#made_images[@]} - 1; i >= 0; i--)); do
-      timeout 60 podman rmi -f "${made_images[i]}" >/dev/null 2>&1 || true
+    # Never forced: podman refuses an image that a container (another build's, say) uses or that has children, so
+    # a few passes remove children before their parents and leave everything else alone.
+    local pass img left=("${made_images[@]}") next
+    for pass in 1 2 3 4 5 6; do
+      next=()
+      for img in "${left[@]}"; do
+        timeout 60 podman rmi "$img" >/dev/null 2>&1 || ! podman image exists "$img" || next+=("$img")
+      done
+      left=("${next[@]}")
+      ((${#left[@]})) || break
     done
   fi
   rm -rf "$WORK"
@@ -104,13 +111,12 @@ timeout 60 podman info >"$WORK/info.log" 2>&1 || cannot "podman info failed: $(t
 # --- Base images ------------------------------------------------------------------------------------------------
 base_ok() { podman image exists docker.io/library/debian:12 && podman image exists docker.io/library/debian:12-slim; }
 if ! base_ok; then
-  before=$WORK/images.before
-  image_ids >"$before"
   if timeout 5 bash -c ': </dev/tcp/registry-1.docker.io/443' 2>/dev/null; then
     say "pulling debian:12 and debian:12-slim"
     for tag in 12 12-slim; do
-      podman image exists "docker.io/library/debian:$tag" ||
-        timeout 600 podman pull -q "docker.io/library/debian:$tag" >/dev/null || fail "podman pull debian:$tag"
+      podman image exists "docker.io/library/debian:$tag" && continue
+      timeout 600 podman pull -q "docker.io/library/debian:$tag" >/dev/null || fail "podman pull debian:$tag"
+      made_images+=("docker.io/library/debian:$tag")
     done
   else
     say "no registry reachable: making debian:12 (and debian:12-slim, the same image) from Debian packages"
@@ -121,10 +127,10 @@ if ! base_ok; then
       cannot "mmdebstrap failed: $(tail -n 3 "$WORK/mmdebstrap.log")"
     timeout 300 podman import -q "$WORK/rootfs.tar" docker.io/library/debian:12 >/dev/null || fail "podman import"
     timeout 60 podman tag docker.io/library/debian:12 docker.io/library/debian:12-slim
+    made_images+=(docker.io/library/debian:12 docker.io/library/debian:12-slim) # by name: one image, two tags
     rm -f "$WORK/rootfs.tar"
     say "base image made in $(secs "$t" "$(now)") s"
   fi
-  record_new_images "$before"
 fi
 timeout 120 podman run --rm --network host docker.io/library/debian:12 true >"$WORK/probe.log" 2>&1 ||
   cannot "podman run of debian:12 failed: $(tail -n 3 "$WORK/probe.log")"
@@ -132,18 +138,24 @@ timeout 120 podman run --rm --network host docker.io/library/debian:12 true >"$W
 # --- Image ------------------------------------------------------------------------------------------------------
 before=$WORK/images.before
 image_ids >"$before"
-say "building $IMAGE from docker/Dockerfile (podman build --format docker: the OCI format drops HEALTHCHECK)"
-t=$(now)
-timeout 3000 nice -n 10 podman build --format docker --network host --layers -f docker/Dockerfile -t "$IMAGE" . \
-  >"$WORK/build.log" 2>&1 || {
+if [ "${C2G_REUSE_IMAGE:-0}" = 1 ] && podman image exists "$IMAGE"; then
+  say "reusing $IMAGE (C2G_REUSE_IMAGE=1): not built"
+  BUILD_S="not built"
+else
+  say "building $IMAGE from docker/Dockerfile (podman build --format docker: the OCI format drops HEALTHCHECK)"
+  t=$(now)
+  timeout 3000 nice -n 10 podman build --format docker --network host --layers -f docker/Dockerfile -t "$IMAGE" . \
+    >"$WORK/build.log" 2>&1 || {
+    record_new_images "$before"
+    fail "podman build: $(tail -n 40 "$WORK/build.log")"
+  }
+  BUILD_S="$(secs "$t" "$(now)") s"
   record_new_images "$before"
-  fail "podman build: $(tail -n 40 "$WORK/build.log")"
-}
-BUILD_S=$(secs "$t" "$(now)")
-record_new_images "$before"
+  cached=$(grep -c 'Using cache' "$WORK/build.log" || true)
+  say "image built in $BUILD_S ($cached steps from the layer cache)"
+fi
 SIZE_MB=$(($(podman image inspect --format '{{.Size}}' "$IMAGE") / 1000000))
-cached=$(grep -c 'Using cache' "$WORK/build.log" || true)
-say "image built in $BUILD_S s ($cached steps from the layer cache); runtime image $SIZE_MB MB"
+say "runtime image $SIZE_MB MB"
 
 # --- Host side: the tool and the client library's example -------------------------------------------------------
 C2G=$BUILD_DIR/bin/c2g
@@ -155,10 +167,14 @@ say "building client/example (plan_remote) against the installed client library 
     nice -n 10 cmake --build "$WORK/example"
 } >"$WORK/example.log" 2>&1 || fail "client example build: $(tail -n 20 "$WORK/example.log")"
 PLAN_REMOTE=$WORK/example/plan_remote
-"$C2G" dataset --robot models/robots/planar2.yaml --out "$WORK/ws" --count 1 --seed 7 >/dev/null 2>&1 ||
-  fail "c2g dataset (the test workspace)"
-WS=$WORK/ws/ws0000.png
-[ -f "$WS" ] || fail "no workspace image $WS"
+# The test workspace: 1 m x 1 m (256 px), free but for one block that the test queries' paths bend around.
+WS=$WORK/block.pgm
+python3 - "$WS" <<'EOF' || fail "writing the test workspace"
+import sys
+w = h = 256
+rows = [bytes(0 if 100 <= y < 140 and 200 <= x < 230 else 255 for x in range(w)) for y in range(h)]
+open(sys.argv[1], "wb").write(b"P5\n%d %d\n255\n" % (w, h) + b"".join(rows))
+EOF
 
 # A DDS domain of our own: the service tests' lock files (/tmp/c2g-domain-N.lock), searched from the top, and no
 # participant of that domain bound on this machine.
@@ -227,7 +243,7 @@ timeout 120 podman run -d --name "$server" --network host --ipc host -e C2G_DOMA
 first_plan() {
   # plan_remote waits 10 s for a server and 30 s for the reply: it ends by itself (a killed participant would
   # leave its shared memory behind).
-  timeout 60 "$PLAN_REMOTE" planar2 "$WS" "1.57,0" "-1.57,0.5" c2g >"$WORK/plan1.log" 2>&1 && plan_ok "$WORK/plan1.log"
+  timeout 60 "$PLAN_REMOTE" planar2 "$WS" 1.57,0 -1.57,0.5 c2g >"$WORK/plan1.log" 2>&1 && plan_ok "$WORK/plan1.log"
 }
 wait_for 90 first_plan || fail "no ok, verified plan through the client library within 90 s: $(cat "$WORK/plan1.log")
 server: $(podman logs "$server" 2>&1 | tail -n 20)"
@@ -237,7 +253,7 @@ say "client library: $(cat "$WORK/plan1.log")"
 say "first plan from the host $FIRST_S s after podman run (its round trip $FIRST_RT ms)"
 
 timeout 60 "$C2G" plan --remote --connect-timeout 20 --robot models/robots/planar2.yaml --workspace "$WS" \
-  --start 0.5,1.0 --goal 2.5,-1.0 --planner c2g --json >"$WORK/plan2.json" 2>"$WORK/plan2.err" ||
+  --start 0.5,0.3 --goal -2.0,1.0 --planner c2g --json >"$WORK/plan2.json" 2>"$WORK/plan2.err" ||
   fail "c2g plan --remote: $(cat "$WORK/plan2.json" "$WORK/plan2.err")"
 summary=$(python3 - "$WORK/plan2.json" <<'EOF'
 import json, sys
@@ -265,12 +281,13 @@ timeout 120 podman run -d --name "$compose_server" --network host --ipc host -e 
   --config /etc/c2g/server.yaml >/dev/null 2>"$WORK/run-compose.log" ||
   fail "podman run $compose_server: $(cat "$WORK/run-compose.log")"
 timeout 180 podman run --no-healthcheck --name "$compose_demo" --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" \
-  "$IMAGE" /opt/c2g/share/c2g/demo.sh >"$WORK/demo.log" 2>&1 || fail "compose demo service: $(tail -n 20 "$WORK/demo.log")"
+  "$IMAGE" /opt/c2g/share/c2g/demo.sh >"$WORK/demo.log" 2>&1 ||
+  fail "compose demo service: $(tail -n 20 "$WORK/demo.log")"
 grep -Eq '^[1-3] of 3 demo motions planned' "$WORK/demo.log" || fail "compose demo: $(tail -n 20 "$WORK/demo.log")"
 grep -q '"verified":true' "$WORK/demo.log" || fail "compose demo: no verified plan: $(tail -n 20 "$WORK/demo.log")"
 say "compose demo: $(grep -E 'demo motions planned' "$WORK/demo.log")"
 wait_for 60 healthy "$compose_server" || fail "compose server: HEALTHCHECK did not report healthy within 60 s"
 stop_clean "$compose_server"
 
-say "PASSED: build $BUILD_S s, runtime image $SIZE_MB MB, first plan ${FIRST_S} s after podman run (round trip" \
+say "PASSED: build $BUILD_S, runtime image $SIZE_MB MB, first plan ${FIRST_S} s after podman run (round trip" \
   "$FIRST_RT ms)"
