@@ -23,6 +23,20 @@ using server::ServiceOptions;
 
 constexpr std::size_t kMiB = 1u << 20;
 
+// AddressSanitizer keeps freed memory in quarantine (256 MB by default) and maps shadow memory: resident memory then
+// says nothing about the bound, so only the accounting is checked there.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentMeaningful = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kResidentMeaningful = false;
+#else
+constexpr bool kResidentMeaningful = true;
+#endif
+#else
+constexpr bool kResidentMeaningful = true;
+#endif
+
 ServiceOptions options(std::size_t bound) {
   ServiceOptions o;
   o.robots_dir = C2G_SOURCE_DIR "/models/robots";
@@ -165,6 +179,7 @@ TEST(CacheBound, ResidentMemoryStaysWithinTheBoundPlusAMargin) {
   EXPECT_GT(st.evictions, 0u);
   EXPECT_GT(st.shared_bytes, 0u);
   EXPECT_LE(peak_accounted, kBound);
+  if (!kResidentMeaningful) GTEST_SKIP() << "resident memory under AddressSanitizer: not checked";
   EXPECT_LE(peak - baseline, kBound + kMargin);
 }
 
