@@ -50,6 +50,25 @@ target_compile_definitions(busy_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-s
 add_dependencies(busy_test c2g-server)
 gtest_discover_tests(busy_test PROPERTIES TIMEOUT 300 LABELS service DISCOVERY_TIMEOUT 30)
 
+# Per-client fairness of the work queues and shutdown of queued work, in this process (no DDS).
+add_executable(fairness_test fairness_test.cpp)
+target_include_directories(fairness_test PRIVATE ${PROJECT_SOURCE_DIR}/server/src)
+target_link_libraries(fairness_test PRIVATE c2g_server c2g_server_process c2g_client GTest::gtest_main)
+target_compile_options(fairness_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(fairness_test PRIVATE C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>")
+gtest_discover_tests(fairness_test PROPERTIES LABELS service DISCOVERY_TIMEOUT 30)
+
+# Load and faults: 16 clients x 50 requests (C2G_LOAD_REQUESTS for the long form), a server SIGKILLed and restarted
+# three times, two servers with one killed; no lost, crossed or wrongly answered reply.
+add_executable(load_fault_test load_fault_test.cpp)
+target_link_libraries(load_fault_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
+target_compile_options(load_fault_test PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(load_fault_test PRIVATE C2G_SERVER_BIN="$<TARGET_FILE:c2g-server>"
+                                                   C2G_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(load_fault_test c2g-server)
+gtest_discover_tests(load_fault_test PROPERTIES TIMEOUT 600 LABELS service DISCOVERY_TIMEOUT 30)
+
 # DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
 add_executable(security_test security_test.cpp)
 target_link_libraries(security_test PRIVATE c2g_client c2g_server_process GTest::gtest_main)
