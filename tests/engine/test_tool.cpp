@@ -124,8 +124,8 @@ TEST_F(Tool, HelpListsTheSubcommands) {
     }
   }
   std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench"};
-  // A build without the DDS service (C2G_BUILD_SERVICE=OFF) has no service sub-commands, a default build all three.
-  if (listed.count("serve")) expected.insert({"serve", "load", "bench-service"});
+  // A build without the DDS service (C2G_BUILD_SERVICE=OFF) has no service sub-commands, a default build all four.
+  if (listed.count("serve")) expected.insert({"serve", "load", "status", "bench-service"});
   EXPECT_EQ(listed, expected) << r.out;
 }
 
