@@ -282,9 +282,12 @@ TEST_F(Security, SnifferSeesAnUnsecuredExchange) {
   Client plain(options(""));
   ASSERT_TRUE(plain.connect(20.0)) << plain.last_error();
   EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
+  // Writers made on first use (the request writer, the per-client reply writer) may send before they matched the
+  // sniffer; a second exchange after a pause goes through writers that have.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_GE(sniffer.matched.load(), 2);
-  // Not necessarily all of them: a request writer made on first use may send before it matched the sniffer.
   EXPECT_GE(sniffer.requests.load(), 1);
   EXPECT_GE(sniffer.replies.load(), 1);
 }
