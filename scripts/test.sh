@@ -28,6 +28,21 @@ ls /dev/shm | sort >"$shm_before"
 
 status=0
 (cd build && ctest --output-on-failure -j"${C2G_TEST_JOBS:-2}" --timeout 900) || status=$?
+
+# The container test (scripts/test_container.sh: builds docker/Dockerfile with podman, about 15-30 min on 2 cores)
+# where containers can run; it exits 77, saying why, where they cannot. C2G_SKIP_CONTAINER=1 skips it.
+if [ "${C2G_SKIP_CONTAINER:-0}" = 1 ]; then
+  echo "test.sh: container test skipped (C2G_SKIP_CONTAINER=1)"
+else
+  container=0
+  bash scripts/test_container.sh || container=$?
+  if [ "$container" = 77 ]; then
+    echo "test.sh: container test not run: containers cannot run on this machine (the reason is above)"
+  elif [ "$container" != 0 ]; then
+    echo "test.sh: container test failed (exit $container)" >&2
+    status=1
+  fi
+fi
 left=$(shm_left_since "$shm_before")
 if [ -n "$left" ]; then
   echo "test.sh: the run left Fast DDS shared memory in /dev/shm (no live owner):" >&2
