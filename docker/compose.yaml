@@ -30,7 +30,7 @@ services:
     ipc: host
     environment:
       C2G_DOMAIN_ID: "${C2G_DOMAIN_ID:-0}"
-    # Makes a random workspace, uploads it to the server and plans on it there (waits up to 30 s for the server).
+    # Writes a workspace with one block, uploads it to the server and plans on it there (waits up to 30 s for the server).
     command: ["/opt/c2g/share/c2g/demo.sh"]
 
   discovery:

@@ -283,7 +283,7 @@ timeout 120 podman run -d --name "$compose_server" --network host --ipc host -e 
 timeout 180 podman run --no-healthcheck --name "$compose_demo" --network host --ipc host -e C2G_DOMAIN_ID="$DOMAIN" \
   "$IMAGE" /opt/c2g/share/c2g/demo.sh >"$WORK/demo.log" 2>&1 ||
   fail "compose demo service: $(tail -n 20 "$WORK/demo.log")"
-grep -Eq '^[1-3] of 3 demo motions planned' "$WORK/demo.log" || fail "compose demo: $(tail -n 20 "$WORK/demo.log")"
+grep -q "^3 of 3 demo motions planned" "$WORK/demo.log" || fail "compose demo: $(tail -n 20 "$WORK/demo.log")"
 grep -q '"verified":true' "$WORK/demo.log" || fail "compose demo: no verified plan: $(tail -n 20 "$WORK/demo.log")"
 say "compose demo: $(grep -E 'demo motions planned' "$WORK/demo.log")"
 wait_for 60 healthy "$compose_server" || fail "compose server: HEALTHCHECK did not report healthy within 60 s"
