@@ -57,6 +57,7 @@ for h in "${harnesses[@]}"; do
     -artifact_prefix="$findings/$h-" ${C2G_FUZZ_FLAGS:-} "$work" "fuzz/corpus/$h" >"$log" 2>&1 || rc=$?
   last=$(grep -aE '^#[0-9]+' "$log" | tail -1 || true)
   execs=$(grep -aE '^stat::number_of_executed_units' "$log" | awk '{print $2}' | tail -1 || true)
+  [[ -n $execs ]] || execs=$(sed -E 's/^#([0-9]+).*/\1/' <<<"$last")  # fork mode prints no final stats
   echo "  $h: ${execs:-?} executions; last status: ${last:-none}"
   if ((rc != 0)); then
     echo "fuzz.sh: $h FAILED (exit $rc); log $log, input in $findings/:" >&2

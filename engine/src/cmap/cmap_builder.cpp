@@ -78,8 +78,11 @@ void rasterize_capsule(const Capsule& c, const Eigen::Vector3d& origin, const Ei
   const Eigen::Vector3d lo = c.a.cwiseMin(c.b).array() - c.radius, hi = c.a.cwiseMax(c.b).array() + c.radius;
   int from[3], to[3], block[3];
   for (int k = 0; k < 3; ++k) {
-    from[k] = std::max(0, static_cast<int>(std::floor((lo[k] - origin[k]) / voxel[k])));
-    to[k] = std::min(size[k], static_cast<int>(std::floor((hi[k] - origin[k]) / voxel[k])) + 1);
+    // Clamped to the grid as doubles before the cast: with voxels of 1e-300 m (a request's mpp may be any positive
+    // number) the quotients overflow int.
+    const double n = size[k];
+    from[k] = static_cast<int>(std::clamp(std::floor((lo[k] - origin[k]) / voxel[k]), 0.0, n));
+    to[k] = static_cast<int>(std::clamp(std::floor((hi[k] - origin[k]) / voxel[k]) + 1, 0.0, n));
     if (from[k] >= to[k]) return;
     block[k] = std::min(4, to[k] - from[k]);
   }

@@ -72,6 +72,7 @@ class Reader {
  public:
   Reader(const char* data, std::size_t size) : p_(data), end_(data + size) {}
   bool raw(void* dst, std::size_t n) {
+    if (n == 0) return true;  // an empty vector's data() may be null, which memcpy must not get
     if (static_cast<std::size_t>(end_ - p_) < n) return false;
     std::memcpy(dst, p_, n);
     p_ += n;
