@@ -17,7 +17,9 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEB
 cmake --build build-asan -j"${C2G_BUILD_JOBS:-2}"
 
 supp=$PWD/scripts/sanitizers
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_odr_violation=0:strict_string_checks=1}
+# new_delete_type_mismatch=0: Fast DDS 2.9 itself deletes an RTPSReader member through a type of another size
+# (RTPSReader::~RTPSReader, seen in every test that deletes a participant with readers); not our code.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_odr_violation=0:strict_string_checks=1:new_delete_type_mismatch=0}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$supp/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp}
 export C2G_CACHE_DIR=none
