@@ -39,6 +39,10 @@ std::size_t entry_bytes(const CachedWorkspace& e) {
   return e.scene->memory_bytes() + (e.learned ? e.learned->memory_bytes() : 0);
 }
 
+void log_evicted(const std::vector<std::string>& ids) {
+  for (const auto& id : ids) spdlog::info("cache: evicted {}", id);
+}
+
 }  // namespace
 
 // The outcome of one load, shared with the concurrent requests for the same workspace.
@@ -199,8 +203,8 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
     e->description = spec.kind + " " + spec.name;
     e->scene = scene;
     e->bytes = entry_bytes(*e);
-    for (const auto& ev : cache_.put(e)) spdlog::info("cache: evicted {}", ev);
-    for (const auto& ev : cache_.set_shared_bytes(tables_->memory_bytes(), id)) spdlog::info("cache: evicted {}", ev);
+    log_evicted(cache_.put(e));
+    log_evicted(cache_.set_shared_bytes(tables_->memory_bytes(), id));
     *entry = e;
     out.status = Status::kOk;
     spdlog::info("loaded {} ({}, robot {}, {} bytes in, {:.1f} MB cached) in {:.1f} ms", id, e->description, robot_name,
@@ -312,9 +316,7 @@ PlanOutcome PlanningService::finish_plan(PlanBatch& b) {
   }
   out.results = std::move(b.results);
   // Planning may have computed an encoding, goal functions or the depth field of a proof: keep the bound honest.
-  for (const auto& ev : cache_.resize(b.entry->id, entry_bytes(*b.entry))) {
-    spdlog::info("cache: evicted {}", ev);
-  }
+  log_evicted(cache_.resize(b.entry->id, entry_bytes(*b.entry)));
   if (failed == 1 && out.results.size() == 1) {
     out.message = first_message;
   } else if (failed > 0) {
