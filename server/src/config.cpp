@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "c2g/server/path_policy.hpp"
 
@@ -16,6 +19,15 @@ void get(const YAML::Node& n, const char* key, T* out, const std::string& prefix
     *out = n[key].as<T>();
   } catch (const YAML::Exception& e) {
     throw std::runtime_error("config key " + prefix + key + ": " + e.what());
+  }
+}
+// A request's budgets: finite and positive (an infinite or zero bound would not bound anything or refuse all work).
+void check_timeouts(const ServerConfig& cfg) {
+  for (const auto& [name, v] : {std::pair<const char*, double>{"default_timeout_s", cfg.default_timeout_s},
+                                {"max_timeout_s", cfg.max_timeout_s}}) {
+    if (!std::isfinite(v) || v <= 0 || v > 1e6)
+      throw std::runtime_error(std::string("config: ") + name + " must be a number of seconds in (0, 1e6], not " +
+                               std::to_string(v));
   }
 }
 }  // namespace
@@ -55,6 +67,7 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(d, "socket_buffer_bytes", &cfg->dds.socket_buffer_bytes, "dds.");
   get(d, "security_dir", &cfg->dds.security_dir, "dds.");
   if (cfg->workers < 0 || cfg->load_workers < 1) throw std::runtime_error("config: workers >= 0, load_workers >= 1");
+  check_timeouts(*cfg);
 }
 
 void ServerFlags::add_to(CLI::App& app) {
@@ -77,6 +90,9 @@ void ServerFlags::add_to(CLI::App& app) {
                  "accept loads that name a server-side file under a --path-root (true/false; default false)");
   app.add_option("--path-root", v_.path_roots, "folder that path loads may read (repeatable)");
   app.add_option("--default-planner", v_.default_planner, "planner for requests that name none");
+  app.add_option("--default-timeout", v_.default_timeout_s, "planner seconds per goal when a request gives none");
+  app.add_option("--max-timeout", v_.max_timeout_s,
+                 "seconds a request may take from its arrival, all its goals together (also caps its timeout_s)");
   app.add_option("--status-period", v_.status_period_s, "seconds between status messages");
   app.add_option("--log-level", v_.log_level, "trace, debug, info, warn, error");
   app.add_option("--dds-profile", v_.dds.profile_file,
@@ -101,10 +117,13 @@ ServerConfig ServerFlags::apply() const {
   if (given("--allow-paths")) cfg.allow_paths = v_.allow_paths;
   if (given("--path-root")) cfg.path_roots = v_.path_roots;
   if (given("--default-planner")) cfg.default_planner = v_.default_planner;
+  if (given("--default-timeout")) cfg.default_timeout_s = v_.default_timeout_s;
+  if (given("--max-timeout")) cfg.max_timeout_s = v_.max_timeout_s;
   if (given("--status-period")) cfg.status_period_s = v_.status_period_s;
   if (given("--log-level")) cfg.log_level = v_.log_level;
   if (given("--dds-profile")) cfg.dds.profile_file = v_.dds.profile_file;
   if (given("--security")) cfg.dds.security_dir = v_.dds.security_dir;
+  check_timeouts(cfg);
   if (cfg.allow_paths) {
     if (cfg.path_roots.empty()) throw std::runtime_error("allow_paths is on but no path_roots (--path-root) are given");
     canonical_roots(cfg.path_roots);  // each must exist

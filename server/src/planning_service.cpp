@@ -262,6 +262,10 @@ std::shared_ptr<PlanBatch> PlanningService::prepare_plan(const GoalsQuery& q, Pl
   pr.options.smooth = q.smooth;
   pr.options.seed = q.seed;
   pr.options.cancel = &shutting_down_;
+  // max_timeout_s bounds the whole request from its arrival (queueing and all its goals), not only each goal.
+  pr.options.stop_by =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(opt_.max_timeout_s));
   b->goals = q.goals;
   b->results.resize(q.goals.size());
   return b;
@@ -285,19 +289,36 @@ void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t en
       refuse_goals(b, i, end);
       return;
     }
+    if (std::chrono::steady_clock::now() >= pr.options.stop_by) {
+      answer_unplanned(b, i, end, Status::kTimeout, request_budget() + ", ran out before this goal was planned");
+      return;
+    }
     pr.goal = b.goals[i];
     PlanResult res = b.entry->scene->plan(pr, b.entry->learned.get());
     if (res.planner.empty()) res.planner = pr.planner;
+    if (res.status == Status::kTimeout && std::chrono::steady_clock::now() >= pr.options.stop_by)
+      res.message += " (" + request_budget() + " ran out)";
     b.results[i] = std::move(res);
   }
 }
 
+std::string PlanningService::request_budget() const {
+  std::ostringstream os;
+  os << "the request's budget, max_timeout_s = " << opt_.max_timeout_s << " s for all its goals";
+  return os.str();
+}
+
 void PlanningService::refuse_goals(PlanBatch& b, std::size_t begin, std::size_t end) {
+  answer_unplanned(b, begin, end, Status::kInternalError, "server " + name_ + " is shutting down: goal not planned");
+}
+
+void PlanningService::answer_unplanned(PlanBatch& b, std::size_t begin, std::size_t end, Status status,
+                                       const std::string& message) {
   for (std::size_t i = begin; i < std::min(end, b.results.size()); ++i) {
     PlanResult& res = b.results[i];
     res = PlanResult{};
-    res.status = Status::kInternalError;
-    res.message = "server " + name_ + " is shutting down: goal not planned";
+    res.status = status;
+    res.message = message;
     res.planner = b.request.planner;
   }
 }

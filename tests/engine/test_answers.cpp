@@ -3,6 +3,8 @@
 // verification catching a colliding planner path, and a deadline that every planner honours.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <random>
 
 #include "c2g/learning/learned_context.hpp"
@@ -145,6 +147,31 @@ TEST(Deadline, EveryPlannerStopsWithTimeout) {
   PlanRequest req = request(s, g, "rrtconnect", 30);
   req.options.cancel = &cancel;
   EXPECT_EQ(scene->plan(req).status, Status::kTimeout);
+  // So does a shared absolute stop that has passed (a service request's budget), whatever timeout_s says.
+  for (const auto& name : planner_names()) {
+    req = request(s, g, name, 30);
+    req.options.stop_by = std::chrono::steady_clock::now();
+    const PlanResult r = scene->plan(req, &learned);
+    EXPECT_EQ(r.status, Status::kTimeout) << name << ": " << to_string(r.status) << " " << r.message;
+  }
+}
+
+// A call stops at the earlier of its own timeout_s and the shared stop_by.
+TEST(Deadline, TerminationTakesTheEarlierOfTimeoutAndStopBy) {
+  PlanOptions o;
+  o.timeout_s = 100;
+  o.stop_by = std::chrono::steady_clock::now() + std::chrono::seconds(1000);
+  EXPECT_GT(Termination(o).seconds_left(), 99.0);
+  EXPECT_LE(Termination(o).seconds_left(), 100.0);
+  o.stop_by = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  EXPECT_LE(Termination(o).seconds_left(), 10.0);
+  EXPECT_GT(Termination(o).seconds_left(), 5.0);
+  o.timeout_s = 0;  // no own budget: stop_by alone
+  EXPECT_LE(Termination(o).seconds_left(), 10.0);
+  EXPECT_FALSE(Termination(o)());
+  o.stop_by = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_TRUE(Termination(o)());
+  EXPECT_EQ(Termination(o).seconds_left(), 0.0);
 }
 
 }  // namespace

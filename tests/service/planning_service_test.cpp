@@ -210,6 +210,34 @@ TEST(PlanningService, PlanRequestsAreCheckedAndSummarised) {
   EXPECT_EQ(svc.plan(q).status, Status::kBadRequest);
 }
 
+// max_timeout_s bounds a request from its arrival, all goals together, whatever timeout_s per goal it asks for.
+TEST(PlanningService, MaxTimeoutBoundsTheWholeRequest) {
+  ServiceOptions o = options();
+  o.max_timeout_s = 1e-9;  // spent before the first goal can start
+  PlanningService spent(o, "unit");
+  auto ws = spent.load(box_upload());
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  GoalsQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0), q2(-kPi / 2, 0), q2(2.0, -1.0)});
+  q.timeout_s = 30;
+  auto r = spent.plan(q);
+  ASSERT_EQ(r.results.size(), 3u);
+  EXPECT_EQ(r.status, Status::kTimeout);
+  for (const auto& res : r.results) {
+    EXPECT_EQ(res.status, Status::kTimeout);
+    EXPECT_NE(res.message.find("max_timeout_s"), std::string::npos) << res.message;
+    EXPECT_TRUE(res.trajectory.empty());
+  }
+  // The same request within a budget it does not exhaust: planned.
+  o.max_timeout_s = 60;
+  PlanningService enough(o, "unit");
+  ws = enough.load(box_upload());
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  q.workspace_id = ws.workspace_id;
+  r = enough.plan(q);
+  ASSERT_EQ(r.results.size(), 3u);
+  for (const auto& res : r.results) EXPECT_EQ(res.status, Status::kOk) << res.message;
+}
+
 TEST(PlanningService, CacheBoundEvictsTheLeastRecent) {
   ServiceOptions o = options();
   o.cache_bytes = 1;  // every workspace is larger: only the last one loaded stays

@@ -1,6 +1,7 @@
 // Unit tests of the service pieces that need no DDS traffic: cache, ids, routing, status names, config.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -148,6 +149,37 @@ TEST(ServerConfig, FlagsOverrideFile) {
   auto cfg = flags.apply();
   EXPECT_EQ(cfg.id, "alpha");
   EXPECT_EQ(cfg.workers, 5);
+  std::remove(path.c_str());
+}
+
+// A request's budgets must bound something: zero, negative, infinite or NaN seconds are refused, naming the key.
+TEST(ServerConfig, TimeoutsArePositiveFiniteSeconds) {
+  auto apply = [](std::vector<std::string> args) {
+    CLI::App app;
+    server::ServerFlags flags;
+    flags.add_to(app);
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+    return flags.apply();
+  };
+  const auto cfg = apply({"--max-timeout", "2.5", "--default-timeout", "0.5"});
+  EXPECT_DOUBLE_EQ(cfg.max_timeout_s, 2.5);
+  EXPECT_DOUBLE_EQ(cfg.default_timeout_s, 0.5);
+  for (const char* bad : {"0", "-1", "inf", "nan"}) {
+    try {
+      apply({"--max-timeout", bad});
+      ADD_FAILURE() << "max_timeout_s " << bad << " accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("max_timeout_s"), std::string::npos) << e.what();
+    }
+  }
+  std::string path = "/tmp/c2g-config-timeout-" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << "server:\n  default_timeout_s: 0\n";
+  }
+  server::ServerConfig file_cfg;
+  EXPECT_THROW(server::load_config_file(path, &file_cfg), std::runtime_error);
   std::remove(path.c_str());
 }
 

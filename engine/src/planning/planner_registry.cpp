@@ -3,10 +3,11 @@
 
 namespace c2g {
 
-Termination::Termination(const PlanOptions& opt) : cancel_(opt.cancel) {
+Termination::Termination(const PlanOptions& opt) : deadline_(opt.stop_by), cancel_(opt.cancel) {
   if (opt.timeout_s > 0 && opt.timeout_s < 1e6)
-    deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                       std::chrono::duration<double>(opt.timeout_s));
+    deadline_ = std::min(
+        deadline_, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(opt.timeout_s)));
 }
 
 double Termination::seconds_left() const {

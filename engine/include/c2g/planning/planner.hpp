@@ -23,9 +23,13 @@ struct PlanOptions {
   bool smooth = true;      // verified shortcutting of grid and c2g paths
   unsigned seed = 1;       // sampling planners
   const std::atomic<bool>* cancel = nullptr;  // raised by the owner (service shutdown): stop with `timeout`
+  // An absolute stop shared by several calls (a service request's whole budget over all its goals): the call stops
+  // at the earlier of this and `timeout_s` from its start.
+  std::chrono::steady_clock::time_point stop_by = std::chrono::steady_clock::time_point::max();
 };
 
-// When a planner must stop: the deadline of the request, or its owner's cancel flag (OMPL's termination condition).
+// When a planner must stop: the call's deadline (timeout_s, stop_by) or its owner's cancel flag (OMPL's termination
+// condition).
 class Termination {
  public:
   Termination() = default;  // never

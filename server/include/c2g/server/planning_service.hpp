@@ -33,7 +33,7 @@ struct ServiceOptions {
   std::vector<std::string> path_roots;       // the folders such loads may read from
   std::string default_planner = "astar";     // for requests that name none
   double default_timeout_s = 5.0;            // planner budget when the request gives none
-  double max_timeout_s = 60.0;               // upper bound of a request's planner budget
+  double max_timeout_s = 60.0;               // bound of a request's time from arrival, all its goals together
 };
 
 struct LoadOutcome {
@@ -98,6 +98,7 @@ class PlanningService {
   void plan_goals(PlanBatch& b, std::size_t begin, std::size_t end);
   // Goals [begin, end) answered "shutting down" without planning (work cancelled at shutdown).
   void refuse_goals(PlanBatch& b, std::size_t begin, std::size_t end);
+
   // The outcome: ok when every goal was planned, else the first failing goal's status and a summary.
   PlanOutcome finish_plan(PlanBatch& b);
   CMapOutcome cmap(const std::string& workspace_id);
@@ -114,6 +115,9 @@ class PlanningService {
   const ServiceOptions& options() const { return opt_; }
 
  private:
+  // Goals [begin, end) answered `status` without planning (shutdown, or the request's max_timeout_s passed).
+  void answer_unplanned(PlanBatch& b, std::size_t begin, std::size_t end, Status status, const std::string& message);
+  std::string request_budget() const;  // "the request's budget, max_timeout_s = ..." for messages
   struct Loaded;
   std::string robot_text(const std::string& name);
   std::string own_robot_name(const std::string& text);
