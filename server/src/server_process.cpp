@@ -28,7 +28,7 @@ int pick_free_domain() {
     for (int attempt = 0; attempt < 1000; ++attempt) {
       const int d = static_cast<int>(1 + rng() % 200);
       const std::string lock = "/tmp/c2g-domain-" + std::to_string(d) + ".lock";
-      const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0666);
+      const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
       if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) return d;  // fd stays open: the lock is ours
       if (fd >= 0) ::close(fd);
     }
@@ -54,6 +54,10 @@ bool ServerProcess::start(std::string* error) {
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  // Nothing else of ours goes to the child. Fast DDS opens its /dev/shm lock files (<port or segment>_el) without
+  // O_CLOEXEC, and a child that inherits them shares their flocks: while it lives, the parent's ports and segments
+  // look alive to everyone, and /proc/<child>/fd names them as the child's (docs/reliability.md, shared memory).
+  posix_spawn_file_actions_addclosefrom_np(&fa, 3);
   const int rc = posix_spawn(&pid_, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) {

@@ -315,9 +315,10 @@ void report(const std::string& text) {
 const int kClients = env_int("C2G_LOAD_CLIENTS", 16);
 const int kRequests = env_int("C2G_LOAD_REQUESTS", 50);
 
-// UDP on loopback only (C2G_DDS_SHM=0, inherited by the servers): with Fast DDS 2.9's shared memory, the third
-// server after two SIGKILLs got no request from the clients that had sent to the dead ones (docs/reliability.md).
-// C2G_LOAD_SHM=1 runs with shared memory.
+// UDP on loopback only (C2G_DDS_SHM=0, inherited by the servers): with Fast DDS 2.9.1's shared memory, a server
+// SIGKILLed while its listener was processing a message is never seen as dead by the clients' port watchdog, so
+// they keep writing to its old port, and the next server that takes the same port number gets nothing from them
+// (3 of 9 runs of the short form, 2026-12-17; docs/reliability.md). C2G_LOAD_SHM=1 runs with shared memory.
 void udp_unless_asked() {
   if (env_int("C2G_LOAD_SHM", 0) == 0) ::setenv("C2G_DDS_SHM", "0", 1);
 }

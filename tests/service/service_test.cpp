@@ -513,6 +513,43 @@ TEST(ServiceRestart, ServerKilledAndRestartedWhileClientWaits) {
   EXPECT_EQ(r.results.at(0).trajectory.back(), (std::vector<double>{kPi, 0}));
 }
 
+// Two SIGKILLs while a client lives, with the server restarted each time (a supervisor's restart). The second
+// server is spawned while the client's participant exists: it must not inherit the client's Fast DDS lock files.
+// It did (Fast DDS opens them without O_CLOEXEC), so its /proc/<pid>/fd named the client's segment and port as its
+// own, the clean-up after its SIGKILL removed them, and the third server could neither read the client's requests
+// (its segment was gone) nor reach its port (docs/reliability.md, shared memory).
+TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
+  const std::vector<std::string> args = {"--status-period", "0.2"};
+  auto server = std::make_unique<ServerProcess>(args);
+  server->start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  auto ws = client.load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  const auto client_files = fastdds_shm_files(::getpid());
+  ASSERT_FALSE(client_files.empty()) << "no shared memory in this process (C2G_DDS_SHM=0?)";
+  std::set<std::string> seen_servers = {ws.server_id};
+  for (int restart = 1; restart <= 2; ++restart) {
+    server->kill(SIGKILL);
+    server = std::make_unique<ServerProcess>(args);
+    server->start();
+    const std::set<std::string> own(client_files.begin(), client_files.end());
+    for (const auto& fd : fastdds_lock_fds(server->pid())) {
+      const std::string target = fd.substr(fd.find(' ') + 1);
+      EXPECT_EQ(own.count(target), 0u) << "restart " << restart << ": the server inherited " << fd;
+    }
+    PlanParams p;
+    p.call_timeout_s = 20;
+    auto r = client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, p);
+    ASSERT_EQ(r.status, S::STATUS_OK) << "restart " << restart << ": " << r.message << "\n" << server->log();
+    EXPECT_TRUE(r.reloaded);  // a new server: the client re-sent its workspace
+    EXPECT_TRUE(seen_servers.insert(r.server_id).second) << r.server_id;
+    EXPECT_EQ(r.results.at(0).trajectory.back(), (std::vector<double>{kPi, 0}));
+    // The clean-up after the kill removed only the dead server's files.
+    for (const auto& f : client_files) EXPECT_TRUE(std::filesystem::exists(f)) << f << " (restart " << restart << ")";
+  }
+}
+
 TEST(ServiceShutdown, SigtermStopsCleanlyAndClientsNotice) {
   ServerProcess server({"--status-period", "0.2"});
   server.start();

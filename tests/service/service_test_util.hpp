@@ -3,15 +3,19 @@
 // shortcut; c2g/server/server_process.hpp, shared with `c2g bench-service`), a per-test DDS domain, and generated
 // workspace images.
 #include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -34,14 +38,15 @@ inline int test_domain() { return server::pick_free_domain(); }
 
 // Fast DDS shared memory in /dev/shm: each participant owns a segment fastrtps_<hex> (32 MB by default) and its
 // listening ports fastrtps_port<N> (52 kB, with sem.fastrtps_port<N>_mutex), each with a lock file <name>_el that it
-// keeps open while the participant lives. A deleted participant removes its segment; a port file is removed by the
-// last participant that closes it (senders open the ports they send to). A process killed with SIGKILL closes
-// nothing: its segment and ports stay, and so do the ports it sent to.
+// keeps open and flock()ed while the participant lives. A deleted participant removes its segment; a port file is
+// removed by the last participant that closes it (senders open the ports they send to). A process killed with
+// SIGKILL closes nothing: its segment and ports stay, and so do the ports it sent to.
 
-// The files process `pid` owns (from the lock files in /proc/<pid>/fd, so only while it runs).
-inline std::vector<std::string> fastdds_shm_files(pid_t pid) {
+// The lock files (<name>_el) process `pid` has open, from /proc/<pid>/fd (so only while it runs). A child that
+// inherited descriptors from its parent would list the parent's too (ServerProcess closes them at spawn).
+inline std::vector<std::string> fastdds_lock_fds(pid_t pid) {
   std::vector<std::string> out;
-  const std::string shm = "/dev/shm/", prefix = shm + "fastrtps_", lock = "_el";
+  const std::string prefix = "/dev/shm/fastrtps_", lock = "_el";
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
     std::error_code link_ec;
@@ -49,7 +54,35 @@ inline std::vector<std::string> fastdds_shm_files(pid_t pid) {
     if (link_ec || target.rfind(prefix, 0) != 0 || target.size() <= prefix.size() + lock.size() ||
         target.compare(target.size() - lock.size(), lock.size(), lock) != 0)
       continue;
-    const std::string segment = target.substr(0, target.size() - lock.size());
+    out.push_back(e.path().string() + " " + target);
+  }
+  return out;
+}
+
+// The files process `pid` owns: those of the lock files it flock()ed itself. /proc/locks names the process that
+// took a lock, so a descriptor inherited from another process (which shares that process's lock) does not count:
+// removing such files would delete a live participant's segment and ports.
+inline std::vector<std::string> fastdds_shm_files(pid_t pid) {
+  std::set<std::string> locked;  // "dev:inode" as /proc/locks prints them (hex major:minor:inode)
+  std::ifstream locks("/proc/locks");
+  for (std::string line; std::getline(locks, line);) {
+    std::istringstream is(line);
+    std::string id, kind, advisory, mode, owner, where;
+    if (is >> id >> kind >> advisory >> mode >> owner >> where && kind == "FLOCK" && owner == std::to_string(pid))
+      locked.insert(where);
+  }
+  std::vector<std::string> out;
+  const std::string shm = "/dev/shm/";
+  for (const auto& fd_and_target : fastdds_lock_fds(pid)) {
+    const auto space = fd_and_target.find(' ');
+    const std::string fd = fd_and_target.substr(0, space), target = fd_and_target.substr(space + 1);
+    struct stat st {};
+    if (::stat(fd.c_str(), &st) != 0) continue;
+    char where[64];
+    std::snprintf(where, sizeof where, "%02x:%02x:%lu", major(st.st_dev), minor(st.st_dev),
+                  static_cast<unsigned long>(st.st_ino));
+    if (locked.count(where) == 0) continue;
+    const std::string segment = target.substr(0, target.size() - 3);
     out.push_back(segment);
     out.push_back(target);
     const std::string name = segment.substr(shm.size());
