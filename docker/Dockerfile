@@ -3,9 +3,9 @@
 #   docker build -f docker/Dockerfile -t c2g .
 #   podman build --format docker --network host -f docker/Dockerfile -t c2g .   # docker format keeps HEALTHCHECK
 #   docker run --rm --network host -e C2G_DOMAIN_ID=0 c2g
-# DDS stays on loopback UDP (C2G_DDS_SHM=0): Fast DDS 2.9 makes its shared-memory files 0644, so the container's user
-# and a host user could discover each other but exchange no sample. Containers of this image share a uid and may
-# use shared memory between them with -e C2G_DDS_SHM=1 --ipc host.
+# DDS stays on loopback UDP (shared memory is off by default; with it, Fast DDS 2.9's 0644 files would let the
+# container's user and a host user discover each other but exchange no sample). Containers of this image share a uid
+# and may use shared memory between them with -e C2G_DDS_SHM=1 --ipc host.
 
 FROM debian:12 AS build
 ENV DEBIAN_FRONTEND=noninteractive
@@ -35,7 +35,6 @@ RUN bash /tmp/install_deps.sh --runtime && apt-get update -qq && apt-get install
     && useradd --system --uid 10001 --user-group --home-dir /var/lib/c2g --create-home --shell /usr/sbin/nologin c2g
 COPY --from=build /opt/c2g /opt/c2g
 ENV PATH=/opt/c2g/bin:$PATH LD_LIBRARY_PATH=/opt/c2g/lib HOME=/var/lib/c2g C2G_CACHE_DIR=/var/lib/c2g/cache \
-    C2G_DDS_SHM=0 \
     GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296
 USER c2g
 WORKDIR /var/lib/c2g

@@ -1,6 +1,6 @@
 # c2g server + demo client. Both use host networking so that the loopback-only DDS defaults (DESIGN.md section 2)
-# work unchanged across containers and with the host: traffic stays on this machine (UDP on loopback; the image sets
-# C2G_DDS_SHM=0, see docker/Dockerfile; ipc: host lets C2G_DDS_SHM=1 use shared memory between these containers).
+# work unchanged across containers and with the host: traffic stays on this machine (UDP on loopback; shared memory
+# is off by default, see docker/Dockerfile; ipc: host lets C2G_DDS_SHM=1 use it between these containers).
 #   docker compose -f docker/compose.yaml up --build
 # Podman (no podman-compose in Debian 12): scripts/test_container.sh runs these two services with `podman run`.
 # Optional discovery server (for networks without multicast, or across machines):

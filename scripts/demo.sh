@@ -14,7 +14,7 @@ echo "== workspaces (random, seed 424242: never used in training)"
 $C2G dataset --robot models/robots/planar2.yaml --out "$OUT/planar2" --count 2 --seed 424242 --side 256
 $C2G dataset --robot models/robots/arm3.yaml --out "$OUT/arm3" --count 1 --seed 424242
 
-echo "== server on DDS domain $C2G_DOMAIN_ID (UDP on 127.0.0.1, shared memory, no multicast)"
+echo "== server on DDS domain $C2G_DOMAIN_ID (UDP on 127.0.0.1, no multicast)"
 $C2G serve --log-level warn > "$OUT/server.log" 2>&1 &
 SERVER=$!
 trap 'kill -INT $SERVER 2>/dev/null || true; wait $SERVER 2>/dev/null || true' EXIT

@@ -32,6 +32,15 @@ bool client_of_partition(const std::string& partition, std::string* client_id) {
   return valid_partition_id(*client_id);
 }
 
+bool uses_shared_memory(const ParticipantOptions& opt) {
+  const char* env = std::getenv("C2G_DDS_SHM");
+  if (!env || !*env) return opt.shared_memory;
+  const std::string v = env;
+  if (v != "0" && v != "1")
+    throw std::invalid_argument("bad C2G_DDS_SHM: " + v + " (0 = UDP on loopback only, 1 = shared memory too)");
+  return v == "1";
+}
+
 int resolve_domain(int flag) {
   // 232 is the largest domain whose well-known ports stay below 65535.
   if (flag > 232) throw std::invalid_argument("DDS domain " + std::to_string(flag) + " is out of range (0-232)");
@@ -74,14 +83,12 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
   DomainParticipantQos qos;
   factory->get_default_participant_qos(qos);  // the XML default profile when one is loaded
   qos.name(opt.name);
-  bool shm_on = opt.shared_memory;
-  if (const char* env = std::getenv("C2G_DDS_SHM"); env && *env) {
-    const std::string v = env;
-    if (v != "0" && v != "1") {
-      if (error) *error = "bad C2G_DDS_SHM: " + v + " (0 = UDP on loopback only, 1 = shared memory too)";
-      return nullptr;
-    }
-    shm_on = shm_on && v == "1";
+  bool shm_on = false;
+  try {
+    shm_on = uses_shared_memory(opt);
+  } catch (const std::invalid_argument& e) {
+    if (error) *error = e.what();
+    return nullptr;
   }
   if (!use_profile) {
     auto& builtin = qos.wire_protocol().builtin;

@@ -315,18 +315,19 @@ void report(const std::string& text) {
 const int kClients = env_int("C2G_LOAD_CLIENTS", 16);
 const int kRequests = env_int("C2G_LOAD_REQUESTS", 50);
 
-// UDP on loopback only (C2G_DDS_SHM=0, inherited by the servers): with Fast DDS 2.9.1's shared memory, a server
-// SIGKILLed while its listener was processing a message is never seen as dead by the clients' port watchdog, so
-// they keep writing to its old port, and the next server that takes the same port number gets nothing from them
-// (3 of 9 runs of the short form, 2026-12-17; docs/reliability.md). C2G_LOAD_SHM=1 runs with shared memory.
-void udp_unless_asked() {
-  if (env_int("C2G_LOAD_SHM", 0) == 0) ::setenv("C2G_DDS_SHM", "0", 1);
+// The default transport, loopback UDP; C2G_LOAD_SHM=1 adds Fast DDS shared memory (C2G_DDS_SHM=1, inherited by the
+// servers). With Fast DDS 2.9.1's shared memory a server SIGKILLed while its listener was processing a message is
+// never seen as dead by the clients' port watchdog, so they keep writing to its old port, and the next server that
+// takes the same port number gets nothing from them (3 of 9 runs of the short form, 2026-12-17;
+// docs/reliability.md): why shared memory is off by default.
+void shared_memory_if_asked() {
+  if (env_int("C2G_LOAD_SHM", 0) == 1) ::setenv("C2G_DDS_SHM", "1", 1);
 }
 
 std::vector<std::string> server_args() { return {"--status-period", "0.2"}; }
 
 TEST(LoadFault, KillAndRestartThreeTimes) {
-  udp_unless_asked();
+  shared_memory_if_asked();
   auto server = std::make_unique<ServerProcess>(server_args());
   server->start();
   ASSERT_TRUE(server->running());
@@ -371,7 +372,7 @@ TEST(LoadFault, KillAndRestartThreeTimes) {
 }
 
 TEST(LoadFault, TwoServersOneKilledTheOtherTakesItsLoad) {
-  udp_unless_asked();
+  shared_memory_if_asked();
   auto a = std::make_unique<ServerProcess>(server_args());
   ServerProcess b(server_args());
   a->start();

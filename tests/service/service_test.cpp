@@ -466,7 +466,8 @@ TEST_F(Service, InlineRobotYaml) {
   EXPECT_FALSE(bad.message.empty());
 }
 
-TEST(ServiceLarge, TenMegabyteUploadUnderASecond) {
+// The transfer time is printed, not asserted (tests assert no wall-clock times; c2g bench-service measures it).
+TEST(ServiceLarge, TenMegabyteUploadIsLoadedThenACacheHit) {
   ServerProcess server({"--status-period", "0.2"});
   server.start();
   Client client(client_options());
@@ -484,7 +485,6 @@ TEST(ServiceLarge, TenMegabyteUploadUnderASecond) {
   double transfer_ms = r.round_trip_ms - r.server_ms;
   std::printf("10 MB upload: round trip %.1f ms, server %.1f ms (load %.1f ms), transfer %.1f ms\n", r.round_trip_ms,
               r.server_ms, r.load_ms, transfer_ms);
-  EXPECT_LT(transfer_ms, 1000.0);
   // The same upload again is a cache hit.
   auto again = client.load_workspace(up, 60.0);
   EXPECT_TRUE(again.cache_hit);
@@ -519,6 +519,7 @@ TEST(ServiceRestart, ServerKilledAndRestartedWhileClientWaits) {
 // own, the clean-up after its SIGKILL removed them, and the third server could neither read the client's requests
 // (its segment was gone) nor reach its port (docs/reliability.md, shared memory).
 TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
+  const SharedMemoryOn shm;
   const std::vector<std::string> args = {"--status-period", "0.2"};
   auto server = std::make_unique<ServerProcess>(args);
   server->start();
@@ -527,7 +528,7 @@ TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
   auto ws = client.load_workspace(box_upload());
   ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
   const auto client_files = fastdds_shm_files(::getpid());
-  ASSERT_FALSE(client_files.empty()) << "no shared memory in this process (C2G_DDS_SHM=0?)";
+  ASSERT_FALSE(client_files.empty()) << "no shared memory in this process";
   std::set<std::string> seen_servers = {ws.server_id};
   for (int restart = 1; restart <= 2; ++restart) {
     server->kill(SIGKILL);
@@ -617,6 +618,7 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
 // deleted client remove their own. (Port files are reference-counted by every participant that opened them, so a
 // port that a killed server had opened to send to, here the client's, stays until its number is reused: 52 kB.)
 TEST(ServiceSharedMemory, KilledAndStoppedServersLeaveNoFilesInDevShm) {
+  const SharedMemoryOn shm;
   for (const int sig : {SIGTERM, SIGKILL}) {
     ServerProcess server({"--status-period", "0.2"});
     server.start();

@@ -59,6 +59,27 @@ inline std::vector<std::string> fastdds_lock_fds(pid_t pid) {
   return out;
 }
 
+// Fast DDS shared memory on for the tests of what it leaves in /dev/shm (C2G_DDS_SHM=1 while this lives: the
+// participants made meanwhile, servers spawned meanwhile included). Off by default (dds_options.hpp).
+class SharedMemoryOn {
+ public:
+  SharedMemoryOn() {
+    if (const char* v = std::getenv("C2G_DDS_SHM")) before_ = v;
+    ::setenv("C2G_DDS_SHM", "1", 1);
+  }
+  ~SharedMemoryOn() {
+    if (before_.empty())
+      ::unsetenv("C2G_DDS_SHM");
+    else
+      ::setenv("C2G_DDS_SHM", before_.c_str(), 1);
+  }
+  SharedMemoryOn(const SharedMemoryOn&) = delete;
+  SharedMemoryOn& operator=(const SharedMemoryOn&) = delete;
+
+ private:
+  std::string before_;
+};
+
 // The files process `pid` owns: those of the lock files it flock()ed itself. /proc/locks names the process that
 // took a lock, so a descriptor inherited from another process (which shares that process's lock) does not count:
 // removing such files would delete a live participant's segment and ports.

@@ -193,5 +193,26 @@ TEST(Domain, FlagThenEnvironment) {
   EXPECT_EQ(dds::resolve_domain(-1), 0);
 }
 
+// Shared memory is off unless asked for (dds_options.hpp: why); C2G_DDS_SHM overrides the option both ways.
+TEST(SharedMemory, OffByDefaultAndTheVariableWins) {
+  const char* before = std::getenv("C2G_DDS_SHM");
+  const std::string saved = before ? before : "";
+  ::unsetenv("C2G_DDS_SHM");
+  dds::ParticipantOptions o;
+  EXPECT_FALSE(dds::uses_shared_memory(o));
+  o.shared_memory = true;
+  EXPECT_TRUE(dds::uses_shared_memory(o));
+  ::setenv("C2G_DDS_SHM", "0", 1);
+  EXPECT_FALSE(dds::uses_shared_memory(o));
+  ::setenv("C2G_DDS_SHM", "1", 1);
+  EXPECT_TRUE(dds::uses_shared_memory(dds::ParticipantOptions{}));
+  ::setenv("C2G_DDS_SHM", "yes", 1);
+  EXPECT_THROW(dds::uses_shared_memory(o), std::invalid_argument);
+  if (saved.empty())
+    ::unsetenv("C2G_DDS_SHM");
+  else
+    ::setenv("C2G_DDS_SHM", saved.c_str(), 1);
+}
+
 }  // namespace
 }  // namespace c2g

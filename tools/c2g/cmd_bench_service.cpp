@@ -347,7 +347,8 @@ class Bench {
        << a_.goals << " --seed " << a_.seed << "`\n- machine: " << machine_description()
        << "\n- model: " << (model_ ? model_->description() : "none")
        << "\n- server: `c2g serve` child process, loopback DDS domain " << domain
-       << " (UDP on 127.0.0.1 and shared memory)"
+       << (dds::uses_shared_memory(dds::ParticipantOptions{}) ? " (UDP on 127.0.0.1 and shared memory)"
+                                                              : " (UDP on 127.0.0.1)")
        << (a_.security.empty()
                ? ", no DDS Security"
                : ", DDS Security on (authentication, access control, encrypted payloads; keystore " + a_.security + ")")

@@ -15,15 +15,20 @@ struct ParticipantOptions {
   bool localhost_only = true;
   std::string profile_file;
   uint32_t shm_segment_bytes = 32u << 20;  // the default 512 kB made a 2 MB sample take 54 ms
-  // Fast DDS 2.9 creates its shared-memory files 0644: participants of different users match and then exchange
-  // no sample through them. false (or C2G_DDS_SHM=0, as the container image sets) keeps to UDP on loopback, so
-  // that a container's user and the host's users can talk.
-  bool shared_memory = true;
+  // Fast DDS shared memory beside loopback UDP (C2G_DDS_SHM=1/0 overrides). Off by default: Fast DDS 2.9.1 never
+  // notices a peer SIGKILLed while processing a shared-memory message, so its live peers write to its dead port for
+  // good (a restarted server got no requests), and its files are 0644 (participants of different users exchange no
+  // sample). Loopback UDP was as fast for our samples (docs/benchmarks.md, "Shared memory or UDP").
+  bool shared_memory = false;
   uint32_t socket_buffer_bytes = 4u << 20;  // net.core.rmem_max on Debian is often 4 MB; larger fails quietly
   bool intraprocess = true;                 // false: real transports inside one process (tests, benchmarks)
   // DDS Security identity folder (security.hpp); "" = C2G_SECURITY_DIR, else no security.
   std::string security_dir;
 };
+
+// Whether a participant made from `opt` uses shared memory: C2G_DDS_SHM (0 or 1) when set, else opt.shared_memory.
+// Throws std::invalid_argument for a bad variable.
+bool uses_shared_memory(const ParticipantOptions& opt);
 
 // --domain value if >= 0, else C2G_DOMAIN_ID, else 0. Throws std::invalid_argument for a bad variable.
 int resolve_domain(int flag);
