@@ -263,9 +263,7 @@ std::shared_ptr<PlanBatch> PlanningService::prepare_plan(const GoalsQuery& q, Pl
   pr.options.seed = q.seed;
   pr.options.cancel = &shutting_down_;
   // max_timeout_s bounds the whole request from its arrival (queueing and all its goals), not only each goal.
-  pr.options.stop_by =
-      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                             std::chrono::duration<double>(opt_.max_timeout_s));
+  pr.options.stop_by = steady_after(opt_.max_timeout_s);
   b->goals = q.goals;
   b->results.resize(q.goals.size());
   return b;

@@ -535,10 +535,8 @@ TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
     server = std::make_unique<ServerProcess>(args);
     server->start();
     const std::set<std::string> own(client_files.begin(), client_files.end());
-    for (const auto& fd : fastdds_lock_fds(server->pid())) {
-      const std::string target = fd.substr(fd.find(' ') + 1);
-      EXPECT_EQ(own.count(target), 0u) << "restart " << restart << ": the server inherited " << fd;
-    }
+    for (const auto& [fd, file] : fastdds_lock_fds(server->pid()))
+      EXPECT_EQ(own.count(file), 0u) << "restart " << restart << ": the server inherited " << fd << " " << file;
     PlanParams p;
     p.call_timeout_s = 20;
     auto r = client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, p);

@@ -44,9 +44,14 @@ inline int test_domain() { return server::pick_free_domain(); }
 
 // The lock files (<name>_el) process `pid` has open, from /proc/<pid>/fd (so only while it runs). A child that
 // inherited descriptors from its parent would list the parent's too (ServerProcess closes them at spawn).
-inline std::vector<std::string> fastdds_lock_fds(pid_t pid) {
-  std::vector<std::string> out;
-  const std::string prefix = "/dev/shm/fastrtps_", lock = "_el";
+struct LockFd {
+  std::string fd;    // /proc/<pid>/fd/<n>
+  std::string file;  // /dev/shm/fastrtps_<name>_el
+};
+constexpr const char* kLockSuffix = "_el";
+inline std::vector<LockFd> fastdds_lock_fds(pid_t pid) {
+  std::vector<LockFd> out;
+  const std::string prefix = "/dev/shm/fastrtps_", lock = kLockSuffix;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
     std::error_code link_ec;
@@ -54,7 +59,7 @@ inline std::vector<std::string> fastdds_lock_fds(pid_t pid) {
     if (link_ec || target.rfind(prefix, 0) != 0 || target.size() <= prefix.size() + lock.size() ||
         target.compare(target.size() - lock.size(), lock.size(), lock) != 0)
       continue;
-    out.push_back(e.path().string() + " " + target);
+    out.push_back({e.path().string(), target});
   }
   return out;
 }
@@ -94,16 +99,14 @@ inline std::vector<std::string> fastdds_shm_files(pid_t pid) {
   }
   std::vector<std::string> out;
   const std::string shm = "/dev/shm/";
-  for (const auto& fd_and_target : fastdds_lock_fds(pid)) {
-    const auto space = fd_and_target.find(' ');
-    const std::string fd = fd_and_target.substr(0, space), target = fd_and_target.substr(space + 1);
+  for (const auto& [fd, target] : fastdds_lock_fds(pid)) {
     struct stat st {};
     if (::stat(fd.c_str(), &st) != 0) continue;
     char where[64];
     std::snprintf(where, sizeof where, "%02x:%02x:%lu", major(st.st_dev), minor(st.st_dev),
                   static_cast<unsigned long>(st.st_ino));
     if (locked.count(where) == 0) continue;
-    const std::string segment = target.substr(0, target.size() - 3);
+    const std::string segment = target.substr(0, target.size() - std::string(kLockSuffix).size());
     out.push_back(segment);
     out.push_back(target);
     const std::string name = segment.substr(shm.size());

@@ -1,13 +1,12 @@
+#include <algorithm>
+
 #include "c2g/planning/planners.hpp"
 #include "c2g/planning/planning_scene.hpp"
 
 namespace c2g {
 
 Termination::Termination(const PlanOptions& opt) : deadline_(opt.stop_by), cancel_(opt.cancel) {
-  if (opt.timeout_s > 0 && opt.timeout_s < 1e6)
-    deadline_ = std::min(
-        deadline_, std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(opt.timeout_s)));
+  if (opt.timeout_s > 0) deadline_ = std::min(deadline_, steady_after(opt.timeout_s));
 }
 
 double Termination::seconds_left() const {

@@ -28,6 +28,14 @@ struct PlanOptions {
   std::chrono::steady_clock::time_point stop_by = std::chrono::steady_clock::time_point::max();
 };
 
+// The steady-clock time `seconds` from now; time_point::max() (never) beyond 1e6 s or for a non-number, where the
+// conversion would overflow.
+inline std::chrono::steady_clock::time_point steady_after(double seconds) {
+  if (!(seconds < 1e6)) return std::chrono::steady_clock::time_point::max();
+  return std::chrono::steady_clock::now() +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 // When a planner must stop: the call's deadline (timeout_s, stop_by) or its owner's cancel flag (OMPL's termination
 // condition).
 class Termination {

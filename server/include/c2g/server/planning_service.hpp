@@ -98,7 +98,6 @@ class PlanningService {
   void plan_goals(PlanBatch& b, std::size_t begin, std::size_t end);
   // Goals [begin, end) answered "shutting down" without planning (work cancelled at shutdown).
   void refuse_goals(PlanBatch& b, std::size_t begin, std::size_t end);
-
   // The outcome: ok when every goal was planned, else the first failing goal's status and a summary.
   PlanOutcome finish_plan(PlanBatch& b);
   CMapOutcome cmap(const std::string& workspace_id);
