@@ -106,6 +106,8 @@ TEST(RobotLoader, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(replace(kGoodPlanar, "cells: [64, 64]", "cells: [64]")).find("cmap.cells"), std::string::npos);
   EXPECT_NE(error_of(replace(kGoodPlanar, "kind: planar", "kind: hexapod")).find("'kind'"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGoodPlanar, "base: [0.5, 0.5]", "base: [8e180, 0.5]")).find("base[0]"),
+            std::string::npos);
   EXPECT_NE(error_of("{{{ not yaml").find("robot.yaml"), std::string::npos);
   EXPECT_THROW(load_robot("/nonexistent/robot.yaml"), InputError);
 }
