@@ -1,15 +1,23 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of fuzz/ into build-fuzz/ (clang 14, -fsanitize=fuzzer,address,undefined) and runs
-# each for SECONDS (default 15) from its seed corpus, one after another. Fails when a harness crashes, leaks, times
-# out on one input or reports undefined behaviour; the input that did it is left in build-fuzz/findings/.
+# each from its seed corpus, one after another. Fails when a harness crashes, leaks, times out on one input or
+# reports undefined behaviour; the input that did it is left in build-fuzz/findings/.
 # Prints, per harness, the executions, coverage (cov: edges, ft: features) and corpus size.
-#   scripts/fuzz.sh            # short form (scripts/test.sh)
-#   scripts/fuzz.sh 600        # long form: 10 minutes per harness
+#   scripts/fuzz.sh            # short form (scripts/test.sh): seed 1, a fixed count of inputs per harness
+#   scripts/fuzz.sh 600        # long form: 10 minutes per harness, a new random seed each run
 #   scripts/fuzz.sh 600 image  # one harness
-# Extra libFuzzer flags: C2G_FUZZ_FLAGS="-max_len=65536". C2G_FUZZ_JOBS: build jobs (default 2).
+# The short form is a regression check: it replays the committed corpus (every past finding is in it) and then
+# mutates with a fixed seed for a fixed count (about 15 s each here), so it does the same work on every machine and
+# a failure in CI is a regression, not the luck of a new random walk (two CI runs failed on fresh finds that way).
+# Exploring is the long form's job. The request harness's plans have 20 ms budgets, so its walk still depends a
+# little on the machine's speed.
+# Extra libFuzzer flags: C2G_FUZZ_FLAGS="-max_len=65536". C2G_FUZZ_SEED fixes the long form's seed.
+# C2G_FUZZ_JOBS: build jobs (default 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${1:-15}
+short=1
+(($#)) && short=0
+seconds=${1:-90}  # the short form's counts end well before this cap; on a slow machine it ends them
 shift || true
 harnesses=("$@")
 ((${#harnesses[@]})) || harnesses=(image depth octomap robot_yaml model request)
@@ -43,17 +51,29 @@ findings=build-fuzz/findings
 mkdir -p "$findings"
 status=0
 for h in "${harnesses[@]}"; do
-  work=build-fuzz/corpus/$h  # new inputs go here; the committed seeds stay as they are
+  # New inputs go here; the committed seeds stay as they are. The short form starts from the committed seeds alone,
+  # as a clean clone does; the long form keeps what earlier long runs found.
+  work=build-fuzz/corpus/$h
+  if ((short)); then
+    work=build-fuzz/corpus-short/$h
+    rm -rf "$work"
+  fi
   mkdir -p "$work"
   log=build-fuzz/fuzz_$h.log
-  echo "fuzz.sh: $h for ${seconds} s"
+  if ((short)); then echo "fuzz.sh: $h, short form"; else echo "fuzz.sh: $h for ${seconds} s"; fi
   rc=0
   # -timeout: one input may take 10 s (an 8192 px image), a load with a new grid 60 s (its C-map table under the
   # sanitizers); -rss_limit_mb: LibTorch alone is ~1 GB.
   timeout=10
   [[ $h == request ]] && timeout=60
+  if ((short)); then
+    declare -A runs=([image]=30000 [depth]=25000 [octomap]=15000 [robot_yaml]=60000 [model]=6000 [request]=2500)
+    limits="-seed=1 -runs=${runs[$h]}"
+  else
+    limits="-seed=${C2G_FUZZ_SEED:-0}"  # 0: libFuzzer draws one (printed in the log as "Seed:")
+  fi
   # shellcheck disable=SC2086
-  build-fuzz/bin/fuzz_"$h" -max_total_time="$seconds" -timeout=$timeout -rss_limit_mb=4096 -print_final_stats=1 \
+  build-fuzz/bin/fuzz_"$h" $limits -max_total_time="$seconds" -timeout=$timeout -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="$findings/$h-" ${C2G_FUZZ_FLAGS:-} "$work" "fuzz/corpus/$h" >"$log" 2>&1 || rc=$?
   last=$(grep -aE '^#[0-9]+' "$log" | tail -1 || true)
   execs=$(grep -aE '^stat::number_of_executed_units' "$log" | awk '{print $2}' | tail -1 || true)

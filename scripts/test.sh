@@ -49,9 +49,12 @@ if [ -n "$left" ]; then
   echo "$left" | sed 's/^/  /' >&2
   status=1
 fi
-# The fuzz harnesses, 15 s each from their seed corpora (scripts/fuzz.sh: its own clang build in build-fuzz/, about
-# 5 min the first time); C2G_FUZZ_SECONDS=0 skips them.
-if [ "${C2G_FUZZ_SECONDS:-15}" != 0 ]; then
-  bash scripts/fuzz.sh "${C2G_FUZZ_SECONDS:-15}" || status=1
+# The fuzz harnesses' short form: the committed corpora (every past finding), then a fixed-seed walk of about 15 s
+# each (scripts/fuzz.sh: its own clang build in build-fuzz/, about 5 min the first time). C2G_FUZZ_SECONDS=N runs
+# the random long form for N s each instead; C2G_FUZZ_SECONDS=0 skips them.
+if [ -z "${C2G_FUZZ_SECONDS:-}" ]; then
+  bash scripts/fuzz.sh || status=1
+elif [ "$C2G_FUZZ_SECONDS" != 0 ]; then
+  bash scripts/fuzz.sh "$C2G_FUZZ_SECONDS" || status=1
 fi
 exit "$status"

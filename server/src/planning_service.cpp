@@ -43,6 +43,21 @@ void log_evicted(const std::vector<std::string>& ids) {
   for (const auto& id : ids) spdlog::info("cache: evicted {}", id);
 }
 
+// Text fields name files and appear in messages: a NUL in one would cut a path or an error message short (an
+// exception's what() ends at the first NUL, so a name that starts with one gave an empty message).
+void check_no_nul(const WorkspaceUpload& up) {
+  const std::pair<const char*, const std::string*> fields[] = {{"robot name", &up.robot},
+                                                               {"robot description", &up.robot_yaml},
+                                                               {"workspace file name", &up.name},
+                                                               {"workspace kind", &up.kind},
+                                                               {"workspace path", &up.path}};
+  for (const auto& [field, text] : fields) {
+    const auto at = text->find('\0');
+    if (at != std::string::npos)
+      throw InputError("the " + std::string(field) + " contains a NUL character (at byte " + std::to_string(at) + ")");
+  }
+}
+
 }  // namespace
 
 // The outcome of one load, shared with the concurrent requests for the same workspace.
@@ -131,6 +146,7 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
   const std::vector<uint8_t>* bytes = &up.data;
   WorkspaceParams canon;
   try {
+    check_no_nul(up);
     robot_name = up.robot_yaml.empty() ? up.robot : own_robot_name(up.robot_yaml);
     text = up.robot_yaml.empty() ? robot_text(up.robot) : up.robot_yaml;
     if (up.data.empty()) {

@@ -180,6 +180,31 @@ TEST(LoadWorkspace, TheBaseTravelsWithTheWorkspace) {
   EXPECT_EQ(load_workspace(bytes, robot, spec).robot, robot) << "no base: the robot itself";
 }
 
+// A finite but enormous scale (a fuzz finding: 1.4e308 m per pixel) made FCL's box tree of infinite boxes crash.
+// Every source's grid must end within kMaxCoordinate; the error says where it reaches.
+TEST(LoadWorkspace, RefusesAGridBeyondAThousandKilometres) {
+  const std::shared_ptr<const RobotModel> robot = test::shipped_robot("planar2");
+  WorkspaceSpec spec;
+  spec.kind = "image";
+  spec.name = "tiles.png";
+  const auto bytes = png_of(cv::Mat(332, 2, CV_8UC1, cv::Scalar(0)));
+  spec.image.mpp = kMaxCoordinate / 332 * 0.99;  // 332 rows end just inside
+  EXPECT_NO_THROW(load_workspace(bytes, robot, spec));
+  // Just past the limit along y (332 rows); at 1.4e308 the 2 columns overflow to inf along x first.
+  for (auto [mpp, where] :
+       {std::pair{kMaxCoordinate / 332 * 1.01, "m along y"}, {1.4187596333761833e308, "inf m along x"}}) {
+    spec.image.mpp = mpp;
+    try {
+      load_workspace(bytes, robot, spec);
+      ADD_FAILURE() << "accepted " << mpp << " m per pixel";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("tiles.png: the workspace reaches"), std::string::npos) << m;
+      EXPECT_NE(m.find(where), std::string::npos) << m;
+    }
+  }
+}
+
 TEST(OctomapSource, RealScanGeb079) {
   const std::string path = test::source_path("../shared/data/geb079.bt");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared/data/geb079.bt not present";

@@ -178,6 +178,15 @@ TEST(PlanningService, BadLoadsNameTheProblem) {
   r = svc.load(up);
   EXPECT_EQ(r.status, Status::kBadRequest);
   EXPECT_NE(r.message.find("allow_paths"), std::string::npos) << r.message;
+  // A NUL would cut file names and messages short (a name starting with one gave an empty message: fuzzing).
+  up = box_upload();
+  up.name = std::string(1, '\0') + "box.pgm";
+  r = svc.load(up);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_EQ(r.message, "the workspace file name contains a NUL character (at byte 0)");
+  up = box_upload();
+  up.robot = std::string("planar2\0", 8);
+  EXPECT_NE(svc.load(up).message.find("robot name contains a NUL"), std::string::npos);
   up = box_upload();
   up.data = std::vector<uint8_t>(1000, 0x42);
   r = svc.load(up);

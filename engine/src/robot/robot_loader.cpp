@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "c2g/common/status.hpp"
+#include "c2g/common/types.hpp"
 #include "c2g/robot/arms.hpp"
 #include "c2g/robot/robot_files.hpp"
 
@@ -34,9 +35,8 @@ class Reader {
     try {
       const double v = n.as<double>();
       if (!std::isfinite(v)) fail(path, "not a finite number");
-      // Metres and radians beyond a thousand kilometres overflow the geometry downstream (a base at 1e180 m made
-      // the workspace's bounding box infinite: fuzzing).
-      if (std::abs(v) > 1e6) fail(path, "out of range: " + std::to_string(v) + " (at most 1e6 in magnitude)");
+      if (std::abs(v) > kMaxCoordinate)
+        fail(path, "out of range: " + std::to_string(v) + " (at most 1e6 in magnitude)");
       return v;
     } catch (const YAML::Exception&) {
       fail(path, "not a number");

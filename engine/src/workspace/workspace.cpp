@@ -1,10 +1,12 @@
 #include "c2g/workspace/workspace.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "c2g/common/status.hpp"
+#include "c2g/common/types.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
@@ -59,6 +61,28 @@ std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> 
   return spec.has_base ? robot->at_base(spec.base) : robot;
 }
 
+namespace {
+
+// Every source's grid must lie within kMaxCoordinate of the origin, with positive finite voxels.
+void check_extent(const Workspace& ws, const std::string& name) {
+  const Eigen::Vector3d far = ws.origin + ws.voxel.cwiseProduct(ws.size.cast<double>());
+  for (int a = 0; a < 3; ++a) {
+    if (!(ws.voxel[a] > 0) || !std::isfinite(ws.voxel[a]))
+      throw InputError(name + ": voxel edge " + std::to_string(ws.voxel[a]) + " m is not a positive number");
+    for (double v : {ws.origin[a], far[a]}) {
+      if (!(std::abs(v) <= kMaxCoordinate)) {
+        std::ostringstream os;
+        os << name << ": the workspace reaches " << v << " m along "
+           << "xyz"[a] << "; at most " << kMaxCoordinate
+           << " m from the origin is accepted (check the metres per pixel or the map's frame)";
+        throw InputError(os.str());
+      }
+    }
+  }
+}
+
+}  // namespace
+
 PlacedWorkspace load_workspace(const std::vector<uint8_t>& bytes, std::shared_ptr<const RobotModel> robot,
                                const WorkspaceSpec& spec) {
   PlacedWorkspace out{place_robot(std::move(robot), spec), {}};
@@ -73,6 +97,7 @@ PlacedWorkspace load_workspace(const std::vector<uint8_t>& bytes, std::shared_pt
   } else {
     throw InputError("unknown workspace kind '" + kind + "' (image, depth or octomap)");
   }
+  check_extent(out.workspace, spec.name);
   return out;
 }
 

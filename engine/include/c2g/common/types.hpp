@@ -8,6 +8,11 @@ namespace c2g {
 using Config = Eigen::VectorXd;
 using Path = std::vector<Config>;
 
+// The largest coordinate or length we accept from outside (metres; radians in robot files). Beyond it the geometry
+// libraries overflow: a robot base at 1e180 m made OctoMap's bounding box infinite, and an image at 1e308 m per
+// pixel gave FCL's box tree infinite boxes (both found by fuzzing). Inputs past it are refused, not clamped.
+constexpr double kMaxCoordinate = 1e6;
+
 // Sum of Euclidean joint-space distances between consecutive waypoints (radians), as in the contract.
 double path_length(const Path& path);
 
