@@ -178,6 +178,17 @@ TEST(LoadWorkspace, TheBaseTravelsWithTheWorkspace) {
   EXPECT_EQ(placed.robot->bodies(Config::Zero(2))[0].a, spec.base);
   spec.has_base = false;
   EXPECT_EQ(load_workspace(bytes, robot, spec).robot, robot) << "no base: the robot itself";
+  // A base from a request is checked as a robot file's is (fuzzing: a NaN base gave NaN capsules).
+  spec.has_base = true;
+  for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 2 * kMaxCoordinate}) {
+    spec.base = Eigen::Vector3d(0.3, bad, 0);
+    try {
+      load_workspace(bytes, robot, spec);
+      ADD_FAILURE() << "accepted a base y of " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("the robot base's y ="), std::string::npos) << e.what();
+    }
+  }
 }
 
 // A finite but enormous scale (a fuzz finding: 1.4e308 m per pixel) made FCL's box tree of infinite boxes crash.

@@ -58,7 +58,17 @@ std::string guess_workspace_kind(const std::string& name) {
 }
 
 std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> robot, const WorkspaceSpec& spec) {
-  return spec.has_base ? robot->at_base(spec.base) : robot;
+  if (!spec.has_base) return robot;
+  // As a robot file's base is checked (a NaN base from a request made NaN capsules: fuzzing).
+  for (int a = 0; a < 3; ++a) {
+    if (!(std::abs(spec.base[a]) <= kMaxCoordinate)) {
+      std::ostringstream os;
+      os << "the robot base's "
+         << "xyz"[a] << " = " << spec.base[a] << " m is not a number within " << kMaxCoordinate << " m of the origin";
+      throw InputError(os.str());
+    }
+  }
+  return robot->at_base(spec.base);
 }
 
 namespace {
