@@ -8,7 +8,8 @@
 #   scripts/fuzz.sh 600 image  # one harness
 # The short form is a regression check: it replays the committed corpus (every past finding is in it) and then
 # mutates with a fixed seed for a fixed count (about 15 s each here), so it does the same work on every machine and
-# a failure in CI is a regression, not the luck of a new random walk (two CI runs failed on fresh finds that way).
+# a failure in CI is a regression, not the luck of a new random walk (a clean-clone run and a CI run each failed on
+# a fresh find that way).
 # Exploring is the long form's job. The request harness's plans have 20 ms budgets, so its walk still depends a
 # little on the machine's speed.
 # Extra libFuzzer flags: C2G_FUZZ_FLAGS="-max_len=65536". C2G_FUZZ_SEED fixes the long form's seed.
