@@ -160,6 +160,17 @@ TEST(OctomapSource, RefusesCorruptAndTruncatedFiles) {
   EXPECT_THROW(workspace_from_octomap({junk.begin(), junk.end()}, *robot), InputError);
   const std::string text = "hello";
   EXPECT_THROW(workspace_from_octomap({text.begin(), text.end()}, *robot), InputError);
+  // A valid file whose resolution is beyond kMaxCoordinate (fuzzing: 7.7e70 m overflowed OctoMap's float box).
+  octomap::OcTree coarse(2 * kMaxCoordinate);
+  coarse.updateNode(octomap::point3d(0.5f, 0.5f, 0.1f), true);
+  try {
+    workspace_from_octomap(octree_bytes(coarse, true), *robot, "coarse.bt");
+    ADD_FAILURE() << "a 2e6 m resolution was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("coarse.bt: resolution 2000000.000000 m is above the limit"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // A base in the spec places a copy of the robot: the robot passed in (shared by other scenes) keeps its base.

@@ -3,12 +3,18 @@
 #include <cmath>
 
 #include "c2g/common/status.hpp"
+#include "c2g/common/types.hpp"
 
 namespace c2g {
 
 Workspace reach_grid(const RobotModel& robot, double res, const std::string& name) {
   Eigen::Vector3d lo, hi;
   robot.reach_box(&lo, &hi);
+  // A coarser map would put the aligned crop's corners past what a float holds (OctoMap's bounding box is in floats:
+  // a 7.7e70 m resolution made them -inf, a float-to-int cast in OctoMap; fuzzing).
+  if (!(res <= kMaxCoordinate))
+    throw InputError(name + ": resolution " + std::to_string(res) + " m is above the limit of " +
+                     std::to_string(static_cast<long>(kMaxCoordinate)) + " m");
   Workspace ws;
   ws.description = name;
   ws.voxel = Eigen::Vector3d::Constant(res);
