@@ -7,11 +7,10 @@
 #   scripts/fuzz.sh 600        # long form: 10 minutes per harness, a new random seed each run
 #   scripts/fuzz.sh 600 image  # one harness
 # The short form is a regression check: it replays the committed corpus (every past finding is in it) and then
-# mutates with a fixed seed for a fixed count (about 15 s each here), so it does the same work on every machine and
-# a failure in CI is a regression, not the luck of a new random walk (a clean-clone run and a CI run each failed on
-# a fresh find that way).
-# Exploring is the long form's job. The request harness's plans have 20 ms budgets, so its walk still depends a
-# little on the machine's speed.
+# mutates with a fixed seed for a fixed count (about 15 s each here), so a failure in CI is most likely a regression,
+# not the luck of a new random walk (a clean-clone run and a CI run each failed on a fresh find that way). The walk
+# is not exactly repeatable (coverage feedback varies a little between runs; the request harness's 20 ms plan
+# budgets add timing). Exploring is the long form's job.
 # Extra libFuzzer flags: C2G_FUZZ_FLAGS="-max_len=65536". C2G_FUZZ_SEED fixes the long form's seed.
 # C2G_FUZZ_JOBS: build jobs (default 2).
 set -euo pipefail
@@ -19,6 +18,8 @@ cd "$(dirname "$0")/.."
 short=1
 (($#)) && short=0
 seconds=${1:-90}  # the short form's counts end well before this cap; on a slow machine it ends them
+# The short form's input count per harness: about 15 s each on the 2-core VM.
+declare -A short_runs=([image]=30000 [depth]=25000 [octomap]=15000 [robot_yaml]=60000 [model]=6000 [request]=2500)
 shift || true
 harnesses=("$@")
 ((${#harnesses[@]})) || harnesses=(image depth octomap robot_yaml model request)
@@ -68,8 +69,7 @@ for h in "${harnesses[@]}"; do
   timeout=10
   [[ $h == request ]] && timeout=60
   if ((short)); then
-    declare -A runs=([image]=30000 [depth]=25000 [octomap]=15000 [robot_yaml]=60000 [model]=6000 [request]=2500)
-    limits="-seed=1 -runs=${runs[$h]}"
+    limits="-seed=1 -runs=${short_runs[$h]}"
   else
     limits="-seed=${C2G_FUZZ_SEED:-0}"  # 0: libFuzzer draws one (printed in the log as "Seed:")
   fi
