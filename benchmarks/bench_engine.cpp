@@ -91,7 +91,7 @@ void BM_Planner(benchmark::State& state, const std::string& planner) {
   state.counters["success"] = static_cast<double>(ok) / static_cast<double>(n);
 }
 
-// The checker's set-up: FCL's box tree plus the distance field (both modes build the field; kFclOnly skips using it).
+// The checker's set-up: FCL's box tree plus the distance field (both modes build the field; kExactOnly skips using it).
 void BM_CheckerBuild(benchmark::State& state, const std::string& name) {
   auto r = robot(name);
   const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
@@ -104,8 +104,8 @@ void BM_DistanceField(benchmark::State& state, const std::string& name) {
   for (auto _ : state) benchmark::DoNotOptimize(DistanceField(ws));
 }
 
-// Random segments of 0.1 rad in every joint direction from random free states: the certified checker against FCL
-// alone at the verification resolution, on the same segments.
+// Random segments of 0.1 rad in every joint direction from random free states: the certified checker (distance field
+// far from contact, exact distances near it) against exact distances at every advancement step, on the same segments.
 void BM_Segment(benchmark::State& state, const std::string& name, CollisionChecker::Mode mode) {
   auto r = robot(name);
   const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
@@ -136,11 +136,11 @@ BENCHMARK_CAPTURE(BM_DistanceField, planar2_256px, std::string("planar2"))->Unit
 BENCHMARK_CAPTURE(BM_DistanceField, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Segment, planar2_certified, std::string("planar2"), CollisionChecker::Mode::kCertified)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Segment, planar2_fcl_only, std::string("planar2"), CollisionChecker::Mode::kFclOnly)
+BENCHMARK_CAPTURE(BM_Segment, planar2_exact_only, std::string("planar2"), CollisionChecker::Mode::kExactOnly)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Segment, arm3_certified, std::string("arm3"), CollisionChecker::Mode::kCertified)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Segment, arm3_fcl_only, std::string("arm3"), CollisionChecker::Mode::kFclOnly)
+BENCHMARK_CAPTURE(BM_Segment, arm3_exact_only, std::string("arm3"), CollisionChecker::Mode::kExactOnly)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CMapFast, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);

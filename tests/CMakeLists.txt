@@ -2,9 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Shared helpers for tests (temporary directories, random scenes).
-add_library(c2g_test_support STATIC support/test_support.cpp)
+add_library(c2g_test_support STATIC support/test_support.cpp support/reference_check.cpp)
 target_include_directories(c2g_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(c2g_test_support PUBLIC c2g_engine GTest::gtest)
+target_link_libraries(c2g_test_support PUBLIC c2g_engine GTest::gtest PRIVATE fcl)
 target_compile_options(c2g_test_support PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(c2g_test_support PRIVATE C2G_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -26,6 +26,7 @@ c2g_test(test_dijkstra engine/test_dijkstra.cpp)
 c2g_test(test_planners engine/test_planners.cpp)
 c2g_test(test_checker engine/test_checker.cpp)
 c2g_test(test_answers engine/test_answers.cpp)
+c2g_test(test_soundness engine/test_soundness.cpp)
 c2g_test(test_tool engine/test_tool.cpp)
 add_dependencies(test_tool c2g)
 

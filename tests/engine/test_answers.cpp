@@ -12,6 +12,7 @@
 #include "c2g/planning/planners.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/workspace/workspace_source.hpp"
+#include "reference_check.hpp"
 #include "test_support.hpp"
 
 namespace c2g {
@@ -54,7 +55,7 @@ TEST(Unreachable, NarrowPassageBetweenCentreComponentsPlansOk) {
     const PlanResult r = scene->plan(request(s, g, planner));
     EXPECT_EQ(r.status, Status::kOk) << planner << ": " << r.message;
     EXPECT_TRUE(r.verified);
-    EXPECT_TRUE(scene->checker().path_free(r.trajectory));
+    EXPECT_TRUE(test::ReferenceCheck(scene->robot_ptr(), scene->workspace()).path_free(r.trajectory));
     EXPECT_NE(r.message.find("not proven unreachable"), std::string::npos) << r.message;
   }
 }
@@ -120,7 +121,7 @@ TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   EXPECT_TRUE(r.verified);
   EXPECT_TRUE(r.repaired);
   EXPECT_NE(r.message.find("RRT-Connect"), std::string::npos);
-  EXPECT_TRUE(scene->checker().path_free(r.trajectory));
+  EXPECT_TRUE(test::ReferenceCheck(scene->robot_ptr(), scene->workspace()).path_free(r.trajectory));
   broken.sampling_fallback = false;
   const PlanResult none = scene->plan_with(*make_c2g_planner(&learned, true, broken), request(s, g, "c2g"));
   EXPECT_EQ(none.status, Status::kNoSolution) << none.message;

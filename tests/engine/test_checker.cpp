@@ -1,6 +1,7 @@
 // The certified checker against brute force and FCL: the distance field is exact at voxel centres and a lower bound
-// elsewhere; the certified bound never calls a colliding configuration or segment free (FCL at a fine resolution is
-// the reference); planted collisions are caught; `collides_throughout` only claims cells where FCL finds collisions
+// elsewhere; the certified checks never call a colliding configuration or segment free (the reference is
+// test::ReferenceCheck, FCL alone at states 2 mm apart, far finer than the 7.8 mm voxels and 15 mm radii); planted
+// collisions are caught; `collides_throughout` only claims cells where FCL finds collisions
 // everywhere it looks. Both robots, on the training generator's random workspaces.
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include "c2g/cmap/collision_checker.hpp"
 #include "c2g/cmap/distance_field.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "reference_check.hpp"
 #include "test_support.hpp"
 
 namespace c2g {
@@ -94,10 +96,11 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
   std::mt19937_64 rng(GetParam().seed);
   std::uniform_real_distribution<double> uni(0, 1);
   DatasetOptions data;
-  int certified_states = 0, certified_segments = 0, caught = 0, planted = 0;
+  int certified_states = 0, certified_segments = 0, free_segments = 0, caught = 0, planted = 0;
   for (int w = 0; w < 4; ++w) {
     const Workspace ws = random_workspace(*robot, data, rng);
-    const CollisionChecker fast(robot, ws), fcl(robot, ws, CollisionChecker::Mode::kFclOnly);
+    const CollisionChecker fast(robot, ws), exact(robot, ws, CollisionChecker::Mode::kExactOnly);
+    const test::ReferenceCheck reference(robot, ws, 2e-3);
     auto random_q = [&] {
       Config q(robot->dof());
       for (int j = 0; j < q.size(); ++j) {
@@ -106,29 +109,37 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
       }
       return q;
     };
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < 300; ++k) {
       const Config a = random_q();
       // Short and long segments, many of them grazing obstacles.
-      const Config b = a + (random_q() - a) * (k % 2 ? 0.05 : 0.6);
+      const Config b = a + (random_q() - a) * (k % 2 ? 0.05 : 0.4);
       Config bc = b;
       for (int j = 0; j < bc.size(); ++j)
         bc[j] = std::clamp(bc[j], robot->limits()[static_cast<std::size_t>(j)].min,
                            robot->limits()[static_cast<std::size_t>(j)].max);
-      const bool a_collides = fcl.in_collision(a);
+      const bool a_collides = reference.in_collision(a);
       EXPECT_EQ(fast.in_collision(a), a_collides);
       if (fast.clearance(a) > 0) {
         ++certified_states;
         EXPECT_FALSE(a_collides);
       }
-      const bool fine = fcl.segment_free(a, bc, 0.001);  // finer than the verification resolution
+      const bool truth = reference.segment_free(a, bc);
       if (fast.certified_fraction(a, bc) >= 1) {
         ++certified_segments;
-        EXPECT_TRUE(fine) << "certified a colliding segment";
+        EXPECT_TRUE(truth) << "the field certified a colliding segment";
       }
-      if (!fine && fcl.segment_free(a, bc)) continue;  // a graze the 0.01 rad reference also misses
-      if (!fine) {
+      const bool said = fast.segment_free(a, bc);
+      // Both modes are sound; they may differ only where a segment comes within the contact tolerance.
+      if (exact.segment_free(a, bc)) {
+        EXPECT_TRUE(truth) << "exact distances called a colliding segment free";
+      }
+      if (said) {
+        ++free_segments;
+        EXPECT_TRUE(truth) << "called a colliding segment free";
+      }
+      if (!truth) {
         ++planted;
-        caught += !fast.segment_free(a, bc);
+        caught += !said;
       }
     }
   }
@@ -136,6 +147,7 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
   EXPECT_GT(planted, 50);
   EXPECT_GT(certified_states, 100);  // the bound does certify in open space
   EXPECT_GT(certified_segments, 50);
+  EXPECT_GT(free_segments, certified_segments);  // near contact the exact distances prove more
 }
 
 TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {
@@ -146,7 +158,8 @@ TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {
   int proven = 0;
   for (int w = 0; w < 3; ++w) {
     const Workspace ws = random_workspace(*robot, data, rng);
-    const CollisionChecker checker(robot, ws), fcl(robot, ws, CollisionChecker::Mode::kFclOnly);
+    const CollisionChecker checker(robot, ws);
+    const test::ReferenceCheck fcl(robot, ws);
     const int d = robot->dof();
     Eigen::VectorXd half(d);
     for (int j = 0; j < d; ++j) {

@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "c2g/costtogo/dijkstra.hpp"
+#include "reference_check.hpp"
 #include "test_support.hpp"
 
 namespace c2g {
@@ -26,6 +27,7 @@ TEST_P(EveryClassicalPlanner, ReturnsVerifiedPathsOnRandomWorkspaces) {
   int ok = 0, total = 0;
   for (const Case& c : {Case{"planar2", 101, 4}, Case{"planar2", 102, 4}, Case{"arm3", 103, 2}}) {
     auto scene = test::random_scene(c.robot, c.seed);
+    const test::ReferenceCheck reference(scene->robot_ptr(), scene->workspace());
     std::mt19937_64 rng(c.seed);
     for (int k = 0; k < c.queries; ++k) {
       PlanRequest req;
@@ -43,8 +45,8 @@ TEST_P(EveryClassicalPlanner, ReturnsVerifiedPathsOnRandomWorkspaces) {
       EXPECT_EQ(r.trajectory.front(), req.start);
       EXPECT_EQ(r.trajectory.back(), req.goal);
       EXPECT_NEAR(r.length, path_length(r.trajectory), 1e-9);
-      // Independent re-check with the exact checker, at half the resolution step.
-      EXPECT_LT(scene->checker().first_invalid_segment(r.trajectory, kVerifyResolution / 2), 0);
+      // Independent re-check: FCL alone at states 0.25 mm apart.
+      EXPECT_TRUE(reference.path_free(r.trajectory));
       // No path is shorter than the straight line.
       EXPECT_GE(r.length, (req.goal - req.start).norm() - 1e-9);
     }

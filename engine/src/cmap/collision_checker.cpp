@@ -6,20 +6,42 @@
 #include <cmath>
 #include <limits>
 
+#include "c2g/cmap/segment_box.hpp"
+
 namespace c2g {
 
 struct CollisionChecker::Impl {
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
+  std::vector<Eigen::Vector3d> lo, hi;                   // each box's exact corners (FCL's own AABBs may be padded)
   std::vector<std::shared_ptr<fcl::Capsuled>> capsules;  // one shape per body (sizes do not change)
 };
 
 namespace {
 
-// Below this certified clearance (metres) conservative advancement stops and FCL takes over: steps would be tiny.
-constexpr double kMinClearance = 2e-4;
-// Advancement steps per segment before FCL takes over (near obstacles the certified steps shrink).
-constexpr int kMaxAdvance = 24;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// certified_fraction(): it stops below this field clearance (metres) or after this many steps; it is a quick test.
+constexpr double kFieldMinClearance = 2e-4;
+constexpr int kFieldMaxAdvance = 24;
+// segment_free(): a segment still unfinished after this many advancement steps is called blocked (sound, never free
+// wrongly). Each step advances by at least (clearance - kContactTolerance / 2) / motion, so only a segment that runs
+// within a few times (its motion / kMaxAdvance) of an obstacle for all its length gets here.
+constexpr int kMaxAdvance = 4096;
+
+// Broad phase of axis_distance(): FCL hands over every box whose AABB meets the query box; the narrow phase is exact.
+struct NearestBox {
+  const std::vector<Eigen::Vector3d>* lo;
+  const std::vector<Eigen::Vector3d>* hi;
+  Eigen::Vector3d a, b;
+  double best2;
+};
+
+bool nearest_box(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*/, void* data) {
+  auto* n = static_cast<NearestBox*>(data);
+  const auto i = reinterpret_cast<std::uintptr_t>(tree_object->getUserData());
+  n->best2 = std::min(n->best2, segment_box_distance2(n->a, n->b, (*n->lo)[i], (*n->hi)[i]));
+  return n->best2 == 0;  // touching: nothing can be nearer
+}
 
 }  // namespace
 
@@ -49,6 +71,9 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
         tf.translation() = lo + ext / 2;
         impl_->boxes.push_back(
             std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf));
+        impl_->boxes.back()->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(impl_->lo.size())));
+        impl_->lo.push_back(lo);
+        impl_->hi.push_back(hi_end);
         raw.push_back(impl_->boxes.back().get());
       }
     }
@@ -60,6 +85,13 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
   for (const auto& c : robot_->bodies(mid))
     impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, (c.b - c.a).norm()));
   if (impl_->capsules.size() > kMaxBodies) throw std::invalid_argument("robot has more bodies than the checker holds");
+  // The field's bound of an axis loses at most half a voxel diagonal (query point to voxel centre; the field is
+  // constant along an axis one voxel thick) plus half a sample spacing: within two diagonals of contact the exact
+  // distance is worth its cost.
+  double diagonal2 = 0;
+  for (int k = 0; k < 3; ++k)
+    if (ws.size[k] > 1) diagonal2 += ws.voxel[k] * ws.voxel[k];
+  near_ = std::max(2 * std::sqrt(diagonal2), 2 * kContactTolerance);
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -67,16 +99,15 @@ CollisionChecker::~CollisionChecker() = default;
 std::size_t CollisionChecker::box_count() const { return impl_->boxes.size(); }
 
 std::size_t CollisionChecker::memory_bytes() const {
-  return impl_->boxes.size() * 400 + field_.memory_bytes();  // FCL object + box + tree node: measured order
+  return impl_->boxes.size() * 448 + field_.memory_bytes();  // FCL object + box + tree node + corners: measured order
 }
 
-int CollisionChecker::body_clearances(const Config& q, double* out) const {
-  const auto bodies = robot_->bodies(q);
-  const int n = static_cast<int>(bodies.size());
-  robot_->internal_clearances(bodies, out);
+std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis, double* internal) const {
+  auto bodies = robot_->bodies(q);
+  robot_->internal_clearances(bodies, internal);
   const double h = field_.spacing();
-  for (int i = 0; i < n; ++i) {
-    const Capsule& c = bodies[static_cast<std::size_t>(i)];
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Capsule& c = bodies[i];
     // Walk the axis with steps of max(h, d/2) where d is the clearance at the last sample (sphere tracing): open space
     // takes a few samples. Between samples d_k and d_k+1 a distance s apart the 1-Lipschitz field is at least
     // (d_k + d_k+1 - s) / 2, which bounds the whole axis.
@@ -90,9 +121,31 @@ int CollisionChecker::body_clearances(const Config& q, double* out) const {
       at = next;
       d = dn;
     }
-    out[i] = std::min(out[i], lowest - c.radius);
+    axis[i] = lowest;
   }
-  return n;
+  return bodies;
+}
+
+int CollisionChecker::body_clearances(const Config& q, double* out) const {
+  double axis[kMaxBodies];
+  const auto bodies = body_bounds(q, axis, out);
+  for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = std::min(out[i], axis[i] - bodies[i].radius);
+  return static_cast<int>(bodies.size());
+}
+
+double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
+  exact_queries_.fetch_add(1, std::memory_order_relaxed);
+  if (impl_->boxes.empty()) return cut;
+  // Every box nearer than `cut` meets the segment's bounding box grown by `cut`.
+  const Eigen::Vector3d lo = c.a.cwiseMin(c.b).array() - cut, hi = c.a.cwiseMax(c.b).array() + cut;
+  const Eigen::Vector3d ext = hi - lo;
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = (lo + hi) / 2;
+  fcl::CollisionObjectd query(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf);
+  query.computeAABB();
+  NearestBox n{&impl_->lo, &impl_->hi, c.a, c.b, cut * cut};
+  impl_->manager.collide(&query, &n, nearest_box);
+  return std::sqrt(n.best2);
 }
 
 double CollisionChecker::clearance(const Config& q) const {
@@ -148,15 +201,55 @@ bool CollisionChecker::fcl_collision(const Config& q) const {
   return false;
 }
 
-bool CollisionChecker::segment_free(const Config& a, const Config& b, double resolution) const {
-  if (mode_ == Mode::kFclOnly) return fcl_segment_free(a, b, resolution);
-  const double t = certified_fraction(a, b);
-  return t >= 1 || fcl_segment_free(a + t * (b - a), b, resolution);
+// Per body i, motion[i] = sum_j arm_ij |b_j - a_j| bounds how far any point of its axis moves while t goes from 0 to
+// 1 (the lever arms hold at every configuration, so along the whole segment). At a + t (b - a) body i clears
+// everything by c_i >= kContactTolerance; advancing t by (c_i - kContactTolerance / 2) / motion_i leaves it at least
+// kContactTolerance / 2 clear all the way. The things an internal clearance is measured to do not move (the table, a
+// body with zero lever arms: RobotModel::internal_clearances), so the same motion bound holds for them.
+bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
+  const Eigen::VectorXd dq = b - a;
+  const int n = static_cast<int>(arms_.size());
+  double motion[kMaxBodies];
+  for (int i = 0; i < n; ++i) {
+    motion[i] = 0;
+    for (int j = 0; j < dq.size(); ++j)
+      motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
+  }
+  double t = 0, axis[kMaxBodies], internal[kMaxBodies];
+  for (int it = 0; it < kMaxAdvance; ++it) {
+    const Config q = a + t * dq;
+    std::vector<Capsule> bodies;
+    if (mode_ == Mode::kCertified) {
+      bodies = body_bounds(q, axis, internal);
+    } else {
+      bodies = robot_->bodies(q);
+      robot_->internal_clearances(bodies, internal);
+      for (int i = 0; i < n; ++i) axis[i] = 0;
+    }
+    double step = kInf;
+    bool field_only = true;
+    for (int i = 0; i < n; ++i) {
+      const Capsule& c = bodies[static_cast<std::size_t>(i)];
+      // Clearance the body needs to finish the segment: nearer boxes matter, farther ones cannot.
+      const double enough = c.radius + motion[i] * (1 - t) + kContactTolerance;
+      double d = axis[i];
+      if (d < enough && (mode_ == Mode::kExactOnly || d - c.radius < near_)) {
+        d = std::max(d, axis_distance(c, std::min(enough, mode_ == Mode::kExactOnly ? enough : d + near_)));
+        field_only = false;
+      }
+      const double ci = std::min(internal[i], d - c.radius);
+      if (ci < kContactTolerance) return false;
+      if (motion[i] > 0) step = std::min(step, (ci - 0.5 * kContactTolerance) / motion[i]);
+    }
+    if (field_only) certified_checks_.fetch_add(1, std::memory_order_relaxed);
+    t += step;
+    if (t >= 1) return true;
+  }
+  return false;
 }
 
 double CollisionChecker::certified_fraction(const Config& a, const Config& b) const {
-  // Conservative advancement: at a + t (b - a) every body clears everything by c_i, and while t grows by dt no point
-  // of body i moves farther than dt * sum_j arm_ij |b_j - a_j|, so the part up to the first body's limit is free.
+  // Conservative advancement on the field's bound alone (the argument of segment_free()).
   const Eigen::VectorXd dq = b - a;
   double motion[kMaxBodies];
   const int n = static_cast<int>(arms_.size());
@@ -166,11 +259,11 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
       motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
   }
   double t = 0, c[kMaxBodies];
-  for (int it = 0; it < kMaxAdvance; ++it) {
+  for (int it = 0; it < kFieldMaxAdvance; ++it) {
     body_clearances(a + t * dq, c);
-    double step = std::numeric_limits<double>::infinity();
+    double step = kInf;
     for (int i = 0; i < n; ++i) {
-      if (c[i] <= kMinClearance) return t;
+      if (c[i] <= kFieldMinClearance) return t;
       if (motion[i] > 0) step = std::min(step, 0.99 * c[i] / motion[i]);
     }
     certified_checks_.fetch_add(1, std::memory_order_relaxed);
@@ -180,20 +273,10 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   return t;
 }
 
-bool CollisionChecker::fcl_segment_free(const Config& a, const Config& b, double resolution) const {
-  const double span = (b - a).cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(span / resolution)));
-  for (int i = 0; i <= steps; ++i) {
-    const double t = static_cast<double>(i) / steps;
-    if (in_collision(a + t * (b - a))) return false;  // the bound first: states farther on may clear again
-  }
-  return true;
-}
-
-int CollisionChecker::first_invalid_segment(const Path& path, double resolution) const {
+int CollisionChecker::first_invalid_segment(const Path& path) const {
   if (path.size() == 1) return in_collision(path[0]) ? 0 : -1;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    if (!segment_free(path[i], path[i + 1], resolution)) return static_cast<int>(i);
+    if (!segment_free(path[i], path[i + 1])) return static_cast<int>(i);
   return -1;
 }
 

@@ -16,6 +16,14 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// The fields are stored as float, rounded toward zero so that a stored distance is a lower bound of the exact one
+// (rounding to nearest puts about half of them above it). The exact value is then below the next float up.
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
 // One line: in[i] (squared distances so far, +inf for none) of n voxels of edge `step`; out[i] = min_j in[j] + (the
 // squared distance along the line from centre i to voxel j's interval).
 class LinePass {
@@ -106,7 +114,7 @@ std::vector<float> box_distance(const Workspace& ws, const std::vector<uint8_t>&
   sweep(1, ny, ws.voxel.y());
   sweep(2, nz, ws.voxel.z());
   std::vector<float> r(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) r[i] = static_cast<float>(std::sqrt(d[i]));
+  for (std::size_t i = 0; i < d.size(); ++i) r[i] = round_down(std::sqrt(d[i]));
   return r;
 }
 
@@ -122,6 +130,10 @@ DistanceField::DistanceField(const Workspace& ws)
   grid_.voxel = ws.voxel;
   grid_.size = ws.size;
   grid_.occupied = ws.occupied;
+  // The field is computed on the ideal grid (origin + k voxel); box corners and query points in doubles sit up to a
+  // few ulps of the coordinates' size away from it, so the bounds give that much away.
+  slack_ =
+      16 * std::numeric_limits<double>::epsilon() * std::max(origin_.cwiseAbs().maxCoeff(), hi_.cwiseAbs().maxCoeff());
   spacing_ = kInf;
   for (int a = 0; a < 3; ++a)
     if (size_[a] > 1) spacing_ = std::min(spacing_, voxel_[a]);
@@ -144,7 +156,7 @@ void DistanceField::build_inside() const {
         if (!occ[i]) continue;
         const Eigen::Vector3d c = origin_ + voxel_.cwiseProduct(Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5));
         const double face = std::min((c - origin_).minCoeff(), (hi_ - c).minCoeff());
-        inside_[i] = std::min(inside_[i], static_cast<float>(face));
+        inside_[i] = std::min(inside_[i], round_down(face));
       }
   inside_bytes_.store(inside_.capacity() * sizeof(float), std::memory_order_release);
 }
@@ -180,7 +192,7 @@ double DistanceField::clearance(const Eigen::Vector3d& x) const {
     i += static_cast<std::size_t>(k) * stride;
     stride *= static_cast<std::size_t>(size_[a]);
   }
-  const double inner = std::max(0.0, static_cast<double>(outside_[i]) - std::sqrt(off2));
+  const double inner = std::max(0.0, static_cast<double>(outside_[i]) - std::sqrt(off2) - slack_);
   return outside2 > 0 ? std::sqrt(outside2 + inner * inner) : inner;
 }
 
@@ -191,8 +203,10 @@ double DistanceField::signed_upper(const Eigen::Vector3d& x) const {
   std::call_once(inside_once_, [this] { build_inside(); });
   Eigen::Vector3d c;
   const std::size_t i = voxel_of(x, &c);
-  const double at_centre = grid_.occupied[i] ? -static_cast<double>(inside_[i]) : static_cast<double>(outside_[i]);
-  return at_centre + (x - c).norm();
+  // Both fields are rounded down: minus the depth is then an upper bound, and the clearance one float up is.
+  const double at_centre =
+      grid_.occupied[i] ? -static_cast<double>(inside_[i]) : static_cast<double>(std::nextafter(outside_[i], INFINITY));
+  return at_centre + (x - c).norm() + slack_;
 }
 
 }  // namespace c2g

@@ -1,9 +1,12 @@
 #pragma once
-// Collision of the robot's capsules against the workspace boxes. The reference is FCL (exact per configuration);
-// in front of it a certified clearance bound from the workspace's distance field (DESIGN.md section 3.1) answers most
-// queries with a few lookups: a configuration whose bodies clear everything by a margin is free, and a segment is
-// free while no body point can move farther than its clearance (conservative advancement). Where the bound cannot
-// certify, FCL decides, at the verification resolution. Every planner uses this one checker. Thread-safe.
+// Collision of the robot's capsules against the workspace boxes. Configurations: a certified clearance bound from the
+// workspace's distance field answers most with a few lookups, FCL (exact per configuration) the rest. Segments:
+// conservative advancement all the way, with nothing sampled. At each step every body's clearance is bounded from
+// below, by the distance field far from contact and by the exact segment-to-box distance of its axis near it, and the
+// segment advances while no body point can move farther than its clearance (the lever arms bound that motion). A
+// segment is free only when the advancement reaches its end; it is blocked when a clearance falls below
+// kContactTolerance. docs/design.md "Certified checks" has the argument. Every planner uses this one checker.
+// Thread-safe.
 #include <atomic>
 #include <memory>
 
@@ -14,14 +17,16 @@
 
 namespace c2g {
 
-// Joint-space resolution of trajectory verification: a segment is checked at states no more than this far apart
-// in any joint (radians) where it is not certified free as a whole. See README "Verification".
-constexpr double kVerifyResolution = 0.01;
+// Contact tolerance (metres). A segment called free keeps every body at least kContactTolerance / 2 from every
+// occupied voxel box, the table and the robot's other bodies along all of it. A segment whose clearance comes within
+// kContactTolerance of contact may be called blocked although it is free (never the other way round).
+constexpr double kContactTolerance = 1e-4;
 
 class CollisionChecker {
  public:
-  // kFclOnly skips the certified bound (the reference, for tests and comparisons).
-  enum class Mode { kCertified, kFclOnly };
+  // kExactOnly skips the distance field: exact distances at every advancement step and FCL for every configuration
+  // (the baseline for benchmarks).
+  enum class Mode { kCertified, kExactOnly };
   CollisionChecker(std::shared_ptr<const RobotModel> robot, const Workspace& ws, Mode mode = Mode::kCertified);
   ~CollisionChecker();
   CollisionChecker(const CollisionChecker&) = delete;
@@ -29,14 +34,15 @@ class CollisionChecker {
 
   // True when a body overlaps an occupied voxel, dips below the table, or self-collides.
   bool in_collision(const Config& q) const;
-  // True when the straight joint-space segment a->b is free: certified where the clearance allows, else checked at
-  // states `resolution` apart (both ends included).
-  bool segment_free(const Config& a, const Config& b, double resolution = kVerifyResolution) const;
-  // Index of the first waypoint whose outgoing segment fails, or -1 when the whole path is free.
-  int first_invalid_segment(const Path& path, double resolution = kVerifyResolution) const;
+  // True only when the straight joint-space segment a->b is proven free (see kContactTolerance).
+  bool segment_free(const Config& a, const Config& b) const;
+  // Index of the first waypoint whose outgoing segment is not proven free, or -1 when the whole path is; a path of
+  // one point is checked as a configuration.
+  int first_invalid_segment(const Path& path) const;
   bool path_free(const Path& path) const { return first_invalid_segment(path) < 0; }
 
-  // How far along a->b (0..1) the certified bound alone proves the segment free; 1 for all of it. No FCL.
+  // How far along a->b (0..1) the distance field alone proves the segment free within a few advancement steps; 1 for
+  // all of it. A cheap, sound, incomplete test: no exact distances.
   double certified_fraction(const Config& a, const Config& b) const;
   // Certified lower bound (metres) of the smallest clearance of any body at q from the boxes, the table and the
   // robot's other bodies; <= 0 where nothing is certified.
@@ -50,14 +56,19 @@ class CollisionChecker {
   Mode mode() const { return mode_; }
   std::size_t box_count() const;
   std::size_t memory_bytes() const;
-  // Configurations decided so far: by FCL, and by the certified bound alone (for benchmarks).
+  // Configurations decided so far by FCL; advancement steps certified by the field alone; exact distance queries.
   std::size_t checks() const { return fcl_checks_.load(std::memory_order_relaxed); }
   std::size_t certified_checks() const { return certified_checks_.load(std::memory_order_relaxed); }
+  std::size_t exact_queries() const { return exact_queries_.load(std::memory_order_relaxed); }
 
  private:
   static constexpr int kMaxBodies = 8;
   bool fcl_collision(const Config& q) const;
-  bool fcl_segment_free(const Config& a, const Config& b, double resolution) const;
+  // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
+  // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies.
+  std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal) const;
+  // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that.
+  double axis_distance(const Capsule& c, double cut) const;
   // Per-body certified clearances at q into out[0..bodies); returns the number of bodies.
   int body_clearances(const Config& q, double* out) const;
 
@@ -67,7 +78,8 @@ class CollisionChecker {
   DistanceField field_;
   Mode mode_;
   std::vector<std::vector<double>> arms_;  // [body][joint] lever arms of the body's axis
-  mutable std::atomic<std::size_t> fcl_checks_{0}, certified_checks_{0};
+  double near_ = 0;  // below this field clearance (metres) the exact distance refines the field's bound
+  mutable std::atomic<std::size_t> fcl_checks_{0}, certified_checks_{0}, exact_queries_{0};
 };
 
 }  // namespace c2g

@@ -42,6 +42,7 @@ class DistanceField {
   mutable std::vector<float> inside_;  // distance from the centre to the nearest free point (0 for free voxels)
   mutable std::atomic<std::size_t> inside_bytes_{0};  // set when inside_ is complete
   double spacing_ = 0;
+  double slack_ = 0;  // metres: rounding of double coordinates at the grid's distance from the origin
   bool has_obstacles_ = false;
 };
 
