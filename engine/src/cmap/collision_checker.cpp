@@ -39,7 +39,12 @@ struct NearestBox {
 bool nearest_box(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*/, void* data) {
   auto* n = static_cast<NearestBox*>(data);
   const auto i = reinterpret_cast<std::uintptr_t>(tree_object->getUserData());
-  n->best2 = std::min(n->best2, segment_box_distance2(n->a, n->b, (*n->lo)[i], (*n->hi)[i]));
+  const Eigen::Vector3d &lo = (*n->lo)[i], &hi = (*n->hi)[i];
+  // The gap between the box and the segment's bounding box is a lower bound: boxes no nearer than the best so far
+  // need no exact test.
+  const Eigen::Vector3d gap = (lo - n->a.cwiseMax(n->b)).cwiseMax(n->a.cwiseMin(n->b) - hi).cwiseMax(0.0);
+  if (gap.squaredNorm() >= n->best2) return false;
+  n->best2 = std::min(n->best2, segment_box_distance2(n->a, n->b, lo, hi));
   return n->best2 == 0;  // touching: nothing can be nearer
 }
 
@@ -51,10 +56,16 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
       field_(ws),
       mode_(mode),
       arms_(robot_->body_lever_arms()) {
-  // Runs of occupied voxels along x become one box: fewer objects, the same union of solids.
-  std::vector<fcl::CollisionObjectd*> raw;
+  // Runs of occupied voxels along x become one box, and a run with the same ends in the next row of the same layer
+  // extends that box along y: fewer objects (a rectangle in an image is one box), the same union of solids.
+  struct Run {
+    int x0, x1;  // voxels [x0, x1) of the last row
+    std::size_t box;
+  };
   for (int z = 0; z < ws.size.z(); ++z) {
+    std::vector<Run> open, next;
     for (int y = 0; y < ws.size.y(); ++y) {
+      next.clear();
       int x = 0;
       while (x < ws.size.x()) {
         if (!ws.occ(x, y, z)) {
@@ -63,20 +74,32 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
         }
         const int x0 = x;
         while (x < ws.size.x() && ws.occ(x, y, z)) ++x;
-        Eigen::Vector3d lo, hi, lo_end, hi_end;
-        ws.box(x0, y, z, &lo, &hi);
-        ws.box(x - 1, y, z, &lo_end, &hi_end);
-        const Eigen::Vector3d ext = hi_end - lo;
-        fcl::Transform3d tf = fcl::Transform3d::Identity();
-        tf.translation() = lo + ext / 2;
-        impl_->boxes.push_back(
-            std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf));
-        impl_->boxes.back()->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(impl_->lo.size())));
-        impl_->lo.push_back(lo);
-        impl_->hi.push_back(hi_end);
-        raw.push_back(impl_->boxes.back().get());
+        Eigen::Vector3d lo, hi;
+        ws.box(x - 1, y, z, &lo, &hi);
+        auto same = std::find_if(open.begin(), open.end(), [&](const Run& r) { return r.x0 == x0 && r.x1 == x; });
+        if (same != open.end()) {
+          impl_->hi[same->box] = hi;
+          next.push_back({x0, x, same->box});
+        } else {
+          ws.box(x0, y, z, &lo, &hi);
+          impl_->lo.push_back(lo);
+          ws.box(x - 1, y, z, &lo, &hi);
+          impl_->hi.push_back(hi);
+          next.push_back({x0, x, impl_->lo.size() - 1});
+        }
       }
+      std::swap(open, next);
     }
+  }
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < impl_->lo.size(); ++i) {
+    const Eigen::Vector3d ext = impl_->hi[i] - impl_->lo[i];
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.translation() = impl_->lo[i] + ext / 2;
+    impl_->boxes.push_back(
+        std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf));
+    impl_->boxes.back()->setUserData(reinterpret_cast<void*>(static_cast<std::uintptr_t>(i)));
+    raw.push_back(impl_->boxes.back().get());
   }
   impl_->manager.registerObjects(raw);
   impl_->manager.setup();
@@ -102,12 +125,17 @@ std::size_t CollisionChecker::memory_bytes() const {
   return impl_->boxes.size() * 448 + field_.memory_bytes();  // FCL object + box + tree node + corners: measured order
 }
 
-std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis, double* internal) const {
+std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis, double* internal,
+                                                   const bool* skip) const {
   auto bodies = robot_->bodies(q);
   robot_->internal_clearances(bodies, internal);
   const double h = field_.spacing();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const Capsule& c = bodies[i];
+    if (skip && skip[i]) {
+      axis[i] = 0;
+      continue;
+    }
     // Walk the axis with steps of max(h, d/2) where d is the clearance at the last sample (sphere tracing): open space
     // takes a few samples. Between samples d_k and d_k+1 a distance s apart the 1-Lipschitz field is at least
     // (d_k + d_k+1 - s) / 2, which bounds the whole axis.
@@ -128,7 +156,7 @@ std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis
 
 int CollisionChecker::body_clearances(const Config& q, double* out) const {
   double axis[kMaxBodies];
-  const auto bodies = body_bounds(q, axis, out);
+  const auto bodies = body_bounds(q, axis, out, nullptr);
   for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = std::min(out[i], axis[i] - bodies[i].radius);
   return static_cast<int>(bodies.size());
 }
@@ -215,17 +243,17 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
     for (int j = 0; j < dq.size(); ++j)
       motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
   }
-  double t = 0, axis[kMaxBodies], internal[kMaxBodies];
+  // A body found near contact stays on exact distances for the rest of the segment: the field's walk along its axis
+  // would take many short samples there and then lose to the exact distance anyway. `exact[i]` is its last exact
+  // distance, and the cut of the next query that distance plus how far the body moved since (nothing nearer is lost).
+  const bool exact_only = mode_ == Mode::kExactOnly;
+  bool near[kMaxBodies];
+  std::fill(near, near + kMaxBodies, exact_only);
+  double exact[kMaxBodies], axis[kMaxBodies], internal[kMaxBodies];
+  double t = 0, last_step = 0;
   for (int it = 0; it < kMaxAdvance; ++it) {
     const Config q = a + t * dq;
-    std::vector<Capsule> bodies;
-    if (mode_ == Mode::kCertified) {
-      bodies = body_bounds(q, axis, internal);
-    } else {
-      bodies = robot_->bodies(q);
-      robot_->internal_clearances(bodies, internal);
-      for (int i = 0; i < n; ++i) axis[i] = 0;
-    }
+    const std::vector<Capsule> bodies = body_bounds(q, axis, internal, near);
     double step = kInf;
     bool field_only = true;
     for (int i = 0; i < n; ++i) {
@@ -233,8 +261,16 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
       // Clearance the body needs to finish the segment: nearer boxes matter, farther ones cannot.
       const double enough = c.radius + motion[i] * (1 - t) + kContactTolerance;
       double d = axis[i];
-      if (d < enough && (mode_ == Mode::kExactOnly || d - c.radius < near_)) {
-        d = std::max(d, axis_distance(c, std::min(enough, mode_ == Mode::kExactOnly ? enough : d + near_)));
+      if (exact_only) {
+        d = axis_distance(c, enough);
+        field_only = false;
+      } else if (near[i]) {
+        d = exact[i] = axis_distance(c, std::min(enough, exact[i] + motion[i] * last_step + near_));
+        field_only = false;
+      } else if (d < enough && d - c.radius < near_) {
+        exact[i] = axis_distance(c, std::min(enough, d + near_));
+        d = std::max(d, exact[i]);
+        near[i] = true;
         field_only = false;
       }
       const double ci = std::min(internal[i], d - c.radius);
@@ -243,6 +279,7 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
     }
     if (field_only) certified_checks_.fetch_add(1, std::memory_order_relaxed);
     t += step;
+    last_step = step;
     if (t >= 1) return true;
   }
   return false;

@@ -65,8 +65,9 @@ class CollisionChecker {
   static constexpr int kMaxBodies = 8;
   bool fcl_collision(const Config& q) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
-  // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies.
-  std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal) const;
+  // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
+  // with skip[i] set get axis 0 (no walk); skip may be null.
+  std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal, const bool* skip) const;
   // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that.
   double axis_distance(const Capsule& c, double cut) const;
   // Per-body certified clearances at q into out[0..bodies); returns the number of bodies.
