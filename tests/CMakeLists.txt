@@ -42,3 +42,9 @@ target_link_libraries(test_goal_head PRIVATE ${TORCH_LIBRARIES})
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt AND TARGET c2g_server)
   add_subdirectory(service)
 endif()
+
+# Docs and comments cite only files that exist (and docs/design.md, not the old DESIGN.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME doc_references COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py)
+endif()

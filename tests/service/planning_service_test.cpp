@@ -1,4 +1,4 @@
-// The planning service without DDS (server/planning_service.hpp): loads, ids, plans, C-maps, drops, single-flight
+// The planning service without DDS (server/include/c2g/server/planning_service.hpp): loads, ids, plans, C-maps, drops, single-flight
 // loads and shutdown, called in this process; plus the protocol's canonical form of an upload.
 #include "c2g/server/planning_service.hpp"
 

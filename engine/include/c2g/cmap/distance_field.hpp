@@ -1,8 +1,8 @@
 #pragma once
-// Exact Euclidean distances of a workspace grid (DESIGN.md section 3.1): for every voxel centre, the distance to the
-// nearest occupied box and, for occupied voxels, the distance to the nearest free point (free voxels and everything
-// outside the grid). Distances are to the boxes themselves, not to their centres, so the bounds below lose nothing to
-// voxel size beyond the offset of a query point from its voxel's centre. Both fields are 1-Lipschitz.
+// Exact Euclidean distances of a workspace grid (docs/design.md, "Certified checks"): for every voxel centre, the
+// distance to the nearest occupied box and, for occupied voxels, the distance to the nearest free point (free voxels
+// and everything outside the grid). Distances are to the boxes themselves, not to their centres, so the bounds below
+// lose nothing to voxel size beyond the offset of a query point from its voxel's centre. Both fields are 1-Lipschitz.
 #include <Eigen/Core>
 #include <atomic>
 #include <mutex>
