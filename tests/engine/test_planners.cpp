@@ -7,7 +7,9 @@
 #include <limits>
 #include <queue>
 
+#include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/workspace/workspace_source.hpp"
 #include "reference_check.hpp"
 #include "test_support.hpp"
 
@@ -201,6 +203,69 @@ TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
     return;
   }
   GTEST_SKIP() << "no random workspace with two components among the seeds tried";
+}
+
+}  // namespace
+}  // namespace c2g
+
+namespace c2g {
+namespace {
+
+// The trajectory of `c2g plan --json` as text: the part between "trajectory": and the next "]]".
+std::string cli_trajectory(const std::string& args) {
+  const std::string cmd = std::string(C2G_BIN) + " plan --local --json " + args + " 2>/dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  const auto at = out.find("\"trajectory\"");
+  return at == std::string::npos ? out : out.substr(at, out.find("]]", at) - at);
+}
+
+TEST(Reproducible, TheSameSeedGivesTheSamePathInOneProcessAndAcrossProcesses) {
+  // Three blocks in the README's 1 m image: several homotopy classes, so differently seeded searches differ.
+  std::vector<uint8_t> gray(256 * 256, 255);
+  auto block = [&](int r0, int r1, int c0, int c1) {
+    for (int r = r0; r < r1; ++r)
+      for (int c = c0; c < c1; ++c) gray[static_cast<std::size_t>(r) * 256 + static_cast<std::size_t>(c)] = 0;
+  };
+  block(100, 140, 200, 230);
+  block(30, 60, 60, 200);
+  block(160, 250, 40, 70);
+  auto robot = test::shipped_robot("planar2");
+  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, ImageOptions()),
+                                               std::make_shared<CMapTables>());
+  for (const char* planner : {"rrt", "rrtconnect"}) {
+    PlanRequest req;
+    req.start = Eigen::Vector2d(0.5, 0.3);
+    req.goal = Eigen::Vector2d(-2.0, 1.0);
+    req.planner = planner;
+    req.options.timeout_s = 30;
+    req.options.smooth = false;
+    req.options.seed = 7;
+    const PlanResult first = scene->plan(req), second = scene->plan(req);
+    ASSERT_EQ(first.status, Status::kOk) << first.message;
+    EXPECT_EQ(first.trajectory, second.trajectory) << planner;
+    // Another seed explores differently: the search is really seeded (a fixed path would pass the check above).
+    req.options.seed = 8;
+    const PlanResult other = scene->plan(req);
+    ASSERT_EQ(other.status, Status::kOk) << other.message;
+    EXPECT_NE(other.trajectory, first.trajectory) << planner;
+  }
+  // Across processes: the CLI on an image with a block, twice.
+  const std::string dir = test::temp_dir();
+  std::string pgm = "P5 64 64 255\n";
+  for (int r = 0; r < 64; ++r)
+    for (int c = 0; c < 64; ++c) pgm += static_cast<char>(r > 20 && r < 40 && c > 40 && c < 50 ? 0 : 255);
+  test::write_file(dir + "/block.pgm", pgm);
+  for (const char* planner : {"rrt", "rrtconnect"}) {
+    const std::string args = "--robot " + test::source_path("models/robots/planar2.yaml") + " --workspace " + dir +
+                             "/block.pgm --mpp 0.015625 --start 0.5,0.3 --goal -2.0,1.0 --seed 11 --planner " + planner;
+    const std::string a = cli_trajectory(args), b = cli_trajectory(args);
+    ASSERT_NE(a.find("trajectory"), std::string::npos) << a;
+    EXPECT_EQ(a, b) << planner;
+  }
 }
 
 }  // namespace

@@ -16,13 +16,16 @@ void register_plan(CLI::App& app, Registry& reg) {
   auto planner = std::make_shared<std::string>("c2g");
   auto json = std::make_shared<bool>(false), local = std::make_shared<bool>(false);
   auto timeout = std::make_shared<double>(5.0);
+  auto seed = std::make_shared<unsigned>(PlanOptions().seed);
   auto png = std::make_shared<std::string>();
   so->add(cmd, true);
   cmd->add_option("--start", *start, "start configuration a,b[,c] (radians)")->required();
   cmd->add_option("--goal", *goal, "goal configuration a,b[,c] (radians)")->required();
   cmd->add_option("--planner", *planner, "c2g | c2g-raw | dijkstra | astar | astar-lazy | rrt | rrtconnect")
       ->capture_default_str();
-  cmd->add_option("--timeout", *timeout, "seconds for sampling planners")->capture_default_str();
+  cmd->add_option("--timeout", *timeout, "seconds of the whole plan; every planner stops at it")->capture_default_str();
+  cmd->add_option("--seed", *seed, "seed of every random step (rrt, rrtconnect, repairs); 0: random each call")
+      ->capture_default_str();
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
@@ -40,6 +43,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                      req.goal = goal_q = parse_config(*goal, "--goal");
                      req.planner = *planner;
                      req.options.timeout_s = *timeout;
+                     req.options.seed = *seed;
                      // Only the learned planners need the shipped model (loading it costs about 0.4 s).
                      so->use_default_model = planner->rfind("c2g", 0) == 0;
                      so->resolve();

@@ -1,5 +1,6 @@
 // RRT and RRT-Connect from OMPL, with our FCL checker as the state validity checker and OMPL's path simplifier.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -14,6 +15,23 @@ namespace og = ompl::geometric;
 
 namespace c2g {
 
+namespace {
+
+// OMPL seeds each random number generator from one process-wide sequence, so a plan depends on every plan before
+// it. A request's non-zero seed instead seeds each generator this plan uses (the planner's, its state sampler's and
+// the simplifier's): the same request gives the same path in any process. Seed 0 keeps OMPL's own seeding (random).
+// `stream` keeps the generators of one plan apart.
+template <typename Base>
+class Seeded : public Base {
+ public:
+  template <typename... Args>
+  Seeded(unsigned seed, unsigned stream, Args&&... args) : Base(std::forward<Args>(args)...) {
+    if (seed != 0) this->rng_.setLocalSeed(seed ^ (stream * 0x9E3779B9u));
+  }
+};
+
+}  // namespace
+
 PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const PlanQuery& query,
                          const SamplingSettings& settings) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -26,6 +44,11 @@ PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const
     bounds.setHigh(j, robot.limits()[j].max);
   }
   space->setBounds(bounds);
+  const unsigned seed = query.options.seed;
+  if (seed != 0)
+    space->setStateSamplerAllocator([seed](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
+      return std::make_shared<Seeded<ob::RealVectorStateSampler>>(seed, 1, sp);
+    });
   og::SimpleSetup ss(space);
   const CollisionChecker& checker = scene.checker();
   auto config = [dof](const ob::State* s) {
@@ -69,9 +92,9 @@ PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const
   }
   ss.setStartAndGoalStates(s, g);
   if (kind == SamplingPlanner::kRRT)
-    ss.setPlanner(std::make_shared<og::RRT>(ss.getSpaceInformation()));
+    ss.setPlanner(std::make_shared<Seeded<og::RRT>>(seed, 0, ss.getSpaceInformation()));
   else
-    ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+    ss.setPlanner(std::make_shared<Seeded<og::RRTConnect>>(seed, 0, ss.getSpaceInformation()));
   PlanResult out;
   Timer t;
   const Termination& stop = query.stop;
@@ -88,7 +111,8 @@ PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const
   if (settings.simplify) {
     t.reset();
     // The simplifier's own time is bounded by the same condition.
-    ss.getPathSimplifier()->simplify(ss.getSolutionPath(), ob::PlannerTerminationCondition([&stop] { return stop(); }));
+    Seeded<og::PathSimplifier> simplifier(seed, 2, ss.getSpaceInformation(), ss.getGoal());
+    simplifier.simplify(ss.getSolutionPath(), ob::PlannerTerminationCondition([&stop] { return stop(); }));
     out.time_ms["simplify"] = t.ms();
   }
   const og::PathGeometric& path = ss.getSolutionPath();

@@ -21,7 +21,7 @@ class LearnedContext;  // learning/learned_context.hpp: the learned planners' st
 struct PlanOptions {
   double timeout_s = 5.0;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
   bool smooth = true;      // verified shortcutting of grid and c2g paths
-  unsigned seed = 1;       // sampling planners
+  unsigned seed = 1;       // seeds every random step (OMPL planners, samplers, simplifier); 0: random each call
   const std::atomic<bool>* cancel = nullptr;  // raised by the owner (service shutdown): stop with `timeout`
   // An absolute stop shared by several calls (a service request's whole budget over all its goals): the call stops
   // at the earlier of this and `timeout_s` from its start.
