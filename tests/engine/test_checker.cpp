@@ -96,7 +96,7 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
   std::mt19937_64 rng(GetParam().seed);
   std::uniform_real_distribution<double> uni(0, 1);
   DatasetOptions data;
-  int certified_states = 0, certified_segments = 0, free_segments = 0, caught = 0, planted = 0;
+  int certified_states = 0, certified_segments = 0, free_segments = 0, exact_free = 0, caught = 0, planted = 0;
   for (int w = 0; w < 4; ++w) {
     const Workspace ws = random_workspace(*robot, data, rng);
     const CollisionChecker fast(robot, ws), exact(robot, ws, CollisionChecker::Mode::kExactOnly);
@@ -131,6 +131,7 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
       const bool said = fast.segment_free(a, bc);
       // Both modes are sound; they may differ only where a segment comes within the contact tolerance.
       if (exact.segment_free(a, bc)) {
+        ++exact_free;
         EXPECT_TRUE(truth) << "exact distances called a colliding segment free";
       }
       if (said) {
@@ -148,6 +149,7 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
   EXPECT_GT(certified_states, 100);  // the bound does certify in open space
   EXPECT_GT(certified_segments, 50);
   EXPECT_GT(free_segments, certified_segments);  // near contact the exact distances prove more
+  EXPECT_GT(exact_free, certified_segments);     // the exact-only mode is not refusing everything
 }
 
 TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {

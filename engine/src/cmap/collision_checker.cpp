@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "c2g/cmap/segment_box.hpp"
+#include "c2g/common/geometry.hpp"
 
 namespace c2g {
 
@@ -27,6 +28,12 @@ constexpr int kFieldMaxAdvance = 24;
 // wrongly). Each step advances by at least (clearance - kContactTolerance / 2) / motion, so only a segment that runs
 // within a few times (its motion / kMaxAdvance) of an obstacle for all its length gets here.
 constexpr int kMaxAdvance = 4096;
+
+// Clearance (metres) between the two bodies of a self-collision pair (negative: overlap).
+double pair_clearance(const std::vector<Capsule>& bodies, const std::pair<int, int>& p) {
+  const Capsule &a = bodies[static_cast<std::size_t>(p.first)], &b = bodies[static_cast<std::size_t>(p.second)];
+  return std::sqrt(segment_segment_distance2(a.a, a.b, b.a, b.b)) - a.radius - b.radius;
+}
 
 // Broad phase of axis_distance(): FCL hands over every box whose AABB meets the query box; the narrow phase is exact.
 struct NearestBox {
@@ -55,7 +62,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
       robot_(std::move(robot)),
       field_(ws),
       mode_(mode),
-      arms_(robot_->body_lever_arms()) {
+      arms_(robot_->body_lever_arms()),
+      pairs_(robot_->self_pairs()) {
   // Runs of occupied voxels along x become one box, and a run with the same ends in the next row of the same layer
   // extends that box along y: fewer objects (a rectangle in an image is one box), the same union of solids.
   struct Run {
@@ -179,7 +187,12 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
 double CollisionChecker::clearance(const Config& q) const {
   double c[kMaxBodies];
   const int n = body_clearances(q, c);
-  return *std::min_element(c, c + n);
+  double lowest = *std::min_element(c, c + n);
+  if (!pairs_.empty()) {
+    const auto bodies = robot_->bodies(q);
+    for (const auto& p : pairs_) lowest = std::min(lowest, pair_clearance(bodies, p));
+  }
+  return lowest;
 }
 
 bool CollisionChecker::collides_throughout(const Config& q, const Eigen::VectorXd& half_width) const {
@@ -187,16 +200,21 @@ bool CollisionChecker::collides_throughout(const Config& q, const Eigen::VectorX
   double internal[kMaxBodies];
   robot_->internal_clearances(bodies, internal);
   const double h = field_.spacing();
+  double reach[kMaxBodies];  // how far a point of each body's axis can move within the box
   for (std::size_t i = 0; i < bodies.size(); ++i) {
-    double reach = 0;  // how far a point of this body's axis can move within the box
+    reach[i] = 0;
     for (int j = 0; j < half_width.size(); ++j)
-      reach += arms_[i][static_cast<std::size_t>(j)] * std::abs(half_width[j]);
-    if (internal[i] + reach < 0) return true;
+      reach[i] += arms_[i][static_cast<std::size_t>(j)] * std::abs(half_width[j]);
+  }
+  for (const auto& p : pairs_)
+    if (pair_clearance(bodies, p) + reach[p.first] + reach[p.second] < 0) return true;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (internal[i] + reach[i] < 0) return true;
     // A point of the axis whose signed distance stays below the radius however it moves keeps the capsule inside.
     const Capsule& c = bodies[i];
     const int k = std::max(1, static_cast<int>(std::ceil((c.b - c.a).norm() / h)));
     for (int s = 0; s <= k; ++s)
-      if (field_.signed_upper(c.a + (c.b - c.a) * (s / double(k))) + reach < c.radius) return true;
+      if (field_.signed_upper(c.a + (c.b - c.a) * (s / double(k))) + reach[i] < c.radius) return true;
   }
   return false;
 }
@@ -232,8 +250,8 @@ bool CollisionChecker::fcl_collision(const Config& q) const {
 // Per body i, motion[i] = sum_j arm_ij |b_j - a_j| bounds how far any point of its axis moves while t goes from 0 to
 // 1 (the lever arms hold at every configuration, so along the whole segment). At a + t (b - a) body i clears
 // everything by c_i >= kContactTolerance; advancing t by (c_i - kContactTolerance / 2) / motion_i leaves it at least
-// kContactTolerance / 2 clear all the way. The things an internal clearance is measured to do not move (the table, a
-// body with zero lever arms: RobotModel::internal_clearances), so the same motion bound holds for them.
+// kContactTolerance / 2 clear all the way. The table does not move, so the same bound holds for the table clearance;
+// two bodies of a self-collision pair approach each other by at most the sum of their motions.
 bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
   const Eigen::VectorXd dq = b - a;
   const int n = static_cast<int>(arms_.size());
@@ -258,8 +276,9 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
     bool field_only = true;
     for (int i = 0; i < n; ++i) {
       const Capsule& c = bodies[static_cast<std::size_t>(i)];
-      // Clearance the body needs to finish the segment: nearer boxes matter, farther ones cannot.
-      const double enough = c.radius + motion[i] * (1 - t) + kContactTolerance;
+      // Clearance the body needs to finish the segment (with a margin over the tolerance, so that rounding cannot
+      // turn "no box within the cut" into a clearance just below it): nearer boxes matter, farther ones cannot.
+      const double enough = c.radius + motion[i] * (1 - t) + 2 * kContactTolerance;
       double d = axis[i];
       if (exact_only) {
         d = axis_distance(c, enough);
@@ -276,6 +295,11 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
       const double ci = std::min(internal[i], d - c.radius);
       if (ci < kContactTolerance) return false;
       if (motion[i] > 0) step = std::min(step, (ci - 0.5 * kContactTolerance) / motion[i]);
+    }
+    for (const auto& p : pairs_) {
+      const double c = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
+      if (c < kContactTolerance) return false;
+      if (m > 0) step = std::min(step, (c - 0.5 * kContactTolerance) / m);
     }
     if (field_only) certified_checks_.fetch_add(1, std::memory_order_relaxed);
     t += step;
@@ -297,11 +321,20 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   }
   double t = 0, c[kMaxBodies];
   for (int it = 0; it < kFieldMaxAdvance; ++it) {
-    body_clearances(a + t * dq, c);
+    const Config q = a + t * dq;
+    body_clearances(q, c);
     double step = kInf;
     for (int i = 0; i < n; ++i) {
       if (c[i] <= kFieldMinClearance) return t;
       if (motion[i] > 0) step = std::min(step, 0.99 * c[i] / motion[i]);
+    }
+    if (!pairs_.empty()) {
+      const auto bodies = robot_->bodies(q);
+      for (const auto& p : pairs_) {
+        const double cp = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
+        if (cp <= kFieldMinClearance) return t;
+        if (m > 0) step = std::min(step, 0.99 * cp / m);
+      }
     }
     certified_checks_.fetch_add(1, std::memory_order_relaxed);
     t += step;

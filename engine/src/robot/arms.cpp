@@ -1,43 +1,13 @@
 #include "c2g/robot/arms.hpp"
 
+#include "c2g/common/geometry.hpp"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 namespace c2g {
 
-namespace {
-
-// Squared distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection, 5.1.9).
-double segment_segment_dist2(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
-                             const Eigen::Vector3d& q2) {
-  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-12 && e <= 1e-12) return r.squaredNorm();
-  if (a <= 1e-12) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-12) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p1 + d1 * s) - (p2 + d2 * t)).squaredNorm();
-}
-
-}  // namespace
 
 PlanarArm::PlanarArm(Eigen::Vector2d base, std::vector<Link> links, std::vector<JointLimit> limits,
                      std::vector<int> cells)
@@ -149,7 +119,7 @@ bool Arm3::self_or_table_collision(const Config& q) const {
     if (std::min(b[i].a.z(), b[i].b.z()) - b[i].radius < table_z_) return true;
   }
   const double r = b[0].radius + b[2].radius;
-  return segment_segment_dist2(b[0].a, b[0].b, b[2].a, b[2].b) < r * r;
+  return segment_segment_distance2(b[0].a, b[0].b, b[2].a, b[2].b) < r * r;
 }
 
 std::vector<std::vector<double>> Arm3::body_lever_arms() const {
@@ -161,10 +131,8 @@ std::vector<std::vector<double>> Arm3::body_lever_arms() const {
 }
 
 void Arm3::internal_clearances(const std::vector<Capsule>& b, double* out) const {
-  out[0] = std::numeric_limits<double>::infinity();
+  out[0] = std::numeric_limits<double>::infinity();  // the column stands on the table
   for (int i = 1; i <= 2; ++i) out[i] = std::min(b[i].a.z(), b[i].b.z()) - b[i].radius - table_z_;
-  const double r = b[0].radius + b[2].radius;
-  out[2] = std::min(out[2], std::sqrt(segment_segment_dist2(b[0].a, b[0].b, b[2].a, b[2].b)) - r);
 }
 
 std::vector<double> Arm3::lever_arms() const {

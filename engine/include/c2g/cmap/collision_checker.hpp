@@ -62,7 +62,7 @@ class CollisionChecker {
   std::size_t exact_queries() const { return exact_queries_.load(std::memory_order_relaxed); }
 
  private:
-  static constexpr int kMaxBodies = 8;
+  static constexpr int kMaxBodies = 32;
   bool fcl_collision(const Config& q) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
   // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
@@ -79,6 +79,7 @@ class CollisionChecker {
   DistanceField field_;
   Mode mode_;
   std::vector<std::vector<double>> arms_;  // [body][joint] lever arms of the body's axis
+  std::vector<std::pair<int, int>> pairs_;  // self-collision pairs
   double near_ = 0;  // below this field clearance (metres) the exact distance refines the field's bound
   mutable std::atomic<std::size_t> fcl_checks_{0}, certified_checks_{0}, exact_queries_{0};
 };

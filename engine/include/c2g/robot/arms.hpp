@@ -40,6 +40,7 @@ class Arm3 : public RobotModel {
   // bodies()[0] is the column, then link 1 and link 2.
   std::vector<Capsule> bodies(const Config& q) const override;
   std::vector<int> body_joint_prefix() const override { return {0, 2, 3}; }
+  std::vector<std::pair<int, int>> self_pairs() const override { return {{0, 2}}; }  // the forearm and the column
   bool self_or_table_collision(const Config& q) const override;
   std::vector<double> lever_arms() const override;
   std::vector<std::vector<double>> body_lever_arms() const override;

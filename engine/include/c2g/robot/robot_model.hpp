@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "c2g/common/types.hpp"
@@ -41,10 +42,13 @@ class RobotModel {
   // axis clears everything by c stays free while sum_j arms[i][j] |dq_j| < c (certified checks, DESIGN 3.1).
   // The default uses lever_arms() for every body.
   virtual std::vector<std::vector<double>> body_lever_arms() const;
-  // Signed clearance (metres) of each body from the table plane and from the robot's other bodies, for the bodies of
-  // one configuration (negative: penetration depth); +infinity where a body has no such constraint.
-  // The default, 0 for every body, proves nothing either way: checks then fall back to self_or_table_collision().
+  // Signed clearance (metres) of each body from the table plane (negative: depth), for the bodies of one
+  // configuration; +infinity for a body without that constraint. The table does not move, so the checker bounds a
+  // body's approach to it by the body's own motion. The default, 0 for every body, proves nothing either way.
   virtual void internal_clearances(const std::vector<Capsule>& bodies, double* out) const;
+  // Pairs of bodies (indices into bodies()) checked against each other for self-collision. Both may move: the checker
+  // bounds their approach by the sum of their motions.
+  virtual std::vector<std::pair<int, int>> self_pairs() const { return {}; }
   // Axis-aligned box that contains every body at every configuration (crop region for big workspaces).
   virtual void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const = 0;
   // Base position. Robots are immutable once loaded (scenes share them): a robot standing elsewhere, e.g. in a scan,
