@@ -7,7 +7,7 @@ target_include_directories(c2g_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_compile_options(c2g_engine PRIVATE ${C2G_WARNINGS})
 target_link_libraries(c2g_engine
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl octomap octomath ${OMPL_LIBRARIES} yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
+  PRIVATE fcl octomap octomath urdfdom_model assimp ${OMPL_LIBRARIES} yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs
           ${TORCH_LIBRARIES} spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(c2g_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS}
                                                      ${TORCH_INCLUDE_DIRS})

@@ -1,13 +1,12 @@
 #include "c2g/robot/arms.hpp"
 
-#include "c2g/common/geometry.hpp"
-
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-namespace c2g {
+#include "c2g/common/geometry.hpp"
 
+namespace c2g {
 
 PlanarArm::PlanarArm(Eigen::Vector2d base, std::vector<Link> links, std::vector<JointLimit> limits,
                      std::vector<int> cells)

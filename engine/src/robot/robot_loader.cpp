@@ -9,6 +9,8 @@
 #include "c2g/common/types.hpp"
 #include "c2g/robot/arms.hpp"
 #include "c2g/robot/robot_files.hpp"
+#include "urdf_robot.hpp"
+#include "yaml_reader.hpp"
 
 namespace c2g {
 
@@ -20,43 +22,6 @@ bool RobotModel::within_limits(const Config& q) const {
 }
 
 namespace {
-
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-    throw InputError(source_ + ": key '" + key + "': " + why);
-  }
-  YAML::Node need(const YAML::Node& n, const std::string& key, const std::string& path) const {
-    if (!n.IsMap() || !n[key]) fail(path, "missing");
-    return n[key];
-  }
-  double number(const YAML::Node& n, const std::string& path) const {
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(path, "not a finite number");
-      if (std::abs(v) > kMaxCoordinate)
-        fail(path, "out of range: " + std::to_string(v) + " (at most 1e6 in magnitude)");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(path, "not a number");
-    }
-  }
-  double positive(const YAML::Node& n, const std::string& path) const {
-    const double v = number(n, path);
-    if (v <= 0) fail(path, "must be positive, got " + std::to_string(v));
-    return v;
-  }
-  std::vector<double> vec(const YAML::Node& n, std::size_t size, const std::string& path) const {
-    if (!n.IsSequence() || n.size() != size) fail(path, "must be a list of " + std::to_string(size) + " numbers");
-    std::vector<double> v;
-    for (std::size_t i = 0; i < size; ++i) v.push_back(number(n[i], path + "[" + std::to_string(i) + "]"));
-    return v;
-  }
-
- private:
-  std::string source_;
-};
 
 template <typename Link>
 std::vector<Link> read_links(const Reader& r, const YAML::Node& root, std::size_t count) {
@@ -82,8 +47,10 @@ std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std:
     throw InputError(source + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw InputError(source + ": not a robot description (expected a mapping)");
+  if (root["urdf"]) return load_urdf_robot(root, r, source);
   const std::string kind = r.need(root, "kind", "kind").as<std::string>("");
-  if (kind != "planar" && kind != "arm3") r.fail("kind", "must be 'planar' or 'arm3', got '" + kind + "'");
+  if (kind != "planar" && kind != "arm3")
+    r.fail("kind", "must be 'planar' or 'arm3' (or give 'urdf:'), got '" + kind + "'");
   const std::size_t dof = kind == "planar" ? 2 : 3;
 
   const YAML::Node joints = r.need(root, "joints", "joints");

@@ -1,0 +1,145 @@
+#include "c2g/robot/serial_arm.hpp"
+
+#include <sstream>
+
+#include "c2g/common/geometry.hpp"
+
+namespace c2g {
+
+namespace {
+
+// Length of the part of v perpendicular to the unit vector u.
+double perpendicular(const Eigen::Vector3d& v, const Eigen::Vector3d& u) { return (v - v.dot(u) * u).norm(); }
+
+}  // namespace
+
+SerialArm::SerialArm(Definition d) : def_(std::move(d)) {
+  limits_ = def_.limits;
+  cells_ = def_.cells;
+  arms_ = lever_arms_of(def_);
+}
+
+std::vector<std::vector<double>> SerialArm::lever_arms_of(const Definition& d) {
+  const std::size_t dof = d.joints.size();
+  std::vector<std::vector<double>> arms(d.bodies.size(), std::vector<double>(dof, 0.0));
+  for (std::size_t i = 0; i < d.bodies.size(); ++i) {
+    const Body& b = d.bodies[i];
+    const double far = std::max(b.a.norm(), b.b.norm());
+    for (int j = 0; j <= b.frame; ++j) {
+      const Joint& joint = d.joints[static_cast<std::size_t>(j)];
+      double arm;
+      if (j == b.frame) {
+        arm = std::max(perpendicular(b.a, joint.axis), perpendicular(b.b, joint.axis));
+      } else {
+        arm = perpendicular(d.joints[static_cast<std::size_t>(j) + 1].origin.translation(), joint.axis) + far;
+        for (int k = j + 2; k <= b.frame; ++k) arm += d.joints[static_cast<std::size_t>(k)].origin.translation().norm();
+      }
+      arms[i][static_cast<std::size_t>(joint.q_index)] = arm;
+    }
+  }
+  return arms;
+}
+
+std::vector<Capsule> SerialArm::bodies(const Config& q) const {
+  std::vector<Eigen::Isometry3d> frames;  // after each planned joint
+  frames.reserve(def_.joints.size());
+  Eigen::Isometry3d t = def_.base;
+  for (const Joint& j : def_.joints) {
+    t = t * j.origin * Eigen::AngleAxisd(q[j.q_index], j.axis);
+    frames.push_back(t);
+  }
+  std::vector<Capsule> out;
+  out.reserve(def_.bodies.size());
+  for (const Body& b : def_.bodies) {
+    const Eigen::Isometry3d& f = b.frame < 0 ? def_.base : frames[static_cast<std::size_t>(b.frame)];
+    out.push_back({f * b.a, f * b.b, b.radius});
+  }
+  return out;
+}
+
+std::vector<int> SerialArm::body_joint_prefix() const {
+  // The leading C-map axes that cover every joint up to the body's frame.
+  std::vector<int> prefix;
+  for (const Body& b : def_.bodies) {
+    int p = 0;
+    for (int j = 0; j <= b.frame; ++j) p = std::max(p, def_.joints[static_cast<std::size_t>(j)].q_index + 1);
+    prefix.push_back(p);
+  }
+  return prefix;
+}
+
+void SerialArm::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    // The base frame's bodies stand on the table.
+    out[i] = std::numeric_limits<double>::infinity();
+    if (has_table() && def_.bodies[i].frame >= 0)
+      out[i] = std::min(bodies[i].a.z(), bodies[i].b.z()) - bodies[i].radius - def_.table_z;
+  }
+}
+
+bool SerialArm::self_or_table_collision(const Config& q) const {
+  const auto b = bodies(q);
+  double table[64];
+  std::vector<double> many;
+  double* out = b.size() <= 64 ? table : (many.resize(b.size()), many.data());
+  internal_clearances(b, out);
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (out[i] < 0) return true;
+  for (const auto& [i, k] : def_.self_pairs) {
+    const Capsule &x = b[static_cast<std::size_t>(i)], &y = b[static_cast<std::size_t>(k)];
+    const double r = x.radius + y.radius;
+    if (segment_segment_distance2(x.a, x.b, y.a, y.b) < r * r) return true;
+  }
+  return false;
+}
+
+std::vector<double> SerialArm::lever_arms() const {
+  std::vector<double> arms(def_.joints.size(), 0.0);
+  for (const auto& body : arms_)
+    for (std::size_t j = 0; j < body.size(); ++j) arms[j] = std::max(arms[j], body[j]);
+  return arms;
+}
+
+void SerialArm::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  // Every body point is within (the translations along the chain up to its frame + its farthest axis end + its
+  // radius) of the base frame's origin.
+  double reach = 0;
+  for (const Body& b : def_.bodies) {
+    double r = std::max(b.a.norm(), b.b.norm()) + b.radius;
+    for (int k = 0; k <= b.frame; ++k) r += def_.joints[static_cast<std::size_t>(k)].origin.translation().norm();
+    reach = std::max(reach, r);
+  }
+  const Eigen::Vector3d c = def_.base.translation();
+  *lo = c.array() - reach;
+  *hi = c.array() + reach;
+}
+
+std::shared_ptr<const RobotModel> SerialArm::at_base(const Eigen::Vector3d& base) const {
+  Definition d = def_;
+  d.base.translation() = base;
+  return std::make_shared<SerialArm>(std::move(d));
+}
+
+std::string SerialArm::definition() const {
+  std::ostringstream s;
+  s.precision(17);
+  auto pose = [&](const Eigen::Isometry3d& p) {
+    const Eigen::Quaterniond r(p.rotation());
+    s << ' ' << p.translation().transpose() << ' ' << r.coeffs().transpose();
+  };
+  s << kind() << " base";
+  pose(def_.base);
+  for (const Joint& j : def_.joints) {
+    s << " joint " << j.name << ' ' << j.q_index;
+    pose(j.origin);
+    s << ' ' << j.axis.transpose();
+  }
+  for (const Body& b : def_.bodies)
+    s << " body " << b.frame << ' ' << b.a.transpose() << ' ' << b.b.transpose() << ' ' << b.radius;
+  s << " pairs";
+  for (const auto& [i, k] : def_.self_pairs) s << ' ' << i << '-' << k;
+  s << " table " << def_.table_z << ' ' << limits_definition();
+  return s.str();
+}
+
+}  // namespace c2g

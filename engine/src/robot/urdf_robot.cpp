@@ -1,0 +1,390 @@
+// A robot file pointing at a URDF -> SerialArm. URDF through urdfdom, meshes through assimp: no XML or STL by hand.
+// Collision shapes become capsules that contain them (the checks stay conservative):
+//   cylinder: the capsule on its axis with its radius; sphere: a capsule of length 0;
+//   box: on its longest axis, radius the half-diagonal of its cross-section (every corner inside);
+//   mesh: on the principal axis of its vertices, from the lowest to the highest projection, radius the largest
+//         distance of a vertex from that axis (every vertex projects inside the segment, so it lies inside).
+#include "urdf_robot.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <assimp/Importer.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "c2g/common/geometry.hpp"
+#include "c2g/robot/serial_arm.hpp"
+
+namespace c2g {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  double x, y, z, w;
+  p.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+Eigen::Vector3d to_vector(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(what + ": cannot open " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// package://PKG/rest, file://abs, or a path relative to the URDF's folder. PKG is looked for as the URDF's folder or
+// one above it named PKG, then as PKG/ inside each folder of $C2G_PACKAGE_PATH (colon-separated).
+std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const std::string& what) {
+  const std::string pkg = "package://", file = "file://";
+  if (uri.rfind(file, 0) == 0) return uri.substr(file.size());
+  if (uri.rfind(pkg, 0) != 0) return fs::path(uri).is_absolute() ? uri : (urdf_dir / uri).string();
+  const std::string rest = uri.substr(pkg.size());
+  const auto slash = rest.find('/');
+  const std::string name = rest.substr(0, slash), inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+  std::vector<fs::path> tried;
+  for (fs::path d = urdf_dir; !d.empty(); d = d.parent_path()) {
+    if (d.filename() == name) {
+      tried.push_back(d);
+      if (fs::exists(d / inside)) return (d / inside).string();
+    }
+    if (d == d.parent_path()) break;
+  }
+  if (const char* env = std::getenv("C2G_PACKAGE_PATH")) {
+    std::stringstream ss(env);
+    std::string dir;
+    while (std::getline(ss, dir, ':')) {
+      if (dir.empty()) continue;
+      tried.push_back(fs::path(dir) / name);
+      if (fs::exists(fs::path(dir) / name / inside)) return (fs::path(dir) / name / inside).string();
+    }
+  }
+  std::string where;
+  for (const auto& t : tried) where += " " + t.string();
+  throw InputError(what + ": cannot find package '" + name + "' for " + uri +
+                   (where.empty() ? " (set C2G_PACKAGE_PATH to the folder that holds it)" : "; looked in" + where));
+}
+
+std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen::Vector3d& scale,
+                                           const std::string& what) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices);
+  if (!scene) throw InputError(what + ": cannot read mesh " + path + ": " + importer.GetErrorString());
+  std::vector<Eigen::Vector3d> out;
+  // Each node's meshes in the file's own frame: the node transforms down to the root.
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{{scene->mRootNode, scene->mRootNode->mTransformation}};
+  while (!stack.empty()) {
+    auto [node, m] = stack.back();
+    stack.pop_back();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+      const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        const aiVector3D p = m * mesh->mVertices[v];
+        out.push_back(Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale));
+      }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+      stack.push_back({node->mChildren[c], m * node->mChildren[c]->mTransformation});
+  }
+  if (out.empty()) throw InputError(what + ": mesh " + path + " has no vertices");
+  for (const auto& p : out)
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw InputError(what + ": mesh " + path + " has a vertex that is not finite or beyond 1e6 m");
+  return out;
+}
+
+}  // namespace
+
+Capsule capsule_around(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d u = eig.eigenvectors().col(2).normalized();  // largest eigenvalue last
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, r = 0;
+  for (const auto& p : points) {
+    const double s = (p - mean).dot(u);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+    r = std::max(r, (p - mean - s * u).norm());
+  }
+  return {mean + lo * u, mean + hi * u, r * (1 + 1e-12) + 1e-12};  // rounding: every point stays inside
+}
+
+namespace {
+
+// The capsules of one URDF collision element, in its link's frame.
+std::vector<Capsule> shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& what) {
+  const Eigen::Isometry3d at = to_isometry(c.origin);
+  if (!c.geometry) throw InputError(what + ": a collision element without geometry");
+  switch (c.geometry->type) {
+    case urdf::Geometry::SPHERE: {
+      const auto& s = static_cast<const urdf::Sphere&>(*c.geometry);
+      return {{at.translation(), at.translation(), s.radius}};
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& s = static_cast<const urdf::Cylinder&>(*c.geometry);
+      return {{at * Eigen::Vector3d(0, 0, -s.length / 2), at * Eigen::Vector3d(0, 0, s.length / 2), s.radius}};
+    }
+    case urdf::Geometry::BOX: {
+      const Eigen::Vector3d d = to_vector(static_cast<const urdf::Box&>(*c.geometry).dim) / 2;
+      int k = 0;
+      d.maxCoeff(&k);
+      Eigen::Vector3d e = Eigen::Vector3d::Zero(), rest = d;
+      e[k] = d[k];
+      rest[k] = 0;
+      return {{at * -e, at * e, rest.norm()}};
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+      const std::string path = resolve_mesh(m.filename, urdf_dir, what);
+      std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what);
+      for (auto& p : pts) p = at * p;
+      return {capsule_around(pts)};
+    }
+  }
+  throw InputError(what + ": unknown collision geometry");
+}
+
+}  // namespace
+
+std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader& r, const std::string& source) {
+  const fs::path robot_dir = fs::path(source).parent_path();
+  const std::string urdf_key = r.need(root, "urdf", "urdf").as<std::string>("");
+  if (urdf_key.empty()) r.fail("urdf", "must name a URDF file");
+  const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : robot_dir / urdf_key;
+  const std::string xml = read_text(urdf_path.string(), source + ": key 'urdf'");
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    model.reset();
+  }
+  const std::string u = urdf_path.string();
+  if (!model || !model->getRoot()) throw InputError(u + ": not a URDF (urdfdom could not read it)");
+
+  auto string_key = [&](const char* key, const std::string& fallback) {
+    return root[key] ? root[key].as<std::string>("") : fallback;
+  };
+  const std::string base_link = string_key("base_link", model->getRoot()->name);
+  if (!model->getLink(base_link)) r.fail("base_link", "no link '" + base_link + "' in " + u);
+  std::string tip_link = string_key("tip_link", "");
+  if (tip_link.empty()) {
+    std::vector<std::string> leaves;
+    for (const auto& [name, link] : model->links_)
+      if (link->child_joints.empty()) leaves.push_back(name);
+    if (leaves.size() != 1)
+      r.fail("tip_link", "required: " + u + " has " + std::to_string(leaves.size()) + " leaf links");
+    tip_link = leaves[0];
+  }
+  if (!model->getLink(tip_link)) r.fail("tip_link", "no link '" + tip_link + "' in " + u);
+
+  // The chain, base to tip: walk up from the tip.
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (auto link = model->getLink(tip_link); link->name != base_link;) {
+    if (!link->parent_joint)
+      throw InputError(u + ": no chain from link '" + base_link + "' to link '" + tip_link + "'");
+    chain.push_back(link->parent_joint);
+    link = model->getLink(link->parent_joint->parent_link_name);
+  }
+  std::reverse(chain.begin(), chain.end());
+
+  // Planned joints, in C-map axis order.
+  const YAML::Node jn = r.need(root, "joints", "joints");
+  if (!jn.IsSequence() || jn.size() < 2 || jn.size() > 3) r.fail("joints", "must list 2 or 3 planned joints");
+  std::map<std::string, int> planned;
+  for (std::size_t i = 0; i < jn.size(); ++i) {
+    const std::string name = jn[i].as<std::string>("");
+    if (planned.count(name)) r.fail("joints", "joint '" + name + "' is listed twice");
+    planned[name] = static_cast<int>(i);
+  }
+  std::map<std::string, urdf::JointConstSharedPtr> in_chain;
+  for (const auto& j : chain) in_chain[j->name] = j;
+  for (const auto& [name, q] : planned)
+    if (!in_chain.count(name))
+      r.fail("joints", "'" + name + "' is not a joint of the chain " + base_link + " -> " + tip_link);
+
+  std::map<std::string, double> fixed;
+  if (root["fixed"]) {
+    if (!root["fixed"].IsMap()) r.fail("fixed", "must map joint names to values (radians or metres)");
+    for (const auto& kv : root["fixed"]) {
+      const std::string name = kv.first.as<std::string>("");
+      if (!in_chain.count(name)) r.fail("fixed." + name, "not a joint of the chain " + base_link + " -> " + tip_link);
+      if (planned.count(name)) r.fail("fixed." + name, "is a planned joint");
+      fixed[name] = r.number(kv.second, "fixed." + name);
+    }
+  }
+  std::map<std::string, JointLimit> narrower;
+  if (root["limits"]) {
+    if (!root["limits"].IsMap()) r.fail("limits", "must map planned joint names to [min, max]");
+    for (const auto& kv : root["limits"]) {
+      const std::string name = kv.first.as<std::string>("");
+      if (!planned.count(name)) r.fail("limits." + name, "not a planned joint");
+      const auto v = r.vec(kv.second, 2, "limits." + name);
+      if (v[0] >= v[1]) r.fail("limits." + name, "min must be below max");
+      narrower[name] = {v[0], v[1]};
+    }
+  }
+
+  SerialArm::Definition d;
+  d.name = source;
+  d.limits.resize(planned.size());
+  const fs::path urdf_dir = urdf_path.parent_path();
+  // Walk the chain: `at` is the transform from the current frame (-1: base, k: after planned joint k) to the link.
+  int frame = -1;
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  std::vector<std::string> body_links;
+  auto add_link_bodies = [&](const std::string& link_name) {
+    const auto link = model->getLink(link_name);
+    std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
+    if (shapes.empty() && link->collision) shapes.push_back(link->collision);
+    for (const auto& c : shapes) {
+      for (const Capsule& cap : shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'")) {
+        if (!(cap.radius >= 0) || !std::isfinite(cap.radius) || cap.radius > kMaxCoordinate)
+          throw InputError(u + ": link '" + link_name + "': a collision shape with a size that is not finite");
+        d.bodies.push_back({link_name, frame, at * cap.a, at * cap.b, cap.radius});
+      }
+    }
+  };
+  add_link_bodies(base_link);
+  for (const auto& j : chain) {
+    const std::string what = u + ": joint '" + j->name + "'";
+    if (j->mimic) throw InputError(what + ": mimic joints are not supported in the planned chain");
+    const Eigen::Isometry3d origin = to_isometry(j->parent_to_joint_origin_transform);
+    Eigen::Vector3d axis = to_vector(j->axis);
+    const bool movable = j->type != urdf::Joint::FIXED;
+    if (movable &&
+        (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR || j->type == urdf::Joint::UNKNOWN))
+      throw InputError(what + ": floating, planar or unknown joints cannot be part of the chain");
+    if (movable && !(axis.norm() > 1e-9)) throw InputError(what + ": axis has zero length");
+    if (movable) axis.normalize();
+    auto it = planned.find(j->name);
+    if (it != planned.end()) {
+      if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS)
+        throw InputError(what + ": a planned joint must be revolute (it is prismatic)");
+      JointLimit lim{-INFINITY, INFINITY};
+      if (j->type == urdf::Joint::REVOLUTE) {
+        if (!j->limits) throw InputError(what + ": a revolute joint without <limit>");
+        lim = {j->limits->lower, j->limits->upper};
+      }
+      if (narrower.count(j->name)) {
+        const JointLimit n = narrower[j->name];
+        if (n.min < lim.min || n.max > lim.max)
+          r.fail("limits." + j->name, "must lie within the URDF's limits [" + std::to_string(lim.min) + ", " +
+                                          std::to_string(lim.max) + "]");
+        lim = n;
+      }
+      if (!std::isfinite(lim.min) || !std::isfinite(lim.max))
+        r.fail("limits." + j->name, "required: '" + j->name + "' is continuous (give [min, max] in radians)");
+      if (lim.min >= lim.max) throw InputError(what + ": <limit> lower must be below upper");
+      d.limits[static_cast<std::size_t>(it->second)] = lim;
+      d.joints.push_back({j->name, at * origin, axis, it->second});
+      frame = static_cast<int>(d.joints.size()) - 1;
+      at = Eigen::Isometry3d::Identity();
+    } else {
+      at = at * origin;
+      const double v = fixed.count(j->name) ? fixed[j->name] : 0.0;
+      if (j->type == urdf::Joint::PRISMATIC) at = at * Eigen::Translation3d(v * axis);
+      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) at = at * Eigen::AngleAxisd(v, axis);
+    }
+    add_link_bodies(j->child_link_name);
+  }
+  if (d.bodies.empty()) throw InputError(u + ": no collision geometry on the chain " + base_link + " -> " + tip_link);
+  auto in_range = [](const Eigen::Vector3d& v) { return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate; };
+  for (const auto& b : d.bodies)
+    if (!in_range(b.a) || !in_range(b.b) || !(b.radius <= kMaxCoordinate))
+      throw InputError(u + ": link '" + b.link + "': a number that is not finite or beyond 1e6 m");
+  for (const auto& j : d.joints)
+    if (!in_range(j.origin.translation()) || !j.origin.linear().allFinite() || !j.axis.allFinite())
+      throw InputError(u + ": joint '" + j.name + "': a number that is not finite or beyond 1e6 m");
+
+  // Base, table, C-map cells.
+  if (root["base"]) {
+    const YAML::Node b = root["base"];
+    const auto p = r.vec(b.IsMap() ? r.need(b, "xyz", "base.xyz") : b, 3, b.IsMap() ? "base.xyz" : "base");
+    d.base.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+    if (b.IsMap() && b["rpy"]) {
+      const auto rpy = r.vec(b["rpy"], 3, "base.rpy");
+      d.base.linear() =
+          (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
+    }
+  }
+  if (root["table"]) d.table_z = r.number(r.need(root["table"], "z", "table.z"), "table.z");
+  const YAML::Node cells_node = r.need(r.need(root, "cmap", "cmap"), "cells", "cmap.cells");
+  if (!cells_node.IsSequence() || cells_node.size() != planned.size())
+    r.fail("cmap.cells", "must list " + std::to_string(planned.size()) + " cell counts");
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const double c = r.number(cells_node[i], "cmap.cells");
+    if (c < 2 || c > 512 || c != std::floor(c)) r.fail("cmap.cells", "each count must be an integer in [2, 512]");
+    d.cells.push_back(static_cast<int>(c));
+  }
+
+  // Self-collision: bodies of different frames whose links are not joined by a joint, less the listed pairs and
+  // those that touch at every one of 64 random configurations (fixed seed).
+  std::set<std::pair<std::string, std::string>> skip;
+  for (const auto& j : chain) {
+    skip.insert({j->parent_link_name, j->child_link_name});
+    skip.insert({j->child_link_name, j->parent_link_name});
+  }
+  if (root["disable_collisions"]) {
+    const YAML::Node dc = root["disable_collisions"];
+    if (!dc.IsSequence()) r.fail("disable_collisions", "must list [link_a, link_b] pairs");
+    for (std::size_t i = 0; i < dc.size(); ++i) {
+      const std::string p = "disable_collisions[" + std::to_string(i) + "]";
+      if (!dc[i].IsSequence() || dc[i].size() != 2) r.fail(p, "must be [link_a, link_b]");
+      const std::string a = dc[i][0].as<std::string>(""), b = dc[i][1].as<std::string>("");
+      for (const auto& l : {a, b})
+        if (!model->getLink(l)) r.fail(p, "no link '" + l + "' in " + u);
+      skip.insert({a, b});
+      skip.insert({b, a});
+    }
+  }
+  std::vector<std::pair<int, int>> candidates;
+  for (std::size_t i = 0; i < d.bodies.size(); ++i)
+    for (std::size_t k = i + 1; k < d.bodies.size(); ++k) {
+      const auto &a = d.bodies[i], &b = d.bodies[k];
+      if (a.frame == b.frame || a.link == b.link || skip.count({a.link, b.link})) continue;
+      candidates.push_back({static_cast<int>(i), static_cast<int>(k)});
+    }
+  const SerialArm probe(d);
+  std::mt19937_64 rng(1);
+  std::vector<int> touching(candidates.size(), 0);
+  for (int s = 0; s < 64; ++s) {
+    Config q(probe.dof());
+    for (int j = 0; j < q.size(); ++j) {
+      const auto& l = d.limits[static_cast<std::size_t>(j)];
+      q[j] = std::uniform_real_distribution<double>(l.min, l.max)(rng);
+    }
+    const auto bodies = probe.bodies(q);
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const Capsule &a = bodies[static_cast<std::size_t>(candidates[c].first)],
+                    &b = bodies[static_cast<std::size_t>(candidates[c].second)];
+      const double rr = a.radius + b.radius;
+      touching[c] += segment_segment_distance2(a.a, a.b, b.a, b.b) < rr * rr;
+    }
+  }
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (touching[c] < 64) d.self_pairs.push_back(candidates[c]);
+  return std::make_shared<SerialArm>(std::move(d));
+}
+
+}  // namespace c2g
