@@ -94,6 +94,13 @@ TEST(LeverArms, NoBodyPointMovesFasterThanItsBound) {
     expect_lever_arms_bound_motion(*planar(len(rng), len(rng), 0.01), 10 + k);
     expect_lever_arms_bound_motion(*arm3(len(rng), len(rng), len(rng), 0.01), 20 + k);
   }
+  // Serial arms from URDF: random axes (planar, yaw-pitch-pitch, oblique), offsets, 2 and 3 planned joints, fixed
+  // joints after them (whose links move with the last planned joint).
+  const std::string dir = test::temp_dir();
+  for (int k = 0; k < 12; ++k) {
+    auto chain = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, k % 3, k % 3, k % 3 != 0));
+    expect_lever_arms_bound_motion(*chain, 30 + k);
+  }
 }
 
 // Exact distance from p to the nearest occupied box of ws, by brute force in double.
@@ -205,13 +212,14 @@ TEST(ThinArm, OnePixelBlocksTheStraightMotionThroughIt) {
 // Random segments of a thin arm among one-voxel obstacles: never free where the reference collides; and free often
 // enough that the check is not simply refusing everything.
 void expect_never_free_through_a_collision(std::shared_ptr<RobotModel> robot, const Workspace& ws, std::uint64_t seed,
-                                           int segments) {
+                                           int segments, double min_free_share = 0.1) {
   const CollisionChecker checker(robot, ws);
   const test::ReferenceCheck reference(robot, ws);
   std::mt19937_64 rng(seed);
   int free = 0, colliding = 0, wrong = 0;
   for (int k = 0; k < segments; ++k) {
     Config a = random_config(*robot, rng);
+    for (int tries = 0; tries < 50 && reference.in_collision(a); ++tries) a = random_config(*robot, rng);
     if (reference.in_collision(a)) continue;
     Config b = a + (random_config(*robot, rng) - a) * 0.3;
     const bool truth = reference.segment_free(a, b);
@@ -226,7 +234,10 @@ void expect_never_free_through_a_collision(std::shared_ptr<RobotModel> robot, co
   }
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(colliding, segments / 10) << "too few segments meet an obstacle to test anything";
-  EXPECT_GT(free, segments / 10) << "the checker refuses almost everything";
+  EXPECT_GT(free, min_free_share * segments) << "the checker refuses almost everything";
+  if (std::getenv("C2G_SHOW"))
+    std::printf("%s: %d segments, %d free, %d colliding, %zu exact queries\n", robot->kind().c_str(), segments, free,
+                colliding, checker.exact_queries());
 }
 
 TEST(ThinArm, PlanarNeverFreeThroughAOneVoxelObstacle) {
@@ -249,6 +260,33 @@ TEST(ThinArm, Arm3NeverFreeThroughAOneVoxelObstacle) {
   std::uniform_int_distribution<int> xy(20, 180), z(1, 100);
   for (int k = 0; k < 150; ++k) ws.occupied[ws.index(xy(rng), xy(rng), z(rng))] = 1;
   expect_never_free_through_a_collision(thin, ws, 44, 300);
+}
+
+}  // namespace
+}  // namespace c2g
+
+namespace c2g {
+namespace {
+
+TEST(ThinArm, RandomSerialChainsNeverFreeThroughAOneVoxelObstacle) {
+  const std::string dir = test::temp_dir();
+  std::mt19937_64 rng(45);
+  for (int k = 0; k < 4; ++k) {
+    const int layout = k % 3;
+    // Radii of 0.5 mm and less (radius_scale shrinks the 5-25 mm of the generator).
+    auto thin = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, 1, layout, layout != 0, 0.02));
+    Workspace ws;
+    // One-voxel dots (1 cm): in the arm's plane (a layer through z = 0) for the planar layout, else in 3D.
+    ws.origin = Eigen::Vector3d(-0.4, -0.4, layout == 0 ? -0.305 : 0.0);
+    ws.voxel = Eigen::Vector3d::Constant(0.01);
+    ws.size = Eigen::Vector3i(180, 180, 80);
+    ws.occupied.assign(static_cast<std::size_t>(ws.size.prod()), 0);
+    std::uniform_int_distribution<int> xy(0, 179), z(0, 79);
+    for (int d = 0; d < (layout == 0 ? 300 : 4000); ++d)
+      ws.occupied[ws.index(xy(rng), xy(rng), layout == 0 ? 30 : z(rng))] = 1;
+    // Most random motions of these chains hit the table or a dot: at least 3% must still be proven free.
+    expect_never_free_through_a_collision(thin, ws, 46 + k, 80, 0.03);
+  }
 }
 
 }  // namespace
