@@ -24,6 +24,7 @@ void register_serve(CLI::App& app, Registry& reg);
 void register_load(CLI::App& app, Registry& reg);
 void register_status(CLI::App& app, Registry& reg);
 void register_dataset(CLI::App& app, Registry& reg);
+void register_robot(CLI::App& app, Registry& reg);
 
 // `c2g train` re-executes itself with tuned malloc settings before anything else runs.
 void prepare_train_process(int argc, char** argv);

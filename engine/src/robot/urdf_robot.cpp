@@ -81,7 +81,7 @@ std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const
 }
 
 std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen::Vector3d& scale,
-                                           const std::string& what) {
+                                           const std::string& what, std::vector<unsigned>* triangles) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices);
   if (!scene) throw InputError(what + ": cannot read mesh " + path + ": " + importer.GetErrorString());
@@ -93,6 +93,10 @@ std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen:
     stack.pop_back();
     for (unsigned i = 0; i < node->mNumMeshes; ++i) {
       const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+      const auto first = static_cast<unsigned>(out.size());
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+        if (mesh->mFaces[f].mNumIndices == 3)
+          for (unsigned k = 0; k < 3; ++k) triangles->push_back(first + mesh->mFaces[f].mIndices[k]);
       for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
         const aiVector3D p = m * mesh->mVertices[v];
         out.push_back(Eigen::Vector3d(p.x, p.y, p.z).cwiseProduct(scale));
@@ -130,18 +134,33 @@ Capsule capsule_around(const std::vector<Eigen::Vector3d>& points) {
 
 namespace {
 
+// Volume enclosed by a closed triangle mesh (sum of signed tetrahedra from the origin).
+double mesh_volume(const std::vector<Eigen::Vector3d>& v, const std::vector<unsigned>& tri) {
+  double sum = 0;
+  for (std::size_t i = 0; i + 2 < tri.size(); i += 3) sum += v[tri[i]].dot(v[tri[i + 1]].cross(v[tri[i + 2]]));
+  return std::abs(sum) / 6;
+}
+
+struct Shape {
+  std::vector<Capsule> capsules;
+  std::string name;
+  double volume;
+};
+
 // The capsules of one URDF collision element, in its link's frame.
-std::vector<Capsule> shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& what) {
+Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& what) {
   const Eigen::Isometry3d at = to_isometry(c.origin);
   if (!c.geometry) throw InputError(what + ": a collision element without geometry");
   switch (c.geometry->type) {
     case urdf::Geometry::SPHERE: {
       const auto& s = static_cast<const urdf::Sphere&>(*c.geometry);
-      return {{at.translation(), at.translation(), s.radius}};
+      return {{{at.translation(), at.translation(), s.radius}}, "sphere", 4.0 / 3.0 * M_PI * std::pow(s.radius, 3)};
     }
     case urdf::Geometry::CYLINDER: {
       const auto& s = static_cast<const urdf::Cylinder&>(*c.geometry);
-      return {{at * Eigen::Vector3d(0, 0, -s.length / 2), at * Eigen::Vector3d(0, 0, s.length / 2), s.radius}};
+      return {{{at * Eigen::Vector3d(0, 0, -s.length / 2), at * Eigen::Vector3d(0, 0, s.length / 2), s.radius}},
+              "cylinder",
+              M_PI * s.radius * s.radius * s.length};
     }
     case urdf::Geometry::BOX: {
       const Eigen::Vector3d d = to_vector(static_cast<const urdf::Box&>(*c.geometry).dim) / 2;
@@ -150,14 +169,15 @@ std::vector<Capsule> shape_capsules(const urdf::Collision& c, const fs::path& ur
       Eigen::Vector3d e = Eigen::Vector3d::Zero(), rest = d;
       e[k] = d[k];
       rest[k] = 0;
-      return {{at * -e, at * e, rest.norm()}};
+      return {{{at * -e, at * e, rest.norm()}}, "box", 8 * d.x() * d.y() * d.z()};
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
       const std::string path = resolve_mesh(m.filename, urdf_dir, what);
-      std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what);
+      std::vector<unsigned> tri;
+      std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what, &tri);
       for (auto& p : pts) p = at * p;
-      return {capsule_around(pts)};
+      return {{capsule_around(pts)}, "mesh " + fs::path(path).filename().string(), mesh_volume(pts, tri)};
     }
   }
   throw InputError(what + ": unknown collision geometry");
@@ -256,10 +276,11 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
     if (shapes.empty() && link->collision) shapes.push_back(link->collision);
     for (const auto& c : shapes) {
-      for (const Capsule& cap : shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'")) {
+      const Shape shape = shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'");
+      for (const Capsule& cap : shape.capsules) {
         if (!(cap.radius >= 0) || !std::isfinite(cap.radius) || cap.radius > kMaxCoordinate)
           throw InputError(u + ": link '" + link_name + "': a collision shape with a size that is not finite");
-        d.bodies.push_back({link_name, frame, at * cap.a, at * cap.b, cap.radius});
+        d.bodies.push_back({link_name, frame, at * cap.a, at * cap.b, cap.radius, shape.name, shape.volume});
       }
     }
   };
@@ -301,6 +322,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     } else {
       at = at * origin;
       const double v = fixed.count(j->name) ? fixed[j->name] : 0.0;
+      if (movable) d.fixed.push_back({j->name, v});
       if (j->type == urdf::Joint::PRISMATIC) at = at * Eigen::Translation3d(v * axis);
       if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) at = at * Eigen::AngleAxisd(v, axis);
     }
@@ -340,7 +362,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
 
   // Self-collision: bodies of different frames whose links are not joined by a joint, less the listed pairs and
   // those that touch at every one of 64 random configurations (fixed seed).
-  std::set<std::pair<std::string, std::string>> skip;
+  std::set<std::pair<std::string, std::string>> skip, listed;
   for (const auto& j : chain) {
     skip.insert({j->parent_link_name, j->child_link_name});
     skip.insert({j->child_link_name, j->parent_link_name});
@@ -356,13 +378,20 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
         if (!model->getLink(l)) r.fail(p, "no link '" + l + "' in " + u);
       skip.insert({a, b});
       skip.insert({b, a});
+      listed.insert({a, b});
+      listed.insert({b, a});
     }
   }
   std::vector<std::pair<int, int>> candidates;
   for (std::size_t i = 0; i < d.bodies.size(); ++i)
     for (std::size_t k = i + 1; k < d.bodies.size(); ++k) {
       const auto &a = d.bodies[i], &b = d.bodies[k];
-      if (a.frame == b.frame || a.link == b.link || skip.count({a.link, b.link})) continue;
+      if (a.frame == b.frame || a.link == b.link) continue;
+      if (skip.count({a.link, b.link})) {
+        const bool by_file = listed.count({a.link, b.link}) > 0;
+        d.excluded.push_back({a.link, b.link, by_file ? "listed in disable_collisions" : "joined by a joint"});
+        continue;
+      }
       candidates.push_back({static_cast<int>(i), static_cast<int>(k)});
     }
   const SerialArm probe(d);
@@ -382,8 +411,15 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
       touching[c] += segment_segment_distance2(a.a, a.b, b.a, b.b) < rr * rr;
     }
   }
-  for (std::size_t c = 0; c < candidates.size(); ++c)
-    if (touching[c] < 64) d.self_pairs.push_back(candidates[c]);
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    if (touching[c] < 64) {
+      d.self_pairs.push_back(candidates[c]);
+    } else {
+      d.excluded.push_back({d.bodies[static_cast<std::size_t>(candidates[c].first)].link,
+                            d.bodies[static_cast<std::size_t>(candidates[c].second)].link,
+                            "touching at every one of 64 random configurations"});
+    }
+  }
   return std::make_shared<SerialArm>(std::move(d));
 }
 

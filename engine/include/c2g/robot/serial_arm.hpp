@@ -22,13 +22,21 @@ class SerialArm : public RobotModel {
     int frame;             // -1: the base frame (never moves); k: the frame after planned joint k (chain order)
     Eigen::Vector3d a, b;  // axis ends in that frame (metres)
     double radius;
+    std::string shape;        // what it covers ("cylinder", "sphere", "box", "mesh NAME"), for `c2g robot show`
+    double shape_volume = 0;  // of that shape (m^3): the capsule's volume minus this is what it adds
+  };
+  // A pair of links not checked against each other, and why.
+  struct Excluded {
+    std::string link_a, link_b, why;
   };
   struct Definition {
     std::string name;                                        // for messages and definition()
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // workspace <- chain root
     std::vector<Joint> joints;                               // planned joints in chain order
     std::vector<Body> bodies;
-    std::vector<std::pair<int, int>> self_pairs;  // indices into bodies
+    std::vector<std::pair<int, int>> self_pairs;        // indices into bodies
+    std::vector<Excluded> excluded;                     // pairs of different frames left out of self-collision
+    std::vector<std::pair<std::string, double>> fixed;  // the chain's other movable joints and their values
     double table_z = std::numeric_limits<double>::quiet_NaN();
     std::vector<JointLimit> limits;  // by q index
     std::vector<int> cells;
