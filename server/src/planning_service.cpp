@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "c2g/cmap/cmap_builder.hpp"
@@ -209,7 +210,18 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
   LoadOutcome out;
   try {
     const WorkspaceSpec spec = to_spec(canon, name);
-    std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, robot_name);
+    // A robot file of ours is read as that file, so that a URDF it points at is found beside it. A robot sent inline
+    // may not point at a file: that would let any client make the server read paths of its choosing.
+    std::string source = robot_name;
+    if (robot_name == "inline") {
+      if (std::regex_search(text, std::regex("(^|\n)[ \t]*urdf[ \t]*:")))
+        throw InputError(
+            "a robot sent inline cannot point at a URDF file on the server; use a robot file of the "
+            "server's robots folder by name");
+    } else {
+      source = (fs::path(opt_.robots_dir) / (robot_name + ".yaml")).string();
+    }
+    std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, source);
     auto scene = std::make_shared<const PlanningScene>(load_workspace(bytes, robot, spec), tables_);
     scene->cmap();  // the first plan should not pay for it
     auto e = std::make_shared<CachedWorkspace>();

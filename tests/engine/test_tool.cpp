@@ -346,3 +346,22 @@ TEST_F(Tool, CMapTableBuiltByOneProcessIsReadByTheNext) {
 
 }  // namespace
 }  // namespace c2g
+
+namespace c2g {
+namespace {
+
+TEST(ToolRobot, ShowPrintsTheChainThePairsAndWritesAPicture) {
+  const std::string png = test::temp_dir() + "/desk6.png";
+  const ToolRun r = run("robot show " + test::source_path("models/robots/desk6.yaml") + " --png " + png);
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* part : {"q0 shoulder_pan", "wrist_1 = 0.0000", "forearm  q2", "mesh forearm.stl",
+                           "base_link - forearm", "base_link - upper_arm: touching at every", "table: z = 0"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << part << " missing in:\n" << r.out;
+  const cv::Mat img = cv::imread(png);
+  EXPECT_GT(img.cols, 800);
+  const ToolRun bad = run("robot show " + test::source_path("models/robots/desk6.urdf"));
+  EXPECT_NE(bad.status, 0);
+}
+
+}  // namespace
+}  // namespace c2g

@@ -1,5 +1,5 @@
-// The planning service without DDS (server/include/c2g/server/planning_service.hpp): loads, ids, plans, C-maps, drops, single-flight
-// loads and shutdown, called in this process; plus the protocol's canonical form of an upload.
+// The planning service without DDS (server/include/c2g/server/planning_service.hpp): loads, ids, plans, C-maps, drops,
+// single-flight loads and shutdown, called in this process; plus the protocol's canonical form of an upload.
 #include "c2g/server/planning_service.hpp"
 
 #include <gtest/gtest.h>
@@ -331,6 +331,32 @@ TEST(Protocol, CanonicalParamsKeepWhatTheKindUses) {
   EXPECT_EQ(o.kind, "depth");  // the kind given wins over the name
   EXPECT_EQ(oc.kind, "octomap");
   EXPECT_EQ(oc.fx + oc.mpp + oc.cam_pos[2] + oc.cam_rpy[0], 0.0);  // an OctoMap uses no parameter
+}
+
+}  // namespace
+}  // namespace c2g::test
+
+namespace c2g::test {
+namespace {
+
+// A URDF robot of the robots folder, loaded by name (its URDF and mesh found beside its file), plans; the same robot
+// sent inline is refused, since inline text may not make the server open files.
+TEST(PlanningService, UrdfRobotsByNameAndNotInline) {
+  server::PlanningService svc(options(), "unit");
+  WorkspaceUpload up = box_upload();
+  up.robot = "desk2";
+  const auto ws = svc.load(up);
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  const auto p = svc.plan(query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0.3)}));
+  ASSERT_EQ(p.status, Status::kOk) << p.message;
+  EXPECT_TRUE(p.results[0].verified);
+  WorkspaceUpload inline_up = box_upload();
+  inline_up.robot = "";
+  inline_up.robot_yaml = "urdf: /etc/hostname\njoints: [a, b]\ncmap: {cells: [8, 8]}\n";
+  const auto refused = svc.load(inline_up);
+  EXPECT_EQ(refused.status, Status::kBadRequest);
+  EXPECT_NE(refused.message.find("cannot point at a URDF"), std::string::npos) << refused.message;
+  EXPECT_EQ(svc.load(box_upload()).status, Status::kOk);  // and it keeps serving
 }
 
 }  // namespace
