@@ -46,7 +46,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/service/CMakeLists.txt AND TARGET c2g_serv
   add_subdirectory(service)
 endif()
 
-# Docs and comments cite only files that exist (and docs/design.md, not the old DESIGN.md).
+# Docs and comments cite only files that exist (and docs/design.md, not the old design notes outside the repository).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME doc_references COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_references.py)

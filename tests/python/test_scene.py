@@ -121,3 +121,15 @@ def test_readme_example_runs(tmp_path, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")
     exec(compile(code, "README.md", "exec"), {})
     assert (tmp_path / "c2g_path.png").stat().st_size > 0
+
+
+def test_a_urdf_robot_plans_like_the_yaml_one_it_copies():
+    """desk2 is planar2 written as a URDF: same capsules, so the same C-map and the same A* path."""
+    img = np.full((256, 256), 255, np.uint8)
+    img[100:140, 200:230] = 0
+    urdf, yaml = c2g.Scene("desk2", img), c2g.Scene("planar2", img)
+    assert (urdf.cmap() == yaml.cmap()).all()
+    a = urdf.plan([0.5, 0.3], [-2.0, 1.0], planner="astar")
+    b = yaml.plan([0.5, 0.3], [-2.0, 1.0], planner="astar")
+    assert a.status == "ok" and a.verified
+    np.testing.assert_array_equal(a.trajectory, b.trajectory)
