@@ -123,7 +123,7 @@ TEST_F(Tool, HelpListsTheSubcommands) {
       in_list = false;
     }
   }
-  std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench"};
+  std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench", "robot"};
   // A build without the DDS service (C2G_BUILD_SERVICE=OFF) has no service sub-commands, a default build all four.
   if (listed.count("serve")) expected.insert({"serve", "load", "status", "bench-service"});
   EXPECT_EQ(listed, expected) << r.out;

@@ -63,7 +63,8 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
      << info.workspaces << " workspaces x " << info.queries << " queries; wall time " << num(info.seconds, 4)
      << " s\n\n";
   md << "Cold = first query on a new workspace (C-map, and for c2g the network encoding, counted in it); warm = the "
-        "other queries on the cached workspace. Success = status ok and every segment verified by the FCL checker. "
+        "other queries on the cached workspace. Success = status ok and every segment verified by the certified "
+        "checker (docs/contract.md). "
         "Lengths in radians of joint space, normalised by `astar` on the same query (and by the Dijkstra grid "
         "optimum).\n\n";
   md << "| planner | success | warm median ms | warm mean ms | warm sd ms | cold median ms | length / astar (mean +- "

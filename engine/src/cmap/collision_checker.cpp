@@ -261,6 +261,24 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
     for (int j = 0; j < dq.size(); ++j)
       motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
   }
+  return advance([&](double t) { return Config(a + t * dq); }, motion);
+}
+
+// Along a curve of joint-space speed at most 1, a point of body i moves at most sum_j arm_ij |dq_j| <= |arm_i| |dq|
+// (Cauchy-Schwarz) per unit of length: the same advancement with motion_i = |arm_i| length.
+bool CollisionChecker::curve_free(const std::function<Config(double)>& at, double length) const {
+  const int n = static_cast<int>(arms_.size());
+  double motion[kMaxBodies];
+  for (int i = 0; i < n; ++i) {
+    double sq = 0;
+    for (double arm : arms_[static_cast<std::size_t>(i)]) sq += arm * arm;
+    motion[i] = std::sqrt(sq) * length;
+  }
+  return advance([&](double t) { return at(t * length); }, motion);
+}
+
+bool CollisionChecker::advance(const std::function<Config(double)>& at, const double* motion) const {
+  const int n = static_cast<int>(arms_.size());
   // A body found near contact stays on exact distances for the rest of the segment: the field's walk along its axis
   // would take many short samples there and then lose to the exact distance anyway. `exact[i]` is its last exact
   // distance, and the cut of the next query that distance plus how far the body moved since (nothing nearer is lost).
@@ -270,7 +288,7 @@ bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
   double exact[kMaxBodies], axis[kMaxBodies], internal[kMaxBodies];
   double t = 0, last_step = 0;
   for (int it = 0; it < kMaxAdvance; ++it) {
-    const Config q = a + t * dq;
+    const Config q = at(t);
     const std::vector<Capsule> bodies = body_bounds(q, axis, internal, near);
     double step = kInf;
     bool field_only = true;

@@ -1,4 +1,4 @@
-// RRT and RRT-Connect from OMPL, with our FCL checker as the state validity checker and OMPL's path simplifier.
+// RRT and RRT-Connect from OMPL, with the product's collision checker for states and motions, and OMPL's simplifier.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>

@@ -8,6 +8,7 @@
 #include "c2g/common/timer.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/planning/planners.hpp"
+#include "c2g/trajectory/verified_timing.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
@@ -225,6 +226,21 @@ PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req,
       }
     }
     out.time_ms["verify"] = t.ms();
+    if (out.status == Status::kOk && req.options.timing) {
+      t.reset();
+      try {
+        const VerifiedTiming vt = time_verified_path(out.trajectory, *checker_, req.options.timing_options);
+        out.timed = vt.timed;
+        if (vt.blends_tightened)
+          out.message += (out.message.empty() ? "" : "; ") + std::to_string(vt.blends_tightened) +
+                         " blend(s) tightened to pass the collision check, " + std::to_string(vt.corners_stopped) +
+                         " corner(s) stopped at";
+      } catch (const InputError& e) {
+        out.status = Status::kBadRequest;
+        out.message = e.what();
+      }
+      out.time_ms["timing"] = t.ms();
+    }
   } else {
     out.verified = false;
   }

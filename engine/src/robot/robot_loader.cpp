@@ -62,6 +62,10 @@ std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std:
     const double hi = r.number(r.need(joints[i], "max", p + ".max"), p + ".max");
     if (lo >= hi) r.fail(p, "min must be below max");
     limits.push_back({lo, hi});
+    if (joints[i]["max_velocity"])
+      limits.back().max_velocity = r.positive(joints[i]["max_velocity"], p + ".max_velocity");
+    if (joints[i]["max_acceleration"])
+      limits.back().max_acceleration = r.positive(joints[i]["max_acceleration"], p + ".max_acceleration");
   }
 
   const YAML::Node cells_node = r.need(r.need(root, "cmap", "cmap"), "cells", "cmap.cells");

@@ -40,6 +40,12 @@ std::vector<std::vector<double>> SerialArm::lever_arms_of(const Definition& d) {
   return arms;
 }
 
+std::string SerialArm::joint_name(int j) const {
+  for (const Joint& joint : def_.joints)
+    if (joint.q_index == j) return "joint '" + joint.name + "'";
+  return RobotModel::joint_name(j);
+}
+
 std::vector<Capsule> SerialArm::bodies(const Config& q) const {
   std::vector<Eigen::Isometry3d> frames;  // after each planned joint
   frames.reserve(def_.joints.size());

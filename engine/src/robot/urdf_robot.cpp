@@ -40,7 +40,17 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
 
 Eigen::Vector3d to_vector(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
+// A regular file of at most kMaxRobotFileBytes (a path such as /dev/zero would otherwise be read for ever).
+constexpr std::uintmax_t kMaxRobotFileBytes = 256u * 1024u * 1024u;
+
+void check_regular(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(what + ": " + path + " is not a readable file");
+  if (fs::file_size(path, ec) > kMaxRobotFileBytes) throw InputError(what + ": " + path + " is larger than 256 MiB");
+}
+
 std::string read_text(const std::string& path, const std::string& what) {
+  check_regular(path, what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + ": cannot open " + path);
   std::stringstream ss;
@@ -82,6 +92,7 @@ std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const
 
 std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen::Vector3d& scale,
                                            const std::string& what, std::vector<unsigned>* triangles) {
+  check_regular(path, what);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices);
   if (!scene) throw InputError(what + ": cannot read mesh " + path + ": " + importer.GetErrorString());
@@ -263,6 +274,20 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     }
   }
 
+  // joint_limits: as MoveIt's joint_limits.yaml spells it; overrides the URDF's <limit velocity>.
+  std::map<std::string, std::pair<double, double>> timing;
+  if (root["joint_limits"]) {
+    if (!root["joint_limits"].IsMap()) r.fail("joint_limits", "must map planned joint names to limits");
+    for (const auto& kv : root["joint_limits"]) {
+      const std::string name = kv.first.as<std::string>(""), key = "joint_limits." + name;
+      if (!planned.count(name)) r.fail(key, "not a planned joint");
+      double v = NAN, a = NAN;
+      if (kv.second["max_velocity"]) v = r.positive(kv.second["max_velocity"], key + ".max_velocity");
+      if (kv.second["max_acceleration"]) a = r.positive(kv.second["max_acceleration"], key + ".max_acceleration");
+      timing[name] = {v, a};
+    }
+  }
+
   SerialArm::Definition d;
   d.name = source;
   d.limits.resize(planned.size());
@@ -315,6 +340,13 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
       if (!std::isfinite(lim.min) || !std::isfinite(lim.max))
         r.fail("limits." + j->name, "required: '" + j->name + "' is continuous (give [min, max] in radians)");
       if (lim.min >= lim.max) throw InputError(what + ": <limit> lower must be below upper");
+      if (j->limits && j->limits->velocity > 0 && std::isfinite(j->limits->velocity))
+        lim.max_velocity = j->limits->velocity;
+      if (timing.count(j->name)) {
+        const auto& [v, a] = timing[j->name];
+        if (!std::isnan(v)) lim.max_velocity = v;
+        if (!std::isnan(a)) lim.max_acceleration = a;
+      }
       d.limits[static_cast<std::size_t>(it->second)] = lim;
       d.joints.push_back({j->name, at * origin, axis, it->second});
       frame = static_cast<int>(d.joints.size()) - 1;

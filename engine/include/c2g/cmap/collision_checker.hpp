@@ -8,6 +8,7 @@
 // kContactTolerance. docs/design.md "Certified checks" has the argument. Every planner uses this one checker.
 // Thread-safe.
 #include <atomic>
+#include <functional>
 #include <memory>
 
 #include "c2g/cmap/distance_field.hpp"
@@ -36,6 +37,9 @@ class CollisionChecker {
   bool in_collision(const Config& q) const;
   // True only when the straight joint-space segment a->b is proven free (see kContactTolerance).
   bool segment_free(const Config& a, const Config& b) const;
+  // True only when the curve at(s), s in [0, length], whose joint-space speed |d at / ds| is at most 1 (an arc-length
+  // parameterisation), is proven free, as a segment is.
+  bool curve_free(const std::function<Config(double)>& at, double length) const;
   // Index of the first waypoint whose outgoing segment is not proven free, or -1 when the whole path is; a path of
   // one point is checked as a configuration.
   int first_invalid_segment(const Path& path) const;
@@ -64,6 +68,8 @@ class CollisionChecker {
  private:
   static constexpr int kMaxBodies = 32;
   bool fcl_collision(const Config& q) const;
+  // Conservative advancement along at(t), t in [0, 1], with motion[i] bounding how far body i moves over all of it.
+  bool advance(const std::function<Config(double)>& at, const double* motion) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
   // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
   // with skip[i] set get axis 0 (no walk); skip may be null.
@@ -78,7 +84,7 @@ class CollisionChecker {
   std::shared_ptr<const RobotModel> robot_;
   DistanceField field_;
   Mode mode_;
-  std::vector<std::vector<double>> arms_;  // [body][joint] lever arms of the body's axis
+  std::vector<std::vector<double>> arms_;   // [body][joint] lever arms of the body's axis
   std::vector<std::pair<int, int>> pairs_;  // self-collision pairs
   double near_ = 0;  // below this field clearance (metres) the exact distance refines the field's bound
   mutable std::atomic<std::size_t> fcl_checks_{0}, certified_checks_{0}, exact_queries_{0};

@@ -7,11 +7,13 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "c2g/common/status.hpp"
 #include "c2g/common/types.hpp"
+#include "c2g/trajectory/time_parameterization.hpp"
 
 namespace c2g {
 
@@ -20,8 +22,10 @@ class LearnedContext;  // learning/learned_context.hpp: the learned planners' st
 
 struct PlanOptions {
   double timeout_s = 5.0;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
-  bool smooth = true;      // verified shortcutting of grid and c2g paths
-  unsigned seed = 1;       // seeds every random step (OMPL planners, samplers, simplifier); 0: random each call
+  bool timing = false;     // also time the verified path (trajectory/verified_timing.hpp)
+  TimingOptions timing_options;
+  bool smooth = true;  // verified shortcutting of grid and c2g paths
+  unsigned seed = 1;   // seeds every random step (OMPL planners, samplers, simplifier); 0: random each call
   const std::atomic<bool>* cancel = nullptr;  // raised by the owner (service shutdown): stop with `timeout`
   // An absolute stop shared by several calls (a service request's whole budget over all its goals): the call stops
   // at the earlier of this and `timeout_s` from its start.
@@ -64,6 +68,7 @@ struct PlanResult {
   bool verified = false;  // every segment passed the scene's checker (set by a planner that checked as it went)
   bool repaired = false;  // the learned path was completed by another search
   std::map<std::string, double> time_ms;  // "total" and phases
+  std::optional<TimedTrajectory> timed;   // when timing was asked for and the plan is ok
 };
 
 struct PlanQuery {

@@ -19,7 +19,10 @@ struct Capsule {
 };
 
 struct JointLimit {
-  double min, max;
+  double min, max;  // radians
+  // For timing (rad/s, rad/s^2); NaN where the robot file gives none.
+  double max_velocity = std::numeric_limits<double>::quiet_NaN();
+  double max_acceleration = std::numeric_limits<double>::quiet_NaN();
 };
 
 class RobotModel {
@@ -28,6 +31,8 @@ class RobotModel {
   virtual std::string kind() const = 0;
   int dof() const { return static_cast<int>(limits_.size()); }
   const std::vector<JointLimit>& limits() const { return limits_; }
+  // Names of the planned joints (for messages): the URDF's, or "joint 0", "joint 1", ...
+  virtual std::string joint_name(int j) const { return "joint " + std::to_string(j); }
   const std::vector<int>& cmap_cells() const { return cells_; }
 
   // Bodies that may touch the workspace, in the world frame.

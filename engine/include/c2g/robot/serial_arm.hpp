@@ -57,6 +57,7 @@ class SerialArm : public RobotModel {
   std::string definition() const override;
   double table_z() const override { return def_.table_z; }
   const Definition& description() const { return def_; }
+  std::string joint_name(int j) const override;
 
   // The lever arms of a definition (see body_lever_arms()): for a body in frame f and a planned joint j up to f,
   // the distance from joint j's axis to the body's axis points is at most |t_j+1 perpendicular to the axis| +

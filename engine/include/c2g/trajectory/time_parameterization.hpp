@@ -1,0 +1,43 @@
+#pragma once
+// Time-optimal timing of a path under joint velocity and acceleration limits (issue 21): the corners are blended
+// (blended_path.hpp), then the speed along the path is the largest that the limits allow at every point, found by the
+// reachability method on a grid of the arc length (Pham and Pham, "A New Approach to Time-Optimal Path
+// Parameterization based on Reachability Analysis", 2018): a backward pass computes, at each grid point, the largest
+// speed from which the end can still be reached, and a forward pass accelerates as hard as the limits and that speed
+// allow. The path acceleration is constant between grid points; the limits are imposed at both ends of each grid
+// interval, and intervals on arcs turn by at most 0.02 rad, so that they hold in between (within 0.1%, which the
+// limits are shrunk by). Jerk is not limited.
+#include <string>
+#include <vector>
+
+#include "c2g/common/types.hpp"
+#include "c2g/trajectory/blended_path.hpp"
+
+namespace c2g {
+
+struct TimingOptions {
+  double velocity_scaling = 1.0;      // (0, 1]: fraction of each joint's max_velocity
+  double acceleration_scaling = 1.0;  // (0, 1]: fraction of each joint's max_acceleration
+  double sample_period = 0.01;        // seconds between samples
+  double path_tolerance = 0.01;       // radians: how far a blend may pass from a corner
+};
+
+struct TimedTrajectory {
+  double duration = 0;    // seconds
+  std::vector<double> t;  // 0, period, 2 period, ..., duration (the last step may be shorter)
+  Path q, qd, qdd;        // radians, rad/s, rad/s^2 at each t
+};
+
+// Joint limits of the timing, per joint (rad/s, rad/s^2), already scaled.
+struct JointRates {
+  std::vector<double> velocity, acceleration;
+};
+
+// The fastest timing of `path` within `rates`, sampled every `sample_period` seconds; starts and ends at rest.
+TimedTrajectory time_optimal(const BlendedPath& path, const JointRates& rates, double sample_period);
+
+// The stopping time of a straight piece of joint-space length `length` along unit direction `u` from rest to rest
+// (trapezoidal or triangular speed profile): the reference of the tests and the bound "stop at every waypoint".
+double rest_to_rest_time(double length, const Config& u, const JointRates& rates);
+
+}  // namespace c2g
