@@ -6,3 +6,5 @@ tip_link: forearm
 joints: [shoulder, elbow]
 cmap: {cells: [64, 64]}
 base: [0.5, 0.5, 0.0]
+# Velocity limits come from the URDF's <limit velocity>; accelerations (rad/s^2) as MoveIt's joint_limits.yaml.
+joint_limits: {shoulder: {max_acceleration: 5.0}, elbow: {max_acceleration: 6.0}}

@@ -9,3 +9,5 @@ fixed: {wrist_1: 0.0, wrist_2: 0.0, wrist_3: 0.0}
 cmap: {cells: [32, 32, 32]}
 base: [0.5, 0.5, 0.0]
 table: {z: 0.0}
+# Velocity limits from the URDF's <limit velocity>; accelerations (rad/s^2) as MoveIt's joint_limits.yaml.
+joint_limits: {shoulder_pan: {max_acceleration: 3.0}, shoulder_lift: {max_acceleration: 3.0}, elbow: {max_acceleration: 4.0}}

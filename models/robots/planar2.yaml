@@ -6,7 +6,8 @@ base: [0.5, 0.5]
 links:
   - {length: 0.25, radius: 0.015}
   - {length: 0.20, radius: 0.015}
+# Timing limits (rad/s, rad/s^2): a small desk arm's servos.
 joints:
-  - {min: -3.14159265, max: 3.14159265}
-  - {min: -3.14159265, max: 3.14159265}
+  - {min: -3.14159265, max: 3.14159265, max_velocity: 2.0, max_acceleration: 5.0}
+  - {min: -3.14159265, max: 3.14159265, max_velocity: 2.5, max_acceleration: 6.0}
 cmap: {cells: [64, 64]}

@@ -3,6 +3,8 @@
 
 #include "backend.hpp"
 #include "c2g/render/scene_render.hpp"
+#include "c2g/render/timing_render.hpp"
+#include "c2g/trajectory/verified_timing.hpp"
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "scene_options.hpp"
@@ -18,6 +20,8 @@ void register_plan(CLI::App& app, Registry& reg) {
   auto timeout = std::make_shared<double>(5.0);
   auto seed = std::make_shared<unsigned>(PlanOptions().seed);
   auto png = std::make_shared<std::string>();
+  auto timing = std::make_shared<bool>(false);
+  auto topt = std::make_shared<TimingOptions>();
   so->add(cmd, true);
   cmd->add_option("--start", *start, "start configuration a,b[,c] (radians)")->required();
   cmd->add_option("--goal", *goal, "goal configuration a,b[,c] (radians)")->required();
@@ -27,6 +31,14 @@ void register_plan(CLI::App& app, Registry& reg) {
   cmd->add_option("--seed", *seed, "seed of every random step (rrt, rrtconnect, repairs); 0: random each call")
       ->capture_default_str();
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
+  cmd->add_flag("--timing", *timing, "time the path under the robot's joint velocity and acceleration limits");
+  cmd->add_option("--velocity-scaling", topt->velocity_scaling, "fraction of max_velocity, (0, 1]")
+      ->capture_default_str();
+  cmd->add_option("--acceleration-scaling", topt->acceleration_scaling, "fraction of max_acceleration, (0, 1]")
+      ->capture_default_str();
+  cmd->add_option("--sample-period", topt->sample_period, "seconds between timed samples")->capture_default_str();
+  cmd->add_option("--path-tolerance", topt->path_tolerance, "radians a corner blend may pass from the corner")
+      ->capture_default_str();
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
   // Without --local (and without --model, which only this process has) a running server plans; find_server
@@ -44,10 +56,14 @@ void register_plan(CLI::App& app, Registry& reg) {
                      req.planner = *planner;
                      req.options.timeout_s = *timeout;
                      req.options.seed = *seed;
+                     req.options.timing = *timing;
+                     req.options.timing_options = *topt;
                      // Only the learned planners need the shipped model (loading it costs about 0.4 s).
                      so->use_default_model = planner->rfind("c2g", 0) == 0;
                      so->resolve();
                      auto backend = choose_backend(*so, *bo, !*local && !so->model_given(), "plan");
+                     if (*timing && backend->remote())
+                       throw InputError("timing is not carried by the service yet: plan with --local");
                      r = backend->plan(req);
                      if (!png->empty()) scene = backend->scene();
                      // A robot file of the user's own has no shipped model: say how to give one.
@@ -67,8 +83,20 @@ void register_plan(CLI::App& app, Registry& reg) {
                    } else {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
-                   if (!png->empty() && scene.scene)
+                   if (!png->empty() && scene.scene) {
                      render_scene_png(*png, *scene.scene, r.trajectory, goal_q, start_q, scene.learned.get());
+                     if (r.timed) {
+                       // Beside the scene: q(t), qd(t), qdd(t) with the limits.
+                       const std::string stem = png->size() > 4 && png->substr(png->size() - 4) == ".png"
+                                                    ? png->substr(0, png->size() - 4)
+                                                    : *png;
+                       const RobotModel& robot = scene.scene->robot();
+                       std::vector<std::string> names;
+                       for (int j = 0; j < robot.dof(); ++j) names.push_back(robot.joint_name(j));
+                       write_timing_png(stem + "_timing.png", *r.timed, timing_rates(robot, *topt), names,
+                                        r.planner + " path timed, " + std::to_string(r.timed->duration) + " s");
+                     }
+                   }
                    return r.status == Status::kOk ? 0 : 1;
                  }});
 }

@@ -18,6 +18,18 @@ inline nlohmann::json to_json(const PlanResult& r) {
   j["verified"] = r.verified;
   j["repaired"] = r.repaired;
   j["time_ms"] = r.time_ms;
+  if (r.timed) {
+    auto rows = [](const Path& p) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& q : p) a.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+      return a;
+    };
+    j["timed"] = {{"duration", r.timed->duration},
+                  {"t", r.timed->t},
+                  {"q", rows(r.timed->q)},
+                  {"qd", rows(r.timed->qd)},
+                  {"qdd", rows(r.timed->qdd)}};
+  }
   return j;
 }
 

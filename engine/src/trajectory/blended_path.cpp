@@ -72,6 +72,7 @@ BlendedPath::BlendedPath(const Path& w, const std::vector<double>& tol) {
     from = p[i] + l[i] * out;
   }
   length_ = s;
+  end_ = p.back();
 }
 
 const BlendedPath::Piece& BlendedPath::piece_at(double s) const {
@@ -80,6 +81,7 @@ const BlendedPath::Piece& BlendedPath::piece_at(double s) const {
 }
 
 Config BlendedPath::q(double s) const {
+  if (s >= length_ && length_ > 0) return end_;
   const Piece& p = piece_at(s);
   const double u = std::clamp(s - p.s0, 0.0, p.length);
   if (!p.arc) return p.start + u * p.direction;

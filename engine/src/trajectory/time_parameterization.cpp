@@ -10,10 +10,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Limits are shrunk by this much inside the solver, so that they hold between grid points too.
-constexpr double kMargin = 1e-3;
+constexpr double kMargin = 2e-4;
 // Largest turn of an arc between two grid points (radians), and largest grid step on straight pieces (radians).
-constexpr double kArcStep = 0.02;
-constexpr double kLineStep = 2e-3;
+constexpr double kArcStep = 0.005;
+constexpr double kLineStep = 5e-4;
 
 // The path's derivatives at one grid point.
 struct Point {
@@ -51,6 +51,25 @@ class Limits {
         continue;
       }
       double u0 = (-a - c) / d1, u1 = (a - c) / d1;
+      if (u0 > u1) std::swap(u0, u1);
+      *lo = std::max(*lo, u0);
+      *hi = std::min(*hi, u1);
+    }
+  }
+
+  // Narrows [lo, hi] to the u allowed at the interval's end p, where the speed^2 is x + 2 u ds.
+  void accel_range_next(const Point& p, double x, double ds, double* lo, double* hi) const {
+    for (int j = 0; j < p.d1.size(); ++j) {
+      const double a = a_[static_cast<std::size_t>(j)], c = p.d1[j] + 2 * ds * p.d2[j];
+      const double b0 = -a - p.d2[j] * x, b1 = a - p.d2[j] * x;  // c u in [b0, b1]
+      if (std::abs(c) < 1e-15) {
+        if (b0 > 0 || b1 < 0) {
+          *lo = kInf;
+          *hi = -kInf;
+        }
+        continue;
+      }
+      double u0 = b0 / c, u1 = b1 / c;
       if (u0 > u1) std::swap(u0, u1);
       *lo = std::max(*lo, u0);
       *hi = std::min(*hi, u1);
@@ -128,73 +147,46 @@ TimedTrajectory time_optimal(const BlendedPath& path, const JointRates& rates, d
   const Limits lim(rates);
   const std::vector<Point> g = grid(path);
   const std::size_t n = g.size();
-  // Both ends of an interval must allow its (constant) path acceleration u.
-  auto allowed = [&](std::size_t k, double xk, double xn, double* lo, double* hi) {
-    double lo0, hi0, lo1, hi1;
-    lim.accel_range(g[k], xk, &lo0, &hi0);
-    lim.accel_range(g[k + 1], xn, &lo1, &hi1);
-    *lo = std::max(lo0, lo1);
-    *hi = std::min(hi0, hi1);
-  };
   // Largest admissible speed^2 at each point (velocity limits; and where no acceleration is admissible at all).
   std::vector<double> cap(n);
   for (std::size_t k = 0; k < n; ++k) {
-    double c = g[k].stop ? 0.0 : lim.velocity_cap(g[k]);
-    c = std::min(c, 1e12);
+    const double c = std::min(g[k].stop ? 0.0 : lim.velocity_cap(g[k]), 1e12);
     cap[k] = largest(c, [&](double x) {
       double lo, hi;
       lim.accel_range(g[k], x, &lo, &hi);
       return lo <= hi;
     });
   }
-  // Backward pass: beta[k], the largest speed^2 at k from which the end is still reachable.
+  // The path accelerations u admissible over interval k from speed^2 x at its start: allowed at the start, next
+  // speed^2 x + 2 u ds within [0, next_cap], and allowed at the end with that speed. Every condition is linear in u,
+  // so this is an interval, exact.
+  auto interval = [&](std::size_t k, double x, double next_cap, double* lo, double* hi) {
+    const double ds = g[k + 1].s - g[k].s;
+    lim.accel_range(g[k], x, lo, hi);
+    *lo = std::max(*lo, -x / (2 * ds));
+    *hi = std::min(*hi, (next_cap - x) / (2 * ds));
+    lim.accel_range_next(g[k + 1], x, ds, lo, hi);
+  };
+  // Backward pass: beta[k], the largest speed^2 at k from which the end is still reachable. The admissible (x, u)
+  // form a convex set containing (0, 0), so the admissible x are an interval from 0.
   std::vector<double> beta(n);
   beta[n - 1] = 0;
   for (std::size_t k = n - 1; k-- > 0;) {
-    const double ds = g[k + 1].s - g[k].s;
     beta[k] = largest(cap[k], [&](double x) {
-      // Decelerate as hard as allowed at k (or to rest within the interval); the next state must be within
-      // beta[k + 1] and allow the same u there. A sufficient test: true means the transition exists.
       double lo, hi;
-      lim.accel_range(g[k], x, &lo, &hi);
-      const double u = std::max(lo, -x / (2 * ds));
-      if (lo > hi || u > hi) return false;
-      const double xn = std::max(0.0, x + 2 * u * ds);
-      if (xn > beta[k + 1]) return false;
-      double lo1, hi1;
-      lim.accel_range(g[k + 1], xn, &lo1, &hi1);
-      return lo1 <= u && u <= hi1;
+      interval(k, x, beta[k + 1], &lo, &hi);
+      return lo <= hi;
     });
   }
-  // Forward pass: as fast as the limits and beta allow.
+  // Forward pass: as fast as the limits and beta allow (the largest admissible u).
   std::vector<double> x(n, 0.0), u(n - 1, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double ds = g[k + 1].s - g[k].s;
     double lo, hi;
-    // The largest u allowed at k whose next state is within beta and still allows that u at k + 1.
-    lim.accel_range(g[k], x[k], &lo, &hi);
-    double best = std::max(lo, -x[k] / (2 * ds));
-    double top = std::min(hi, (beta[k + 1] - x[k]) / (2 * ds));
-    // u is admissible when both ends allow it and the next state stays within beta: an interval of u, whose lower
-    // end `best` is admissible whenever x[k] <= beta[k] (the backward pass's test).
-    auto ok = [&](double uu) {
-      const double xn = std::max(0.0, x[k] + 2 * uu * ds);
-      double l0, h0;
-      allowed(k, x[k], xn, &l0, &h0);
-      return xn <= beta[k + 1] && l0 <= uu && uu <= h0;
-    };
-    if (top >= best && ok(top)) {
-      best = top;
-    } else {
-      double a = best, b = std::max(best, top);
-      for (int i = 0; i < 60; ++i) {
-        const double m = 0.5 * (a + b);
-        (ok(m) ? a : b) = m;
-      }
-      best = a;
-    }
-    u[k] = best;
-    x[k + 1] = std::clamp(x[k] + 2 * best * ds, 0.0, beta[k + 1]);
+    interval(k, x[k], beta[k + 1], &lo, &hi);
+    u[k] = hi >= lo ? hi : lo;  // empty only by rounding at beta's edge: the closest
+    x[k + 1] = std::clamp(x[k] + 2 * u[k] * ds, 0.0, beta[k + 1]);
+    u[k] = (x[k + 1] - x[k]) / (2 * ds);
   }
   // Times of the grid points: constant path acceleration over each interval.
   std::vector<double> T(n, 0.0);

@@ -40,6 +40,7 @@ class BlendedPath {
   std::vector<int> corner_arcs_;
   double length_ = 0;
   int dof_ = 0;
+  Config end_;  // the last waypoint, exactly
 };
 
 }  // namespace c2g

@@ -5,7 +5,7 @@
 // Parameterization based on Reachability Analysis", 2018): a backward pass computes, at each grid point, the largest
 // speed from which the end can still be reached, and a forward pass accelerates as hard as the limits and that speed
 // allow. The path acceleration is constant between grid points; the limits are imposed at both ends of each grid
-// interval, and intervals on arcs turn by at most 0.02 rad, so that they hold in between (within 0.1%, which the
+// interval, and intervals on arcs turn by at most 0.005 rad, so that they hold in between (within 0.02%, which the
 // limits are shrunk by). Jerk is not limited.
 #include <string>
 #include <vector>
