@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,12 +16,19 @@ namespace py = pybind11;
 
 // One plan's outcome, as c2g plan --json gives it (docs/contract.md): status a contract name ("ok", "unreachable",
 // ...), trajectory an N x dof float64 array from start to goal, length in radians, time_ms by phase.
+// A timed trajectory (c2g plan --json's "timed"): seconds, radians, rad/s, rad/s^2, one row per sample.
+struct Timed {
+  double duration = 0;
+  py::array_t<double> t, q, qd, qdd;
+};
+
 struct Result {
   std::string status, message, planner, server_id;
   py::array_t<double> trajectory;
   double length = 0;
   bool verified = false, repaired = false;
   std::map<std::string, double> time_ms;
+  std::optional<Timed> timed;  // None unless timing was asked for and the plan is ok
 };
 
 // Raised to Python as c2g.ServiceError (c2g.TimeoutError for status "timeout") with .status and the server's

@@ -48,6 +48,12 @@ py::array_t<uint8_t> cmap_array(const std::vector<int>& shape, const std::vector
 }
 
 void bind_result(py::module_& m) {
+  py::class_<Timed>(m, "Timed", "A timed trajectory: one row per sample, from rest at the start to rest at the goal.")
+      .def_readonly("duration", &Timed::duration, "seconds")
+      .def_readonly("t", &Timed::t, "sample times (s), every sample_period, the last at duration")
+      .def_readonly("q", &Timed::q, "N x dof positions (rad)")
+      .def_readonly("qd", &Timed::qd, "N x dof velocities (rad/s)")
+      .def_readonly("qdd", &Timed::qdd, "N x dof accelerations (rad/s^2)");
   py::class_<Result>(m, "Result", "One plan's outcome (docs/contract.md): the same fields as `c2g plan --json`.")
       .def_readonly("status", &Result::status, "contract status: 'ok', 'start_in_collision', 'unreachable', ...")
       .def_readonly("message", &Result::message, "what is wrong when status is not 'ok'")
@@ -58,6 +64,7 @@ void bind_result(py::module_& m) {
       .def_readonly("repaired", &Result::repaired, "the learned path was completed by another search")
       .def_readonly("time_ms", &Result::time_ms, "milliseconds by phase; 'total' always")
       .def_readonly("server_id", &Result::server_id, "the server that planned ('' in-process)")
+      .def_readonly("timed", &Result::timed, "the Timed trajectory when timing=True was asked for, else None")
       .def_property_readonly("ok", [](const Result& r) { return r.status == "ok"; })
       .def("__repr__", [](const Result& r) {
         std::string s = "<c2g.Result " + r.status + " " + r.planner;

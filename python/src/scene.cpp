@@ -41,6 +41,20 @@ Result to_result(const PlanResult& r, int dof) {
   out.verified = r.verified;
   out.repaired = r.repaired;
   out.time_ms = r.time_ms;
+  if (r.timed) {
+    auto rows = [&](const Path& p) {
+      std::vector<std::vector<double>> v;
+      for (const auto& q : p) v.emplace_back(q.data(), q.data() + q.size());
+      return trajectory_array(v, dof);
+    };
+    Timed t;
+    t.duration = r.timed->duration;
+    t.t = py::array_t<double>(static_cast<py::ssize_t>(r.timed->t.size()), r.timed->t.data());
+    t.q = rows(r.timed->q);
+    t.qd = rows(r.timed->qd);
+    t.qdd = rows(r.timed->qdd);
+    out.timed = std::move(t);
+  }
   return out;
 }
 
@@ -90,7 +104,8 @@ class Scene {
   }
 
   Result plan(const py::object& start, const py::object& goal, const std::string& planner, double timeout, bool smooth,
-              unsigned seed) {
+              unsigned seed, bool timing, double velocity_scaling, double acceleration_scaling, double sample_period,
+              double path_tolerance) {
     PlanRequest req;
     req.start = to_config(config_from(start, "start"));
     req.goal = to_config(config_from(goal, "goal"));
@@ -98,6 +113,8 @@ class Scene {
     req.options.timeout_s = timeout;
     req.options.smooth = smooth;
     req.options.seed = seed;
+    req.options.timing = timing;
+    req.options.timing_options = {velocity_scaling, acceleration_scaling, sample_period, path_tolerance};
     PlanResult r;
     std::shared_ptr<const LearnedContext> learned;
     {
@@ -245,7 +262,11 @@ model (loaded on the first learned plan), a folder, or False for none.)")
            py::arg("cam_rpy") = py::none(), py::arg("depth_resolution") = 0.02, py::arg("max_range") = 5.0,
            py::arg("model") = py::none(), py::arg("name") = "")
       .def("plan", &Scene::plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = "c2g",
-           py::arg("timeout") = 5.0, py::arg("smooth") = true, py::arg("seed") = 1u,
+           py::arg("timeout") = 5.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("timing") = false,
+           py::arg("velocity_scaling") = TimingOptions().velocity_scaling,
+           py::arg("acceleration_scaling") = TimingOptions().acceleration_scaling,
+           py::arg("sample_period") = TimingOptions().sample_period,
+           py::arg("path_tolerance") = TimingOptions().path_tolerance,
            "Plans from start to goal (radians); never raises for planning outcomes: see Result.status.")
       .def("cmap", &Scene::cmap, "The C-map: uint8 array of shape (n0, n1[, n2]), 1 = in collision, axis j = joint j.")
       .def("cost_to_go", &Scene::cost_to_go, py::arg("goal"),

@@ -67,6 +67,32 @@ TEST_F(Tool, PlanPrintsTheContractJson) {
   EXPECT_GT(j["time_ms"]["total"].get<double>(), 0.0);
 }
 
+TEST_F(Tool, PlanWithTimingPrintsTheTimedTrajectoryAndItsPicture) {
+  const std::string png = dir_ + "/timed.png";
+  const ToolRun r = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+                        " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json --timing --sample-period 0.02 "
+                        "--velocity-scaling 0.5 --png " +
+                        png);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& timed = j["timed"];
+  const auto t = timed["t"].get<std::vector<double>>();
+  const auto q = timed["q"].get<std::vector<std::vector<double>>>();
+  const auto qd = timed["qd"].get<std::vector<std::vector<double>>>();
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_EQ(t[1], 0.02);
+  EXPECT_DOUBLE_EQ(t.back(), timed["duration"].get<double>());
+  EXPECT_EQ(q.front(), (std::vector<double>{0.5, 0.3}));
+  EXPECT_EQ(q.back(), (std::vector<double>{-2.0, 1.0}));
+  EXPECT_EQ(qd.back(), (std::vector<double>{0.0, 0.0}));
+  for (const auto& v : qd) EXPECT_LE(std::abs(v[0]), 1.0 * (1 + 1e-9));  // planar2: 2.0 rad/s, half of it
+  EXPECT_FALSE(cv::imread(dir_ + "/timed_timing.png").empty());
+  const ToolRun bad = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+                          " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json --timing --acceleration-scaling 0");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("acceleration scaling must be in (0, 1]"), std::string::npos) << bad.out;
+}
+
 TEST_F(Tool, BadInputGivesStatusMessageAndNonZeroExit) {
   const std::string base = "plan --local --robot " + robot_ + " --workspace " + image_ + " --json --planner astar ";
   const auto status_of = [&](const std::string& args) {

@@ -133,3 +133,22 @@ def test_a_urdf_robot_plans_like_the_yaml_one_it_copies():
     b = yaml.plan([0.5, 0.3], [-2.0, 1.0], planner="astar")
     assert a.status == "ok" and a.verified
     np.testing.assert_array_equal(a.trajectory, b.trajectory)
+
+
+def test_timed_plan_is_numpy_arrays_within_the_limits():
+    img = np.full((256, 256), 255, np.uint8)
+    img[100:140, 200:230] = 0
+    scene = c2g.Scene("planar2", img)
+    r = scene.plan([0.5, 0.3], [-2.0, 1.0], planner="astar", timing=True, velocity_scaling=0.5)
+    assert r.status == "ok" and r.timed is not None
+    t = r.timed
+    assert t.q.shape == t.qd.shape == t.qdd.shape == (len(t.t), 2)
+    assert t.t[0] == 0 and abs(t.t[-1] - t.duration) < 1e-12
+    np.testing.assert_array_equal(t.q[0], r.trajectory[0])
+    np.testing.assert_array_equal(t.q[-1], r.trajectory[-1])
+    assert not t.qd[0].any() and not t.qd[-1].any()
+    # planar2.yaml: max_velocity 2.0 and 2.5 rad/s, scaled by 0.5
+    assert (np.abs(t.qd) <= np.array([1.0, 1.25]) * (1 + 1e-9)).all()
+    assert scene.plan([0.5, 0.3], [-2.0, 1.0], planner="astar").timed is None
+    bad = scene.plan([0.5, 0.3], [-2.0, 1.0], planner="astar", timing=True, sample_period=0)
+    assert bad.status == "bad_request" and "sample period" in bad.message
