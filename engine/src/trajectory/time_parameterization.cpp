@@ -85,7 +85,7 @@ template <typename Pred>
 double largest(double cap, Pred pred) {
   if (pred(cap)) return cap;
   double lo = 0, hi = cap;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 36; ++i) {  // 2^-36 of the cap: far below the margin
     const double mid = 0.5 * (lo + hi);
     (pred(mid) ? lo : hi) = mid;
   }
