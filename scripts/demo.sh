@@ -88,6 +88,10 @@ $C2G cmap --robot models/robots/arm3.yaml --workspace "$OUT/arm3/ws0000.bt" --ou
   --png "$OUT/arm3_cmap.png" --local
 $C2G render --robot models/robots/arm3.yaml --workspace "$OUT/table_depth.pgm" "${DEPTH[@]}" --model models/arm3 \
   --start 0.0,0.1,-0.3 --goal 1.57,0.1,-0.3 --planner c2g --out "$OUT/arm3_depth_c2g.png"
+echo "== your robot: desk6 from its URDF (six joints, three planned, a mesh forearm) on the same OctoMap, timed"
+$C2G robot show models/robots/desk6.yaml --png "$OUT/desk6_robot.png"
+$C2G plan --local --robot models/robots/desk6.yaml --workspace "$OUT/arm3/ws0000.bt" --start 0.3,0.6,-0.5 \
+  --goal 2.5,0.9,0.8 --planner astar --timing --png "$OUT/desk6_astar.png" || true
 echo "== side by side: every planner on 3 held-out workspaces x 5 queries (c2g bench --quick)"
 $C2G bench --quick --robot models/robots/planar2.yaml --model models/planar2 --out "$OUT/bench_planar2" |
   sed -n '/| planner/,/^$/p'

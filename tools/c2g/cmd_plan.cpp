@@ -79,7 +79,10 @@ void register_plan(CLI::App& app, Registry& reg) {
                      std::cout << to_json(r).dump() << std::endl;
                    } else if (r.status == Status::kOk) {
                      std::cout << "ok: " << r.planner << " " << r.trajectory.size() << " waypoints, length " << r.length
-                               << " rad, " << r.time_ms["total"] << " ms" << (r.repaired ? " (repaired)" : "") << "\n";
+                               << " rad, " << r.time_ms["total"] << " ms" << (r.repaired ? " (repaired)" : "");
+                     if (r.timed)
+                       std::cout << "; timed: " << r.timed->duration << " s, " << r.timed->t.size() << " samples";
+                     std::cout << "\n";
                    } else {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
