@@ -155,34 +155,12 @@ TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
 TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {
   auto robot = test::shipped_robot(GetParam().robot);
   std::mt19937_64 rng(GetParam().seed + 1);
-  std::uniform_real_distribution<double> uni(0, 1);
   DatasetOptions data;
   int proven = 0;
   for (int w = 0; w < 3; ++w) {
     const Workspace ws = random_workspace(*robot, data, rng);
     const CollisionChecker checker(robot, ws);
-    const test::ReferenceCheck fcl(robot, ws);
-    const int d = robot->dof();
-    Eigen::VectorXd half(d);
-    for (int j = 0; j < d; ++j) {
-      const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-      half[j] = 0.5 * (l.max - l.min) / robot->cmap_cells()[static_cast<std::size_t>(j)];
-    }
-    for (int k = 0; k < 600; ++k) {
-      Config q(d);
-      for (int j = 0; j < d; ++j) {
-        const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-        q[j] = l.min + half[j] + uni(rng) * (l.max - l.min - 2 * half[j]);
-      }
-      if (!checker.collides_throughout(q, half)) continue;
-      ++proven;
-      for (int s = 0; s < 20; ++s) {
-        Config p = q;
-        for (int j = 0; j < d; ++j) p[j] += (2 * uni(rng) - 1) * half[j];
-        if (s < 2) p = q + (s ? 1.0 : -1.0) * half;  // corners
-        EXPECT_TRUE(fcl.in_collision(p)) << "a cell claimed blocked throughout has a free configuration";
-      }
-    }
+    proven += test::expect_proofs_hold(checker, test::ReferenceCheck(robot, ws), rng, 600, 18);
   }
   EXPECT_GT(proven, 20);
 }

@@ -205,12 +205,6 @@ TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
   GTEST_SKIP() << "no random workspace with two components among the seeds tried";
 }
 
-}  // namespace
-}  // namespace c2g
-
-namespace c2g {
-namespace {
-
 // The trajectory of `c2g plan --json` as text: the part between "trajectory": and the next "]]".
 std::string cli_trajectory(const std::string& args) {
   const std::string cmd = std::string(C2G_BIN) + " plan --local --json " + args + " 2>/dev/null";

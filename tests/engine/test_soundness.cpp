@@ -262,12 +262,6 @@ TEST(ThinArm, Arm3NeverFreeThroughAOneVoxelObstacle) {
   expect_never_free_through_a_collision(thin, ws, 44, 300);
 }
 
-}  // namespace
-}  // namespace c2g
-
-namespace c2g {
-namespace {
-
 TEST(ThinArm, RandomSerialChainsNeverFreeThroughAOneVoxelObstacle) {
   const std::string dir = test::temp_dir();
   std::mt19937_64 rng(45);

@@ -155,12 +155,6 @@ TEST_F(Tool, HelpListsTheSubcommands) {
   EXPECT_EQ(listed, expected) << r.out;
 }
 
-}  // namespace
-}  // namespace c2g
-
-namespace c2g {
-namespace {
-
 TEST(ToolBench, QuickModeWritesTheCsvContractAndEveryOkRowIsVerified) {
   const std::string dir = test::temp_dir() + "/bench";
   const std::string cmd = std::string(C2G_BIN) + " bench --quick --robot " +
@@ -369,12 +363,6 @@ TEST_F(Tool, CMapTableBuiltByOneProcessIsReadByTheNext) {
   ASSERT_EQ(off.status, 0) << off.err;
   EXPECT_FALSE(contains(off.err, "cache")) << off.err;
 }
-
-}  // namespace
-}  // namespace c2g
-
-namespace c2g {
-namespace {
 
 TEST(ToolRobot, ShowPrintsTheChainThePairsAndWritesAPicture) {
   const std::string png = test::temp_dir() + "/desk6.png";

@@ -245,18 +245,11 @@ TEST(UrdfRobot, ClassicalPlannersPlanVerifiedPathsForTheShippedUrdfArms) {
   }
 }
 
-}  // namespace
-}  // namespace c2g
-
-namespace c2g {
-namespace {
-
 // `collides_throughout` (the `unreachable` proof) on random URDF chains, self-collision pairs and the table
 // included: every claimed cell collides at its corners and at random points inside (the FCL reference).
 TEST(UrdfRobot, CollidesThroughoutOnlyWhereTheReferenceCollidesEverywhere) {
   const std::string dir = test::temp_dir();
   std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> uni(0, 1);
   DatasetOptions data;
   data.image_side = 64;
   int proven = 0, by_pairs = 0;
@@ -264,29 +257,7 @@ TEST(UrdfRobot, CollidesThroughoutOnlyWhereTheReferenceCollidesEverywhere) {
     auto robot = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, 2, k % 3, k % 3 != 0));
     const Workspace ws = random_workspace(*robot, data, rng);
     const CollisionChecker checker(robot, ws);
-    const test::ReferenceCheck reference(robot, ws);
-    const int d = robot->dof();
-    Eigen::VectorXd half(d);
-    for (int j = 0; j < d; ++j) {
-      const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-      half[j] = 0.5 * (l.max - l.min) / robot->cmap_cells()[static_cast<std::size_t>(j)];
-    }
-    for (int n = 0; n < 300; ++n) {
-      Config q(d);
-      for (int j = 0; j < d; ++j) {
-        const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-        q[j] = l.min + half[j] + uni(rng) * (l.max - l.min - 2 * half[j]);
-      }
-      if (!checker.collides_throughout(q, half)) continue;
-      ++proven;
-      by_pairs += robot->self_or_table_collision(q);
-      for (int s = 0; s < 12; ++s) {
-        Config p = q;
-        for (int j = 0; j < d; ++j) p[j] += (2 * uni(rng) - 1) * half[j];
-        if (s < 2) p = q + (s ? 1.0 : -1.0) * half;
-        EXPECT_TRUE(reference.in_collision(p)) << "chain " << k << ": a cell claimed blocked has a free point";
-      }
-    }
+    proven += test::expect_proofs_hold(checker, test::ReferenceCheck(robot, ws), rng, 300, 10, &by_pairs);
   }
   EXPECT_GT(proven, 50);
   EXPECT_GT(by_pairs, 5);  // the table and self-collision pairs take part in the proofs

@@ -1,8 +1,11 @@
 #include "reference_check.hpp"
 
 #include <fcl/fcl.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "c2g/cmap/collision_checker.hpp"
 
 namespace c2g::test {
 
@@ -66,6 +69,36 @@ bool ReferenceCheck::path_free(const Path& path) const {
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
     if (!segment_free(path[i], path[i + 1])) return false;
   return true;
+}
+
+int expect_proofs_hold(const CollisionChecker& checker, const ReferenceCheck& reference, std::mt19937_64& rng,
+                       int queries, int samples, int* by_robot) {
+  const RobotModel& robot = checker.robot();
+  std::uniform_real_distribution<double> uni(0, 1);
+  const int d = robot.dof();
+  Eigen::VectorXd half(d);
+  for (int j = 0; j < d; ++j) {
+    const auto& l = robot.limits()[static_cast<std::size_t>(j)];
+    half[j] = 0.5 * (l.max - l.min) / robot.cmap_cells()[static_cast<std::size_t>(j)];
+  }
+  int proven = 0;
+  for (int k = 0; k < queries; ++k) {
+    Config q(d);
+    for (int j = 0; j < d; ++j) {
+      const auto& l = robot.limits()[static_cast<std::size_t>(j)];
+      q[j] = l.min + half[j] + uni(rng) * (l.max - l.min - 2 * half[j]);
+    }
+    if (!checker.collides_throughout(q, half)) continue;
+    ++proven;
+    if (by_robot) *by_robot += robot.self_or_table_collision(q);
+    for (int s = 0; s < samples + 2; ++s) {
+      Config p = q;
+      for (int j = 0; j < d; ++j) p[j] += (2 * uni(rng) - 1) * half[j];
+      if (s < 2) p = q + (s ? 1.0 : -1.0) * half;  // corners
+      EXPECT_TRUE(reference.in_collision(p)) << "a cell claimed blocked throughout has a free configuration";
+    }
+  }
+  return proven;
 }
 
 }  // namespace c2g::test

@@ -6,7 +6,9 @@
 // arms under test. With `step` well below the obstacles' size and the bodies' radius, no collision fits between two
 // samples.
 #include <memory>
+#include <random>
 
+#include "c2g/cmap/collision_checker.hpp"
 #include "c2g/common/types.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace.hpp"
@@ -25,5 +27,11 @@ class ReferenceCheck {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Draws `queries` random C-map cells (centre q, half-widths of robot's cells) and, for each one `checker` proves
+// blocked throughout, expects the reference to collide at both corners and `samples` random points of the cell.
+// Returns the number of proven cells, and counts in *by_robot those where the robot alone (table, self) collides.
+int expect_proofs_hold(const CollisionChecker& checker, const ReferenceCheck& reference, std::mt19937_64& rng,
+                       int queries, int samples, int* by_robot = nullptr);
 
 }  // namespace c2g::test
