@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "c2g/common/status.hpp"
-#include "c2g/robot/arms.hpp"
+#include "c2g/robot/robot_model.hpp"
 #include "test_support.hpp"
 
 namespace c2g {
@@ -52,8 +52,13 @@ TEST(Arm3, TableAndSelfCollision) {
   // With the shipped sizes link 2 (0.2 m + radii 0.05 m) cannot reach back to the column from an elbow 0.25 m
   // from the shoulder; an arm with a 0.3 m link 2 folded straight down (q1 = pi/2, q2 = pi) ends 0.05 m above the
   // table, inside the column's top: self-collision, not table collision.
-  const Arm3 longer({0.5, 0.5, 0.0}, {0.1, 0.03}, {{0.25, 0.02}, {0.3, 0.02}}, 0.0,
-                    {{-M_PI, M_PI}, {-M_PI, M_PI}, {-M_PI, M_PI}}, {32, 32, 32});
+  const auto robot_longer = parse_robot_yaml(
+      "kind: arm3\nbase: [0.5, 0.5, 0.0]\ncolumn: {length: 0.1, radius: 0.03}\nlinks:\n  - {length: 0.25, radius: "
+      "0.02}\n"
+      "  - {length: 0.3, radius: 0.02}\njoints:\n  - {min: -3.1416, max: 3.1416}\n  - {min: -3.1416, max: 3.1416}\n"
+      "  - {min: -3.1416, max: 3.1416}\ncmap: {cells: [32, 32, 32]}\ntable: {z: 0.0}\n",
+      "longer arm3");
+  const RobotModel& longer = *robot_longer;
   const Config folded = (Config(3) << 0, M_PI / 2, M_PI).finished();
   const auto b = longer.bodies(folded);
   EXPECT_NEAR(b[2].b.z(), 0.05, 1e-9);

@@ -7,8 +7,8 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/common/types.hpp"
-#include "c2g/robot/arms.hpp"
 #include "c2g/robot/robot_files.hpp"
+#include "c2g/robot/serial_arm.hpp"
 #include "urdf_robot.hpp"
 #include "yaml_reader.hpp"
 
@@ -23,11 +23,14 @@ bool RobotModel::within_limits(const Config& q) const {
 
 namespace {
 
-template <typename Link>
-std::vector<Link> read_links(const Reader& r, const YAML::Node& root, std::size_t count) {
+struct LinkSize {
+  double length, radius;
+};
+
+std::vector<LinkSize> read_links(const Reader& r, const YAML::Node& root, std::size_t count) {
   const YAML::Node links = r.need(root, "links", "links");
   if (!links.IsSequence() || links.size() != count) r.fail("links", "must list " + std::to_string(count) + " links");
-  std::vector<Link> out;
+  std::vector<LinkSize> out;
   for (std::size_t i = 0; i < count; ++i) {
     const std::string p = "links[" + std::to_string(i) + "]";
     out.push_back({r.positive(r.need(links[i], "length", p + ".length"), p + ".length"),
@@ -78,18 +81,55 @@ std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std:
     cells.push_back(static_cast<int>(c));
   }
 
+  // Both kinds are serial arms: one kinematics code (serial_arm.cpp) for them and for URDF robots.
+  const auto links = read_links(r, root, 2);
+  SerialArm::Definition d;
+  d.kind = kind;
+  d.name = source;
+  d.limits = limits;
+  d.cells = cells;
+  auto joint = [](const char* name, const Eigen::Vector3d& at, const Eigen::Vector3d& axis, int q) {
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    origin.translation() = at;
+    return SerialArm::Joint{name, origin, axis, q};
+  };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero(), x = Eigen::Vector3d::UnitX();
   if (kind == "planar") {
+    // Link 1 leaves the base at angle q0 from +x, link 2 the end of link 1 at q0 + q1, in z = 0.
     const auto base = r.vec(r.need(root, "base", "base"), 2, "base");
-    return std::make_shared<PlanarArm>(Eigen::Vector2d(base[0], base[1]), read_links<PlanarArm::Link>(r, root, 2),
-                                       limits, cells);
+    d.base.translation() = Eigen::Vector3d(base[0], base[1], 0.0);
+    d.joints = {joint("shoulder", zero, Eigen::Vector3d::UnitZ(), 0),
+                joint("elbow", links[0].length * x, Eigen::Vector3d::UnitZ(), 1)};
+    d.bodies = {{"link1", 0, zero, links[0].length * x, links[0].radius, "capsule", 0},
+                {"link2", 1, zero, links[1].length * x, links[1].radius, "capsule", 0}};
+    // Every body point stays within the reach of the base and within its radius of z = 0.
+    const double reach = links[0].length + links[1].length + std::max(links[0].radius, links[1].radius);
+    const double rmax = std::max(links[0].radius, links[1].radius);
+    d.reach_lo = d.base.translation() - Eigen::Vector3d(reach, reach, rmax);
+    d.reach_hi = d.base.translation() + Eigen::Vector3d(reach, reach, rmax);
+    return std::make_shared<SerialArm>(std::move(d));
   }
+  // arm3: yaw q0 about +z on top of the column, then two pitch joints (about -y: a positive pitch lifts the link);
+  // the forearm must not touch the column, the links must stay above the table.
   const auto base = r.vec(r.need(root, "base", "base"), 3, "base");
   const YAML::Node col = r.need(root, "column", "column");
-  const Arm3::Link column{r.positive(r.need(col, "length", "column.length"), "column.length"),
-                          r.positive(r.need(col, "radius", "column.radius"), "column.radius")};
-  const double table_z = r.number(r.need(r.need(root, "table", "table"), "z", "table.z"), "table.z");
-  return std::make_shared<Arm3>(Eigen::Vector3d(base[0], base[1], base[2]), column, read_links<Arm3::Link>(r, root, 2),
-                                table_z, limits, cells);
+  const double column = r.positive(r.need(col, "length", "column.length"), "column.length");
+  const double column_r = r.positive(r.need(col, "radius", "column.radius"), "column.radius");
+  d.table_z = r.number(r.need(r.need(root, "table", "table"), "z", "table.z"), "table.z");
+  d.base.translation() = Eigen::Vector3d(base[0], base[1], base[2]);
+  const Eigen::Vector3d pitch(0, -1, 0);
+  d.joints = {joint("yaw", column * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), 0),
+              joint("shoulder", zero, pitch, 1), joint("elbow", links[0].length * x, pitch, 2)};
+  d.bodies = {{"column", -1, zero, column * Eigen::Vector3d::UnitZ(), column_r, "capsule", 0},
+              {"link1", 1, zero, links[0].length * x, links[0].radius, "capsule", 0},
+              {"link2", 2, zero, links[1].length * x, links[1].radius, "capsule", 0}};
+  d.self_pairs = {{0, 2}};
+  const double rmax = std::max({column_r, links[0].radius, links[1].radius});
+  const double reach = links[0].length + links[1].length + rmax;
+  const Eigen::Vector3d b = d.base.translation(), shoulder = b + Eigen::Vector3d(0, 0, column);
+  d.reach_lo = Eigen::Vector3d(b.x() - reach, b.y() - reach, std::min(d.table_z, b.z()) - rmax);
+  d.reach_hi = Eigen::Vector3d(b.x() + reach, b.y() + reach, shoulder.z() + reach);
+  return std::make_shared<SerialArm>(std::move(d));
 }
 
 std::shared_ptr<RobotModel> load_robot(const std::string& name_or_path) {

@@ -1,5 +1,6 @@
 #include "c2g/robot/serial_arm.hpp"
 
+#include <array>
 #include <sstream>
 
 #include "c2g/common/geometry.hpp"
@@ -14,6 +15,7 @@ double perpendicular(const Eigen::Vector3d& v, const Eigen::Vector3d& u) { retur
 }  // namespace
 
 SerialArm::SerialArm(Definition d) : def_(std::move(d)) {
+  if (def_.joints.size() > 3) throw std::invalid_argument("SerialArm: at most 3 planned joints");
   limits_ = def_.limits;
   cells_ = def_.cells;
   arms_ = lever_arms_of(def_);
@@ -47,18 +49,27 @@ std::string SerialArm::joint_name(int j) const {
 }
 
 std::vector<Capsule> SerialArm::bodies(const Config& q) const {
-  std::vector<Eigen::Isometry3d> frames;  // after each planned joint
-  frames.reserve(def_.joints.size());
-  Eigen::Isometry3d t = def_.base;
-  for (const Joint& j : def_.joints) {
-    t = t * j.origin * Eigen::AngleAxisd(q[j.q_index], j.axis);
-    frames.push_back(t);
+  // Frames after each planned joint (at most 3: no allocation); each is the previous one times the joint's origin
+  // times its rotation (Rodrigues' formula through AngleAxis).
+  std::array<Eigen::Matrix3d, 3> rot;
+  std::array<Eigen::Vector3d, 3> pos;
+  Eigen::Matrix3d r = def_.base.linear();
+  Eigen::Vector3d p = def_.base.translation();
+  for (std::size_t k = 0; k < def_.joints.size(); ++k) {
+    const Joint& j = def_.joints[k];
+    p += r * j.origin.translation();
+    r = r * j.origin.linear() * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
+    rot[k] = r;
+    pos[k] = p;
   }
   std::vector<Capsule> out;
   out.reserve(def_.bodies.size());
+  const Eigen::Matrix3d base_r = def_.base.linear();
+  const Eigen::Vector3d base_p = def_.base.translation();
   for (const Body& b : def_.bodies) {
-    const Eigen::Isometry3d& f = b.frame < 0 ? def_.base : frames[static_cast<std::size_t>(b.frame)];
-    out.push_back({f * b.a, f * b.b, b.radius});
+    const Eigen::Matrix3d& fr = b.frame < 0 ? base_r : rot[static_cast<std::size_t>(b.frame)];
+    const Eigen::Vector3d& fp = b.frame < 0 ? base_p : pos[static_cast<std::size_t>(b.frame)];
+    out.push_back({fp + fr * b.a, fp + fr * b.b, b.radius});
   }
   return out;
 }
@@ -107,6 +118,12 @@ std::vector<double> SerialArm::lever_arms() const {
 }
 
 void SerialArm::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
+  if (def_.reach_lo.allFinite() && def_.reach_hi.allFinite()) {
+    // Moved with the base (at_base moves the definition's base only).
+    *lo = def_.reach_lo;
+    *hi = def_.reach_hi;
+    return;
+  }
   // Every body point is within (the translations along the chain up to its frame + its farthest axis end + its
   // radius) of the base frame's origin.
   double reach = 0;
@@ -122,7 +139,12 @@ void SerialArm::reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const {
 
 std::shared_ptr<const RobotModel> SerialArm::at_base(const Eigen::Vector3d& base) const {
   Definition d = def_;
-  d.base.translation() = base;
+  Eigen::Vector3d to = base;
+  if (d.kind == "planar") to.z() = 0;  // the planar arm moves in z = 0 wherever it stands
+  const Eigen::Vector3d shift = to - d.base.translation();
+  d.base.translation() = to;
+  d.reach_lo += shift;
+  d.reach_hi += shift;
   return std::make_shared<SerialArm>(std::move(d));
 }
 

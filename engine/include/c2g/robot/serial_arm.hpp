@@ -30,6 +30,7 @@ class SerialArm : public RobotModel {
     std::string link_a, link_b, why;
   };
   struct Definition {
+    std::string kind = "serial";                             // "planar", "arm3" (built-in robot files) or "serial"
     std::string name;                                        // for messages and definition()
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  // workspace <- chain root
     std::vector<Joint> joints;                               // planned joints in chain order
@@ -40,10 +41,14 @@ class SerialArm : public RobotModel {
     double table_z = std::numeric_limits<double>::quiet_NaN();
     std::vector<JointLimit> limits;  // by q index
     std::vector<int> cells;
+    // A box that holds every body at every configuration, where the robot file's kind knows a tighter one than the
+    // sphere around the base that reach_box() uses otherwise (NaN: none).
+    Eigen::Vector3d reach_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    Eigen::Vector3d reach_hi = reach_lo;
   };
   explicit SerialArm(Definition d);
 
-  std::string kind() const override { return "serial"; }
+  std::string kind() const override { return def_.kind; }
   std::vector<Capsule> bodies(const Config& q) const override;
   std::vector<int> body_joint_prefix() const override;
   bool self_or_table_collision(const Config& q) const override;
