@@ -214,7 +214,7 @@ TEST(Timing, ARobotWithoutLimitsIsRefusedByJoint) {
   req.options.timing = true;
   const PlanResult r = scene->plan(req);
   EXPECT_EQ(r.status, Status::kBadRequest);
-  EXPECT_NE(r.message.find("joint 1 has no max_acceleration"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("joints[1] (elbow) has no max_acceleration"), std::string::npos) << r.message;
   req.options.timing_options.velocity_scaling = 1.5;
   EXPECT_NE(scene->plan(req).message.find("velocity scaling must be in (0, 1]"), std::string::npos);
 }

@@ -43,8 +43,12 @@ std::vector<std::vector<double>> SerialArm::lever_arms_of(const Definition& d) {
 }
 
 std::string SerialArm::joint_name(int j) const {
-  for (const Joint& joint : def_.joints)
-    if (joint.q_index == j) return "joint '" + joint.name + "'";
+  for (const Joint& joint : def_.joints) {
+    if (joint.q_index != j) continue;
+    // A built-in kind's joints are entries of the robot file's `joints` list; a URDF's have names.
+    if (def_.kind != "serial") return "joints[" + std::to_string(j) + "] (" + joint.name + ")";
+    return "joint '" + joint.name + "'";
+  }
   return RobotModel::joint_name(j);
 }
 
