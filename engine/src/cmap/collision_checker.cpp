@@ -117,12 +117,13 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
     impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, (c.b - c.a).norm()));
   if (impl_->capsules.size() > kMaxBodies) throw std::invalid_argument("robot has more bodies than the checker holds");
   // The field's bound of an axis loses at most half a voxel diagonal (query point to voxel centre; the field is
-  // constant along an axis one voxel thick) plus half a sample spacing: within two diagonals of contact the exact
-  // distance is worth its cost.
+  // constant along an axis one voxel thick) plus half a sample spacing: within a diagonal of contact the exact
+  // distance is worth its cost (measured: two diagonals made arm3's RRT-Connect 1.4x slower, half a diagonal cost
+  // planar2's c2g-raw 2% of its successes).
   double diagonal2 = 0;
   for (int k = 0; k < 3; ++k)
     if (ws.size[k] > 1) diagonal2 += ws.voxel[k] * ws.voxel[k];
-  near_ = std::max(2 * std::sqrt(diagonal2), 2 * kContactTolerance);
+  near_ = std::max(std::sqrt(diagonal2), 2 * kContactTolerance);
 }
 
 CollisionChecker::~CollisionChecker() = default;
