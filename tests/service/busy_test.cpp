@@ -82,7 +82,11 @@ TEST_F(Busy, FullQueueAnswersBusyAtOnce) {
     }
   }
   EXPECT_GE(busy, 1);
-  EXPECT_GE(ok, 2);  // the running one and the waiting one
+  // At least the first is served. Whether a second one waits depends on when the worker takes the first off the
+  // queue: when all eight arrive before that, the first fills the queue and the rest are busy (seen once in three
+  // ctest runs on 2026-12-20, after faster collision checks shortened each request).
+  EXPECT_GE(ok, 1);
+  EXPECT_EQ(ok + busy, 8);
   EXPECT_STREQ(wire_status_name(S::STATUS_BUSY), "busy");
 }
 

@@ -283,10 +283,11 @@ TEST_F(Security, SnifferSeesAnUnsecuredExchange) {
   ASSERT_TRUE(plain.connect(20.0)) << plain.last_error();
   EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
   // Writers made on first use (the request writer, the per-client reply writer) may send before they matched the
-  // sniffer; a second exchange after a pause goes through writers that have.
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // sniffer; a second exchange after a pause goes through writers that have. The pauses are 2 s: 0.5 s was too short
+  // once in three ctest -j2 runs on 2026-12-20 (the sniffer had matched no reply writer yet).
+  std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_GE(sniffer.matched.load(), 2);
   EXPECT_GE(sniffer.requests.load(), 1);
   EXPECT_GE(sniffer.replies.load(), 1);
