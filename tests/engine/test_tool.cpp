@@ -377,5 +377,28 @@ TEST(ToolRobot, ShowPrintsTheChainThePairsAndWritesAPicture) {
   EXPECT_NE(bad.status, 0);
 }
 
+// A mesh given as package://mypkg/... is found in a --package-path folder, and not without it.
+TEST(ToolRobot, PackagePathFindsAUrdfsMeshPackage) {
+  const std::string dir = test::temp_dir();
+  std::filesystem::create_directories(dir + "/share/mypkg/meshes");
+  std::filesystem::create_directories(dir + "/robot");
+  std::filesystem::copy_file(test::source_path("models/robots/meshes/forearm.stl"),
+                             dir + "/share/mypkg/meshes/forearm.stl");
+  std::ifstream in(test::source_path("models/robots/desk6.urdf"));
+  std::stringstream urdf;
+  urdf << in.rdbuf();
+  std::string text = urdf.str();
+  const std::string from = "package://robots/meshes/forearm.stl";
+  text.replace(text.find(from), from.size(), "package://mypkg/meshes/forearm.stl");
+  test::write_file(dir + "/robot/arm.urdf", text);
+  test::write_file(dir + "/robot/arm.yaml",
+                   "urdf: arm.urdf\njoints: [shoulder_pan, shoulder_lift, elbow]\n"
+                   "cmap: {cells: [8, 8, 8]}\ntable: {z: 0.0}\n");
+  EXPECT_NE(run("robot show " + dir + "/robot/arm.yaml").status, 0);
+  const ToolRun r = run("robot show " + dir + "/robot/arm.yaml --package-path " + dir + "/share");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("mesh forearm.stl"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace c2g

@@ -9,6 +9,7 @@
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/robot/serial_arm.hpp"
 #include "commands.hpp"
+#include "scene_options.hpp"
 
 namespace c2g::tool {
 
@@ -67,7 +68,10 @@ void register_robot(CLI::App& app, Registry& reg) {
   auto file = std::make_shared<std::string>(), png = std::make_shared<std::string>();
   cmd->add_option("robot", *file, "robot file or shipped name")->required();
   cmd->add_option("--png", *png, "write a picture of the capsules in four poses to this PNG");
+  auto packages = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--package-path", *packages, "folder holding a URDF's package:// packages (repeatable)");
   reg.push_back({cmd, [=] {
+                   use_package_paths(packages.get());
                    auto robot = load_robot(*file);
                    show(*robot);
                    if (!png->empty()) {

@@ -1,6 +1,7 @@
 #include "scene_options.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -35,7 +36,20 @@ std::string with_flags(const std::string& message) {
 
 }  // namespace
 
+void use_package_paths(std::vector<std::string>* folders) {
+  // The URDF loader reads the search path from the environment: the flag's folders go first.
+  if (folders->empty()) return;
+  std::string path;
+  for (const auto& p : *folders) path += (path.empty() ? "" : ":") + p;
+  if (const char* env = std::getenv("C2G_PACKAGE_PATH"); env && *env) path += std::string(":") + env;
+  ::setenv("C2G_PACKAGE_PATH", path.c_str(), 1);
+  folders->clear();  // once
+}
+
 void SceneOptions::add(CLI::App* app, bool with_model) {
+  app->add_option(
+      "--package-path", package_paths,
+      "folder holding the packages of a URDF's package:// mesh paths (repeatable; before $C2G_PACKAGE_PATH)");
   app->add_option("--robot", robot, "robot file, or a shipped robot's name: planar2 | arm3 (models/robots/<name>.yaml)")
       ->required();
   app->add_option("--workspace", workspace,
@@ -64,6 +78,7 @@ void SceneOptions::add(CLI::App* app, bool with_model) {
 }
 
 void SceneOptions::resolve() {
+  use_package_paths(&package_paths);
   if (resolved_) return;
   robot = resolve_robot_file(robot);
   if (model_opt_ != nullptr && !model_given() && use_default_model) model = default_model_dir(robot);

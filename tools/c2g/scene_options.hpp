@@ -21,10 +21,14 @@ struct LocalScene {
   PlanResult plan(const PlanRequest& req) const { return scene->plan(req, learned.get()); }
 };
 
+// Puts --package-path folders in front of $C2G_PACKAGE_PATH, where the URDF loader looks for package:// paths.
+void use_package_paths(std::vector<std::string>* folders);
+
 struct SceneOptions {
   std::string robot, workspace, kind, model;
   WorkspaceSpec spec;
   std::vector<double> base, cam_pos, cam_rpy;
+  std::vector<std::string> package_paths;  // --package-path: folders that hold the URDF's package:// packages
   // Without --model, load() attaches the robot's shipped model when this is set (plan sets it for the learned
   // planners only: loading a model costs about 0.4 s).
   bool use_default_model = true;
