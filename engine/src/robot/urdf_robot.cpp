@@ -87,7 +87,9 @@ std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const
   std::string where;
   for (const auto& t : tried) where += " " + t.string();
   throw InputError(what + ": cannot find package '" + name + "' for " + uri +
-                   (where.empty() ? " (add the folder that holds it to the package path: C2G_PACKAGE_PATH, or c2g's --package-path)" : "; looked in" + where));
+                   (where.empty() ? " (add the folder that holds it to the package path: C2G_PACKAGE_PATH, or c2g's "
+                                    "--package-path)"
+                                  : "; looked in" + where));
 }
 
 std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen::Vector3d& scale,
