@@ -163,11 +163,18 @@ std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis
   return bodies;
 }
 
-int CollisionChecker::body_clearances(const Config& q, double* out) const {
+std::vector<Capsule> CollisionChecker::body_clearances(const Config& q, double* out) const {
   double axis[kMaxBodies];
-  const auto bodies = body_bounds(q, axis, out, nullptr);
+  auto bodies = body_bounds(q, axis, out, nullptr);
   for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = std::min(out[i], axis[i] - bodies[i].radius);
-  return static_cast<int>(bodies.size());
+  return bodies;
+}
+
+void CollisionChecker::segment_motion(const Eigen::VectorXd& dq, double* motion) const {
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    motion[i] = 0;
+    for (int j = 0; j < dq.size(); ++j) motion[i] += arms_[i][static_cast<std::size_t>(j)] * std::abs(dq[j]);
+  }
 }
 
 double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
@@ -187,12 +194,9 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
 
 double CollisionChecker::clearance(const Config& q) const {
   double c[kMaxBodies];
-  const int n = body_clearances(q, c);
-  double lowest = *std::min_element(c, c + n);
-  if (!pairs_.empty()) {
-    const auto bodies = robot_->bodies(q);
-    for (const auto& p : pairs_) lowest = std::min(lowest, pair_clearance(bodies, p));
-  }
+  const auto bodies = body_clearances(q, c);
+  double lowest = *std::min_element(c, c + bodies.size());
+  for (const auto& p : pairs_) lowest = std::min(lowest, pair_clearance(bodies, p));
   return lowest;
 }
 
@@ -255,13 +259,8 @@ bool CollisionChecker::fcl_collision(const Config& q) const {
 // two bodies of a self-collision pair approach each other by at most the sum of their motions.
 bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
   const Eigen::VectorXd dq = b - a;
-  const int n = static_cast<int>(arms_.size());
   double motion[kMaxBodies];
-  for (int i = 0; i < n; ++i) {
-    motion[i] = 0;
-    for (int j = 0; j < dq.size(); ++j)
-      motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
-  }
+  segment_motion(dq, motion);
   return advance([&](double t) { return Config(a + t * dq); }, motion);
 }
 
@@ -332,28 +331,20 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   // Conservative advancement on the field's bound alone (the argument of segment_free()).
   const Eigen::VectorXd dq = b - a;
   double motion[kMaxBodies];
+  segment_motion(dq, motion);
   const int n = static_cast<int>(arms_.size());
-  for (int i = 0; i < n; ++i) {
-    motion[i] = 0;
-    for (int j = 0; j < dq.size(); ++j)
-      motion[i] += arms_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
-  }
   double t = 0, c[kMaxBodies];
   for (int it = 0; it < kFieldMaxAdvance; ++it) {
-    const Config q = a + t * dq;
-    body_clearances(q, c);
+    const std::vector<Capsule> bodies = body_clearances(a + t * dq, c);
     double step = kInf;
     for (int i = 0; i < n; ++i) {
       if (c[i] <= kFieldMinClearance) return t;
       if (motion[i] > 0) step = std::min(step, 0.99 * c[i] / motion[i]);
     }
-    if (!pairs_.empty()) {
-      const auto bodies = robot_->bodies(q);
-      for (const auto& p : pairs_) {
-        const double cp = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
-        if (cp <= kFieldMinClearance) return t;
-        if (m > 0) step = std::min(step, 0.99 * cp / m);
-      }
+    for (const auto& p : pairs_) {
+      const double cp = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
+      if (cp <= kFieldMinClearance) return t;
+      if (m > 0) step = std::min(step, 0.99 * cp / m);
     }
     certified_checks_.fetch_add(1, std::memory_order_relaxed);
     t += step;

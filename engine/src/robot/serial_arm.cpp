@@ -89,23 +89,20 @@ std::vector<int> SerialArm::body_joint_prefix() const {
   return prefix;
 }
 
+double SerialArm::table_clearance(std::size_t i, const Capsule& c) const {
+  // The base frame's bodies stand on the table.
+  if (!has_table() || def_.bodies[i].frame < 0) return std::numeric_limits<double>::infinity();
+  return std::min(c.a.z(), c.b.z()) - c.radius - def_.table_z;
+}
+
 void SerialArm::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    // The base frame's bodies stand on the table.
-    out[i] = std::numeric_limits<double>::infinity();
-    if (has_table() && def_.bodies[i].frame >= 0)
-      out[i] = std::min(bodies[i].a.z(), bodies[i].b.z()) - bodies[i].radius - def_.table_z;
-  }
+  for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = table_clearance(i, bodies[i]);
 }
 
 bool SerialArm::self_or_table_collision(const Config& q) const {
   const auto b = bodies(q);
-  double table[64];
-  std::vector<double> many;
-  double* out = b.size() <= 64 ? table : (many.resize(b.size()), many.data());
-  internal_clearances(b, out);
   for (std::size_t i = 0; i < b.size(); ++i)
-    if (out[i] < 0) return true;
+    if (table_clearance(i, b[i]) < 0) return true;
   for (const auto& [i, k] : def_.self_pairs) {
     const Capsule &x = b[static_cast<std::size_t>(i)], &y = b[static_cast<std::size_t>(k)];
     const double r = x.radius + y.radius;

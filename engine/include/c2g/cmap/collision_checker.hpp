@@ -76,8 +76,10 @@ class CollisionChecker {
   std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal, const bool* skip) const;
   // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that.
   double axis_distance(const Capsule& c, double cut) const;
-  // Per-body certified clearances at q into out[0..bodies); returns the number of bodies.
-  int body_clearances(const Config& q, double* out) const;
+  // Per-body certified clearances at q (field and table; not the self pairs) into out[0..bodies); returns the bodies.
+  std::vector<Capsule> body_clearances(const Config& q, double* out) const;
+  // motion[i] = sum_j arm_ij |dq_j|: how far any point of body i's axis moves along the segment a -> a + dq.
+  void segment_motion(const Eigen::VectorXd& dq, double* motion) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -72,6 +72,8 @@ class SerialArm : public RobotModel {
   static std::vector<std::vector<double>> lever_arms_of(const Definition& d);
 
  private:
+  // Signed clearance of body i (at c) above the table; +infinity without a table or for a body of the base frame.
+  double table_clearance(std::size_t i, const Capsule& c) const;
   Definition def_;
   std::vector<std::vector<double>> arms_;
 };
