@@ -100,22 +100,13 @@ std::vector<Point> grid(const BlendedPath& path) {
                                                                    : piece.length / kLineStep)));
     for (int k = 0; k < n; ++k) {
       const double s = piece.s0 + piece.length * k / n;
-      // Evaluate inside the piece (at its own start), not in the previous one.
-      Point p{s, Config(), Config(), false};
-      if (!piece.arc) {
-        p.d1 = piece.direction;
-        p.d2 = Config::Zero(path.dof());
-      } else {
-        const double th = (s - piece.s0) / piece.radius;
-        p.d1 = -piece.x * std::sin(th) + piece.y * std::cos(th);
-        p.d2 = -(piece.x * std::cos(th) + piece.y * std::sin(th)) / piece.radius;
-      }
+      // At a boundary the path reads the piece that starts there.
+      Point p{s, path.dq(s), path.ddq(s), false};
       for (double st : stops) p.stop = p.stop || std::abs(st - s) < 1e-12;
       g.push_back(p);
     }
   }
-  const auto& last = path.pieces().back();
-  g.push_back({path.length(), last.arc ? path.dq(path.length()) : last.direction, path.ddq(path.length()), true});
+  g.push_back({path.length(), path.dq(path.length()), path.ddq(path.length()), true});
   g.front().stop = true;
   return g;
 }
