@@ -2,6 +2,7 @@
 // A packet capture on the loopback interface (an AF_PACKET raw socket, so it needs CAP_NET_RAW): counts the UDP
 // payload bytes sent to the ports of one DDS domain and says whether a byte string appeared in any of them.
 #include <arpa/inet.h>
+#include <linux/filter.h>
 #include <linux/if_packet.h>
 #include <net/ethernet.h>
 #include <net/if.h>
@@ -31,6 +32,28 @@ class LoopbackCapture {
       *why = std::string("cannot open a raw socket (needs CAP_NET_RAW): ") + std::strerror(errno);
       return false;
     }
+    // Only the domain's UDP reaches the socket (filtered in the kernel), so the traffic of tests running beside
+    // this one cannot fill its buffer: a dropped packet could have held the needle, so drops fail the capture.
+    const unsigned lo_port = 7400u + 250u * static_cast<unsigned>(domain_), hi_port = lo_port + 249u;
+    sock_filter code[] = {
+        {BPF_LD | BPF_H | BPF_ABS, 0, 0, 12},          // ethertype
+        {BPF_JMP | BPF_JEQ | BPF_K, 0, 7, 0x0800},     // IPv4, else drop
+        {BPF_LD | BPF_B | BPF_ABS, 0, 0, 23},          // IP protocol
+        {BPF_JMP | BPF_JEQ | BPF_K, 0, 5, 17},         // UDP, else drop
+        {BPF_LDX | BPF_B | BPF_MSH, 0, 0, 14},         // X = IP header length
+        {BPF_LD | BPF_H | BPF_IND, 0, 0, 14 + 2},      // UDP destination port
+        {BPF_JMP | BPF_JGE | BPF_K, 0, 2, lo_port},    // below the domain: drop
+        {BPF_JMP | BPF_JGT | BPF_K, 1, 0, hi_port},    // above the domain: drop
+        {BPF_RET | BPF_K, 0, 0, 0x40000},              // keep the whole packet
+        {BPF_RET | BPF_K, 0, 0, 0},                    // drop
+    };
+    sock_fprog prog{static_cast<unsigned short>(sizeof code / sizeof code[0]), code};
+    if (::setsockopt(fd_, SOL_SOCKET, SO_ATTACH_FILTER, &prog, sizeof prog) != 0) {
+      *why = std::string("cannot attach the packet filter: ") + std::strerror(errno);
+      return false;
+    }
+    int one = 1;  // loopback shows each packet twice; the copy sent is not needed (Linux >= 4.20; else skipped below)
+    ::setsockopt(fd_, SOL_PACKET, PACKET_IGNORE_OUTGOING, &one, sizeof one);
     int buf = 32 << 20;
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &buf, sizeof buf);  // without CAP_NET_ADMIN: rmem_max
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buf, sizeof buf);

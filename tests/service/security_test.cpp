@@ -224,11 +224,21 @@ std::string capture_exchange(ServerProcess& server, const fs::path& client_secur
   return "";
 }
 
+// A capture that lost packets proves nothing either way: it is taken again (at most three times) rather than trusted.
+std::string capture_lossless(ServerProcess& server, const fs::path& client_security, Captured* out) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    *out = Captured{};
+    std::string skip = capture_exchange(server, client_security, out);
+    if (!skip.empty() || out->drops == 0) return skip;
+  }
+  return "";
+}
+
 TEST_F(Security, CapturedUdpOfASecuredExchangeHasNoPlaintextWorkspace) {
   server_.reset();
   start_server(ks("main", "srv"), {"--dds-profile", udp_only_profile()});
   Captured c;
-  std::string skip = capture_exchange(*server_, ks("main", "alice"), &c);
+  std::string skip = capture_lossless(*server_, ks("main", "alice"), &c);
   if (!skip.empty()) GTEST_SKIP() << skip;
   EXPECT_GT(c.udp_bytes, c.image_bytes) << "the upload did not cross UDP";
   EXPECT_EQ(c.drops, 0u) << "the capture lost packets";
@@ -240,7 +250,7 @@ TEST_F(Security, CapturedUdpOfAnUnsecuredExchangeShowsTheWorkspace) {
   server_.reset();
   start_server("", {"--dds-profile", udp_only_profile()});
   Captured c;
-  std::string skip = capture_exchange(*server_, "", &c);
+  std::string skip = capture_lossless(*server_, "", &c);
   if (!skip.empty()) GTEST_SKIP() << skip;
   EXPECT_GT(c.udp_bytes, c.image_bytes);
   EXPECT_TRUE(c.saw_marker);
