@@ -9,6 +9,7 @@
 #include "c2g/cmap/distance_field.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/planning/planning_scene.hpp"
+#include "c2g/trajectory/verified_timing.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
@@ -130,6 +131,48 @@ void BM_Segment(benchmark::State& state, const std::string& name, CollisionCheck
   state.counters["free_share"] = static_cast<double>(free) / static_cast<double>(std::max<std::size_t>(1, i));
 }
 
+// Timing of verified paths (issue 21): 16 smoothed A* paths of random queries on one workspace, each timed by
+// time_verified_path (its arcs checked, the phase-plane solve, samples every 0.01 s). `phase` = solver: the solve and
+// sampling alone, on the same blended paths.
+void BM_Timing(benchmark::State& state, const std::string& name, bool solver_only) {
+  auto r = robot(name);
+  auto scene = std::make_shared<PlanningScene>(r, name == "planar2" ? planar_image(*r) : arm3_octomap(*r));
+  std::mt19937_64 rng(11);
+  std::vector<Path> paths;
+  std::size_t waypoints = 0;
+  for (int tries = 0; paths.size() < 16 && tries < 200; ++tries) {
+    PlanRequest q;
+    q.start = random_free_config(*scene, rng);
+    q.goal = random_free_config(*scene, rng,
+                                scene->components()[static_cast<std::size_t>(scene->snap_to_free_cell(q.start))]);
+    q.planner = "astar";
+    const PlanResult res = scene->plan(q);
+    if (res.status != Status::kOk || res.trajectory.size() < 3) continue;  // a bend: a corner to blend
+    paths.push_back(res.trajectory);
+    waypoints += res.trajectory.size();
+  }
+  const TimingOptions opt;
+  const JointRates rates = timing_rates(*r, opt);
+  std::vector<BlendedPath> blended;
+  for (const auto& p : paths) blended.emplace_back(p, std::vector<double>(p.size(), opt.path_tolerance));
+  std::size_t i = 0;
+  double samples = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % paths.size();
+    if (solver_only) {
+      samples += static_cast<double>(time_optimal(blended[k], rates, opt.sample_period).t.size());
+    } else {
+      samples += static_cast<double>(time_verified_path(paths[k], scene->checker(), opt).timed.t.size());
+    }
+  }
+  state.counters["waypoints"] = static_cast<double>(waypoints) / static_cast<double>(paths.size());
+  state.counters["samples"] = samples / static_cast<double>(std::max<std::size_t>(1, i));
+}
+
+BENCHMARK_CAPTURE(BM_Timing, planar2_verified, std::string("planar2"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Timing, planar2_solver, std::string("planar2"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Timing, arm3_verified, std::string("arm3"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Timing, arm3_solver, std::string("arm3"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CheckerBuild, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CheckerBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_DistanceField, planar2_256px, std::string("planar2"))->Unit(benchmark::kMillisecond);

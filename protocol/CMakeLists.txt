@@ -20,8 +20,21 @@ add_custom_command(
   DEPENDS ${C2G_IDL}
   COMMENT "fastddsgen c2g.idl"
   VERBATIM)
+# The version-free hello topic's type (never changes).
+set(C2G_HELLO_IDL ${PROJECT_SOURCE_DIR}/idl/c2g_hello.idl)
+set(C2G_HELLO_OUT ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/hello)
+set(C2G_HELLO_GENERATED ${C2G_HELLO_OUT}/c2g_hello.cxx ${C2G_HELLO_OUT}/c2g_hello.h
+                        ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.h)
+add_custom_command(
+  OUTPUT ${C2G_HELLO_GENERATED}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${C2G_HELLO_OUT}
+  COMMAND ${FASTDDSGEN} -replace -d ${C2G_HELLO_OUT} ${C2G_HELLO_IDL}
+  DEPENDS ${C2G_HELLO_IDL}
+  COMMENT "fastddsgen c2g_hello.idl"
+  VERBATIM)
 
-add_library(c2g_protocol SHARED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2gPubSubTypes.cxx src/types.cpp src/wire.cpp
+add_library(c2g_protocol SHARED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2gPubSubTypes.cxx ${C2G_HELLO_OUT}/c2g_hello.cxx
+                                ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx src/types.cpp src/wire.cpp
                                 src/content_hash.cpp src/dds.cpp src/security.cpp)
 add_library(c2g::protocol ALIAS c2g_protocol)
 target_include_directories(c2g_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -37,4 +50,6 @@ install(TARGETS c2g_protocol EXPORT c2gTargets LIBRARY DESTINATION lib COMPONENT
         ARCHIVE DESTINATION lib COMPONENT c2g_client RUNTIME DESTINATION bin COMPONENT c2g_client)
 install(DIRECTORY include/ DESTINATION include COMPONENT c2g_client)
 install(FILES ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.h DESTINATION include/c2g/msg COMPONENT c2g_client)
-install(FILES ${C2G_IDL} DESTINATION share/c2g/idl COMPONENT c2g_client)
+install(FILES ${C2G_HELLO_OUT}/c2g_hello.h ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.h DESTINATION include/c2g/hello
+        COMPONENT c2g_client)
+install(FILES ${C2G_IDL} ${C2G_HELLO_IDL} DESTINATION share/c2g/idl COMPONENT c2g_client)

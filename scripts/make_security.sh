@@ -3,7 +3,7 @@
 # way SROS2's keystore tooling does it:
 #
 #   scripts/make_security.sh OUT server:NAME client:NAME ...   # creates the CAs on first use, then the identities
-#   scripts/make_security.sh OUT observer:NAME                 # may only read c2g/status (monitoring)
+#   scripts/make_security.sh OUT observer:NAME                 # may only read c2g/v*/status, c2g/hello (monitoring)
 #   scripts/make_security.sh OUT revoke:NAME                   # revokes NAME's certificate (identity CRL)
 #
 # OUT/ca/ holds the private keys of the two CAs (keep it off the machines that run c2g); every OUT/NAME/ is one
@@ -13,9 +13,10 @@
 #   cert.pem, key.pem   this participant's certificate (subject CN=NAME) and its private key (ECDSA P-256)
 #   governance.p7s      the domain's rules, S/MIME-signed: authenticated discovery, encrypted discovery,
 #                       liveliness and payloads, read and write access control on c2g/*
-#   permissions.p7s     what NAME may do, S/MIME-signed: a client publishes c2g/request and subscribes to
-#                       c2g/reply and c2g/status; a server the reverse; an observer only subscribes to
-#                       c2g/status; everything else is denied
+#   permissions.p7s     what NAME may do, S/MIME-signed: a client publishes c2g/v*/request and subscribes to
+#                       c2g/v*/reply, c2g/v*/status and c2g/hello (every protocol version, docs/contract.md); a
+#                       server the reverse; an observer only subscribes to c2g/v*/status and c2g/hello;
+#                       everything else is denied
 #   identity_crl.pem    the identity CA's revocation list (present once something was revoked)
 # Run again on the same OUT, it adds identities under the same CAs; an existing NAME is an error (revoke it, or
 # delete OUT/NAME, to re-issue). Environment: C2G_CERT_DAYS (identity certificates and permissions, default 730),
@@ -189,16 +190,16 @@ make_identity() {  # ROLE NAME
   local pub sub
   case $role in
     client)
-      pub=(c2g/request)
-      sub=(c2g/reply c2g/status)
+      pub=('c2g/v*/request')
+      sub=('c2g/v*/reply' 'c2g/v*/status' c2g/hello)
       ;;
     server)
-      pub=(c2g/reply c2g/status)
-      sub=(c2g/request)
+      pub=('c2g/v*/reply' 'c2g/v*/status' c2g/hello)
+      sub=('c2g/v*/request')
       ;;
     observer)
       pub=()
-      sub=(c2g/status)
+      sub=('c2g/v*/status' c2g/hello)
       ;;
   esac
   {

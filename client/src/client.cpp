@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -25,6 +26,7 @@
 #include <sstream>
 #include <thread>
 
+#include "c2g/hello/c2g_hello.h"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
 
@@ -86,6 +88,7 @@ struct Client::Impl {
   fdds::DataWriter* writer = nullptr;
   fdds::DataReader* reply_reader = nullptr;
   fdds::DataReader* status_reader = nullptr;
+  fdds::DataReader* hello_reader = nullptr;  // read when no server of our version is found: which versions are there
 
   struct WriterListener : public fdds::DataWriterListener {
     Impl* impl;
@@ -174,6 +177,25 @@ struct Client::Impl {
     }
   }
 
+  // Servers on the hello topic that speak another protocol version: "ID (protocol P, version V)", comma-separated.
+  std::string other_versions() {
+    std::string out;
+    fdds::LoanableSequence<hello::Hello> data;
+    fdds::SampleInfoSeq infos;
+    // read, not take: the samples stay for the next look; KEEP_LAST 1 per server bounds them.
+    if (!hello_reader || hello_reader->read(data, infos) != ReturnCode_t::RETCODE_OK) return out;
+    for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+      const hello::Hello& h = data[i];
+      if (!infos[i].valid_data || infos[i].instance_state != fdds::ALIVE_INSTANCE_STATE ||
+          h.protocol() == dds::kProtocolVersion)
+        continue;
+      out += (out.empty() ? "" : ", ") + h.server_id() + " (protocol " + std::to_string(h.protocol()) + ", version " +
+             h.version() + ")";
+    }
+    hello_reader->return_loan(data, infos);
+    return out;
+  }
+
   bool create_entities(std::string* error) {
     if (!dds::valid_partition_id(opt->client_id)) {
       *error = "client id '" + opt->client_id + "' must be non-empty and free of * ? [ ] (it names a DDS partition)";
@@ -199,8 +221,9 @@ struct Client::Impl {
     // Reply reader before the request writer: a server only answers once it has matched our reader.
     reply_reader = reply_sub->create_datareader(topics.reply, dds::rpc_reader_qos(), &reply_listener);
     status_reader = sub->create_datareader(topics.status, dds::status_reader_qos(), &status_listener);
+    hello_reader = sub->create_datareader(topics.hello, dds::status_reader_qos());
     writer = pub->create_datawriter(topics.request, dds::rpc_writer_qos(), &writer_listener);
-    if (!reply_reader || !status_reader || !writer) {
+    if (!reply_reader || !status_reader || !hello_reader || !writer) {
       *error = "cannot create DDS readers/writers";
       return false;
     }
@@ -358,6 +381,12 @@ bool Client::connect(double timeout_s) {
     os << "no c2g server on DDS domain " << dds::resolve_domain(opt_.dds.domain) << " within " << timeout_s
        << " s (request readers matched: " << im.writer_matched << ", reply writers matched: " << im.reader_matched
        << ", servers announced: " << im.live_servers_locked().size() << ")";
+    lk.unlock();
+    const std::string others = im.other_versions();
+    if (!others.empty())
+      os << "; found servers of another protocol version: " << others << ", while this client speaks protocol "
+         << dds::kProtocolVersion
+         << " (docs/contract.md, \"Protocol versions\"): use a client and server of one version";
     error_ = os.str();
     return false;
   }
@@ -405,6 +434,7 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   req.timeout_s(params.timeout_s);
   req.smooth(params.smooth);
   req.seed(params.seed);
+  req.timing(wire::to_wire(params.timing));
   // Without an explicit budget, leave room for every goal's planner budget (the server default is 5 s).
   double per_goal = params.timeout_s > 0 ? params.timeout_s : 5.0;
   double budget = params.call_timeout_s > 0 ? params.call_timeout_s

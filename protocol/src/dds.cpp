@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "c2g/hello/c2g_helloPubSubTypes.h"
 #include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/protocol/security.hpp"
 #include "c2g/protocol/type_support.hpp"
@@ -144,18 +145,22 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
   return p;
 }
 
+static_assert(kProtocolVersion == c2g::msg::PROTOCOL_VERSION, "dds.hpp's topic names follow idl/c2g.idl's version");
+
 Topics create_topics(DomainParticipant* p) {
   // Checked: a malformed sample from any participant is dropped, not thrown into the listener (type_support.hpp).
   TypeSupport request(new CheckedType<c2g::msg::RequestPubSubType>());
   TypeSupport reply(new CheckedType<c2g::msg::ReplyPubSubType>());
   TypeSupport status(new CheckedType<c2g::msg::ServerStatusPubSubType>());
+  TypeSupport hello(new CheckedType<c2g::hello::HelloPubSubType>());
   Topics t;
   if (request.register_type(p) != ReturnCode_t::RETCODE_OK || reply.register_type(p) != ReturnCode_t::RETCODE_OK ||
-      status.register_type(p) != ReturnCode_t::RETCODE_OK)
+      status.register_type(p) != ReturnCode_t::RETCODE_OK || hello.register_type(p) != ReturnCode_t::RETCODE_OK)
     return t;
   t.request = p->create_topic(kRequestTopic, request.get_type_name(), TOPIC_QOS_DEFAULT);
   t.reply = p->create_topic(kReplyTopic, reply.get_type_name(), TOPIC_QOS_DEFAULT);
   t.status = p->create_topic(kStatusTopic, status.get_type_name(), TOPIC_QOS_DEFAULT);
+  t.hello = p->create_topic(kHelloTopic, hello.get_type_name(), TOPIC_QOS_DEFAULT);
   return t;
 }
 

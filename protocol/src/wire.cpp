@@ -70,6 +70,39 @@ WorkspaceUpload upload_of(msg::Request&& req) {
   return up;
 }
 
+msg::TimingRequest to_wire(const TimingParams& t) {
+  msg::TimingRequest w;
+  w.enabled(t.enabled);
+  w.velocity_scaling(t.velocity_scaling);
+  w.acceleration_scaling(t.acceleration_scaling);
+  w.sample_period(t.sample_period);
+  w.path_tolerance(t.path_tolerance);
+  return w;
+}
+
+TimingParams from_wire(const msg::TimingRequest& w) {
+  TimingParams t;
+  t.enabled = w.enabled();
+  if (w.velocity_scaling() != 0) t.velocity_scaling = w.velocity_scaling();
+  if (w.acceleration_scaling() != 0) t.acceleration_scaling = w.acceleration_scaling();
+  if (w.sample_period() != 0) t.sample_period = w.sample_period();
+  t.path_tolerance = w.path_tolerance();
+  return t;
+}
+
+namespace {
+void put_rows(const std::vector<std::vector<double>>& rows, std::vector<msg::Vector>* out) {
+  out->reserve(rows.size());
+  for (const auto& r : rows) out->push_back(to_wire(r));
+}
+std::vector<std::vector<double>> rows_of(const std::vector<msg::Vector>& w) {
+  std::vector<std::vector<double>> out;
+  out.reserve(w.size());
+  for (const auto& v : w) out.push_back(v.v());
+  return out;
+}
+}  // namespace
+
 msg::PlanResult to_wire(const GoalResult& g) {
   msg::PlanResult out;
   out.status(to_wire(g.status));
@@ -86,6 +119,15 @@ msg::PlanResult to_wire(const GoalResult& g) {
     t.ms(ms);
     out.time_ms().push_back(std::move(t));
   }
+  if (g.timed) {
+    msg::TimedTrajectory w;
+    w.duration(g.timed->duration);
+    w.t(g.timed->t);
+    put_rows(g.timed->q, &w.q());
+    put_rows(g.timed->qd, &w.qd());
+    put_rows(g.timed->qdd, &w.qdd());
+    out.timed().push_back(std::move(w));
+  }
   return out;
 }
 
@@ -100,12 +142,17 @@ GoalResult from_wire(const msg::PlanResult& r) {
   g.verified = r.verified();
   g.repaired = r.repaired();
   for (const auto& t : r.time_ms()) g.time_ms[t.name()] = t.ms();
+  if (!r.timed().empty()) {
+    const msg::TimedTrajectory& w = r.timed().front();
+    g.timed = TimedSamples{w.duration(), w.t(), rows_of(w.q()), rows_of(w.qd()), rows_of(w.qdd())};
+  }
   return g;
 }
 
 msg::ServerStatus to_wire(const ServerStatus& s) {
   msg::ServerStatus st;
   st.server_id(s.server_id);
+  st.protocol(s.protocol);
   st.version(s.version);
   st.host(s.host);
   st.pid(s.pid);
@@ -139,6 +186,7 @@ msg::ServerStatus to_wire(const ServerStatus& s) {
 ServerStatus from_wire(const msg::ServerStatus& st) {
   ServerStatus s;
   s.server_id = st.server_id();
+  s.protocol = st.protocol();
   s.version = st.version();
   s.host = st.host();
   s.pid = st.pid();

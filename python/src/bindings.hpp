@@ -43,6 +43,9 @@ struct ConnectFailure : std::runtime_error {
 };
 
 py::array_t<double> trajectory_array(const std::vector<std::vector<double>>& rows, int dof);
+// The arrays of a timed trajectory from its rows (one per sample time t).
+Timed timed_arrays(double duration, const std::vector<double>& t, const std::vector<std::vector<double>>& q,
+                   const std::vector<std::vector<double>>& qd, const std::vector<std::vector<double>>& qdd, int dof);
 // A configuration from a Python sequence or 1-D array; throws InputError naming `what` otherwise.
 std::vector<double> config_from(const py::handle& obj, const char* what);
 // A C-map as an array of shape (n0, n1[, n2]) (a copy).

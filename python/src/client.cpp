@@ -39,6 +39,9 @@ Result to_result(const GoalResult& g, const PlanReply& r, std::size_t dof) {
   out.time_ms = g.time_ms;
   out.time_ms["round_trip"] = r.round_trip_ms;
   out.server_id = r.server_id;
+  if (g.timed)
+    out.timed =
+        timed_arrays(g.timed->duration, g.timed->t, g.timed->q, g.timed->qd, g.timed->qdd, static_cast<int>(dof));
   return out;
 }
 
@@ -145,7 +148,7 @@ class PyClient {
   }
 
   py::object plan(const std::string& ws, const py::object& start, const py::object& goals, const std::string& planner,
-                  double timeout, bool smooth, unsigned seed, double call_timeout) {
+                  double timeout, bool smooth, unsigned seed, const TimingParams& timing, double call_timeout) {
     const auto s = config_from(start, "start");
     std::vector<std::vector<double>> gs;
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(goals);
@@ -162,6 +165,7 @@ class PyClient {
     p.timeout_s = timeout;
     p.smooth = smooth;
     p.seed = seed;
+    p.timing = timing;
     p.call_timeout_s = call_timeout;
     PlanReply r;
     {
@@ -206,6 +210,7 @@ class PyClient {
     for (const auto& s : client_->servers()) {
       py::dict d;
       d["server_id"] = s.status.server_id;
+      d["protocol"] = s.status.protocol;
       d["version"] = s.status.version;
       d["host"] = s.status.host;
       d["pid"] = s.status.pid;
@@ -265,13 +270,19 @@ c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c
       .def(
           "plan",
           [](PyClient& c, const std::string& ws, const py::object& start, const py::object& goals,
-             const std::string& planner, double timeout, bool smooth, unsigned seed, double call_timeout) {
+             const std::string& planner, double timeout, bool smooth, unsigned seed, bool timing,
+             double velocity_scaling, double acceleration_scaling, double sample_period, double path_tolerance,
+             double call_timeout) {
             c.get();
-            return c.plan(ws, start, goals, planner, timeout, smooth, seed, call_timeout);
+            const TimingParams t{timing, velocity_scaling, acceleration_scaling, sample_period, path_tolerance};
+            return c.plan(ws, start, goals, planner, timeout, smooth, seed, t, call_timeout);
           },
-          py::arg("workspace_id"), py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("planner") = "c2g",
-          py::arg("timeout") = 0.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("call_timeout") = 0.0,
-          "Plans from start to one goal (returns a Result) or to several (a list of Results, one per goal).")
+          py::arg("workspace_id"), py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("planner") = "",
+          py::arg("timeout") = 0.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("timing") = false,
+          py::arg("velocity_scaling") = 1.0, py::arg("acceleration_scaling") = 1.0, py::arg("sample_period") = 0.01,
+          py::arg("path_tolerance") = 0.01, py::arg("call_timeout") = 0.0,
+          "Plans from start to one goal (returns a Result) or to several (a list of Results, one per goal). "
+          "timing=True also times each path under the robot's joint limits (Result.timed), as Scene.plan.")
       .def(
           "cmap",
           [](PyClient& c, const std::string& ws, double call_timeout) {

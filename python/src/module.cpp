@@ -28,6 +28,17 @@ py::array_t<double> trajectory_array(const std::vector<std::vector<double>>& row
   return a;
 }
 
+Timed timed_arrays(double duration, const std::vector<double>& t, const std::vector<std::vector<double>>& q,
+                   const std::vector<std::vector<double>>& qd, const std::vector<std::vector<double>>& qdd, int dof) {
+  Timed out;
+  out.duration = duration;
+  out.t = py::array_t<double>(static_cast<py::ssize_t>(t.size()), t.data());
+  out.q = trajectory_array(q, dof);
+  out.qd = trajectory_array(qd, dof);
+  out.qdd = trajectory_array(qdd, dof);
+  return out;
+}
+
 std::vector<double> config_from(const py::handle& obj, const char* what) {
   py::array_t<double, py::array::c_style | py::array::forcecast> a;
   try {

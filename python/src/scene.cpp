@@ -34,26 +34,24 @@ Result to_result(const PlanResult& r, int dof) {
   out.status = to_string(r.status);
   out.message = r.message;
   out.planner = r.planner;
-  std::vector<std::vector<double>> rows;
-  for (const auto& q : r.trajectory) rows.emplace_back(q.data(), q.data() + q.size());
-  out.trajectory = trajectory_array(rows, dof);
+  auto rows = [](const Path& p) {
+    std::vector<std::vector<double>> v;
+    for (const auto& q : p) v.emplace_back(q.data(), q.data() + q.size());
+    return v;
+  };
+  out.trajectory = trajectory_array(rows(r.trajectory), dof);
   out.length = r.length;
   out.verified = r.verified;
   out.repaired = r.repaired;
   out.time_ms = r.time_ms;
   if (r.timed) {
-    auto rows = [&](const Path& p) {
+    auto sample_rows = [](const SampleRows& m) {
       std::vector<std::vector<double>> v;
-      for (const auto& q : p) v.emplace_back(q.data(), q.data() + q.size());
-      return trajectory_array(v, dof);
+      for (Eigen::Index i = 0; i < m.rows(); ++i) v.emplace_back(m.row(i).data(), m.row(i).data() + m.cols());
+      return v;
     };
-    Timed t;
-    t.duration = r.timed->duration;
-    t.t = py::array_t<double>(static_cast<py::ssize_t>(r.timed->t.size()), r.timed->t.data());
-    t.q = rows(r.timed->q);
-    t.qd = rows(r.timed->qd);
-    t.qdd = rows(r.timed->qdd);
-    out.timed = std::move(t);
+    out.timed = timed_arrays(r.timed->duration, r.timed->t, sample_rows(r.timed->q), sample_rows(r.timed->qd),
+                             sample_rows(r.timed->qdd), dof);
   }
   return out;
 }
@@ -119,10 +117,10 @@ class Scene {
     std::shared_ptr<const LearnedContext> learned;
     {
       py::gil_scoped_release unlocked;
-      if (planner.rfind("c2g", 0) == 0) learned = ensure_model();
+      if (planner_needs_model(planner)) learned = ensure_model();
       r = scene_->plan(req, learned.get());
     }
-    if (r.status == Status::kBadRequest && !learned && planner.rfind("c2g", 0) == 0)
+    if (r.status == Status::kBadRequest && !learned && planner_needs_model(planner))
       r.message += " (give model='DIR' or a 'model:' key in " + robot_file_ + ")";
     return to_result(r, scene_->robot().dof());
   }
@@ -261,9 +259,9 @@ model (loaded on the first learned plan), a folder, or False for none.)")
            py::arg("fy") = 0.0, py::arg("cx") = 0.0, py::arg("cy") = 0.0, py::arg("cam_pos") = py::none(),
            py::arg("cam_rpy") = py::none(), py::arg("depth_resolution") = 0.02, py::arg("max_range") = 5.0,
            py::arg("model") = py::none(), py::arg("name") = "")
-      .def("plan", &Scene::plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = "c2g",
-           py::arg("timeout") = 5.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("timing") = false,
-           py::arg("velocity_scaling") = TimingOptions().velocity_scaling,
+      .def("plan", &Scene::plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = kDefaultPlanner,
+           py::arg("timeout") = kDefaultTimeoutS, py::arg("smooth") = true, py::arg("seed") = 1u,
+           py::arg("timing") = false, py::arg("velocity_scaling") = TimingOptions().velocity_scaling,
            py::arg("acceleration_scaling") = TimingOptions().acceleration_scaling,
            py::arg("sample_period") = TimingOptions().sample_period,
            py::arg("path_tolerance") = TimingOptions().path_tolerance,

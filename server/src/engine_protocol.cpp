@@ -14,17 +14,55 @@ Status to_engine_status(WireStatus s) {
   return e;
 }
 
+TimingOptions to_timing_options(const TimingParams& t) {
+  return {t.velocity_scaling, t.acceleration_scaling, t.sample_period, t.path_tolerance};
+}
+
+TimingParams to_timing_params(const TimingOptions& t, bool enabled) {
+  return {enabled, t.velocity_scaling, t.acceleration_scaling, t.sample_period, t.path_tolerance};
+}
+
+namespace {
+std::vector<std::vector<double>> rows_of(const Path& p) {
+  std::vector<std::vector<double>> out;
+  out.reserve(p.size());
+  for (const auto& q : p) out.emplace_back(q.data(), q.data() + q.size());
+  return out;
+}
+std::vector<std::vector<double>> rows_of(const SampleRows& m) {
+  std::vector<std::vector<double>> out;
+  out.reserve(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i) out.emplace_back(m.row(i).data(), m.row(i).data() + m.cols());
+  return out;
+}
+SampleRows samples_of(const std::vector<std::vector<double>>& rows) {
+  SampleRows m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < rows[i].size() && static_cast<Eigen::Index>(j) < m.cols(); ++j)
+      m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = rows[i][j];
+  return m;
+}
+Path path_of(const std::vector<std::vector<double>>& rows) {
+  Path out;
+  out.reserve(rows.size());
+  for (const auto& q : rows) out.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
+  return out;
+}
+}  // namespace
+
 GoalResult to_goal_result(const PlanResult& r) {
   GoalResult g;
   g.status = to_wire_status(r.status);
   g.message = r.message;
   g.planner = r.planner;
-  g.trajectory.reserve(r.trajectory.size());
-  for (const auto& q : r.trajectory) g.trajectory.emplace_back(q.data(), q.data() + q.size());
+  g.trajectory = rows_of(r.trajectory);
   g.length = r.length;
   g.verified = r.verified;
   g.repaired = r.repaired;
   g.time_ms = r.time_ms;
+  if (r.timed)
+    g.timed =
+        TimedSamples{r.timed->duration, r.timed->t, rows_of(r.timed->q), rows_of(r.timed->qd), rows_of(r.timed->qdd)};
   return g;
 }
 
@@ -33,12 +71,14 @@ PlanResult to_plan_result(const GoalResult& g) {
   r.status = to_engine_status(g.status);
   r.message = g.message;
   r.planner = g.planner;
-  for (const auto& q : g.trajectory)
-    r.trajectory.push_back(Eigen::Map<const Config>(q.data(), static_cast<long>(q.size())));
+  r.trajectory = path_of(g.trajectory);
   r.length = g.length;
   r.verified = g.verified;
   r.repaired = g.repaired;
   r.time_ms = g.time_ms;
+  if (g.timed)
+    r.timed = TimedTrajectory{g.timed->duration, g.timed->t, samples_of(g.timed->q), samples_of(g.timed->qd),
+                              samples_of(g.timed->qdd)};
   return r;
 }
 

@@ -289,6 +289,8 @@ std::shared_ptr<PlanBatch> PlanningService::prepare_plan(const GoalsQuery& q, Pl
   pr.options.timeout_s = q.timeout_s > 0 ? std::min(q.timeout_s, opt_.max_timeout_s) : opt_.default_timeout_s;
   pr.options.smooth = q.smooth;
   pr.options.seed = q.seed;
+  pr.options.timing = q.timing;
+  pr.options.timing_options = q.timing_options;
   pr.options.cancel = &shutting_down_;
   // max_timeout_s bounds the whole request from its arrival (queueing and all its goals), not only each goal.
   pr.options.stop_by = steady_after(opt_.max_timeout_s);
@@ -302,7 +304,7 @@ void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t en
   if (begin >= end) return;
   PlanRequest pr = b.request;
   // Many goals of the learned planner: their goal heads in one batch (one matrix product instead of one per goal).
-  if (end - begin > 1 && b.entry->learned && pr.planner.rfind("c2g", 0) == 0 && !shutting_down_) {
+  if (end - begin > 1 && b.entry->learned && planner_needs_model(pr.planner) && !shutting_down_) {
     try {
       b.entry->learned->prefetch(std::vector<Config>(b.goals.begin() + static_cast<std::ptrdiff_t>(begin),
                                                      b.goals.begin() + static_cast<std::ptrdiff_t>(end)));

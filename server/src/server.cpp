@@ -29,6 +29,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "c2g/hello/c2g_hello.h"
 #include "c2g/planning/planner.hpp"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
@@ -129,7 +130,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   fdds::Subscriber* routed_sub = nullptr;
   fdds::DataReader* routed_reader = nullptr;  // partition c2g.server.<id>
   fdds::DataWriter* status_writer = nullptr;
-  ReplyWriter default_replies;  // for clients whose reply reader is in the default partition
+  fdds::DataWriter* hello_writer = nullptr;  // c2g/hello: our protocol version, for clients of every version
+  ReplyWriter default_replies;               // for clients whose reply reader is in the default partition
 
   WorkerPool plan_pool, load_pool;
   std::atomic<bool> accepting{false};
@@ -279,6 +281,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     q.timeout_s = req.timeout_s();
     q.smooth = req.smooth();
     q.seed = req.seed();
+    const TimingParams t = wire::from_wire(req.timing());
+    q.timing = t.enabled;
+    q.timing_options = to_timing_options(t);
     return q;
   }
 
@@ -464,6 +469,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   msg::ServerStatus make_status() {
     ServerStatus st;
     st.server_id = id;
+    st.protocol = dds::kProtocolVersion;
     st.version = C2G_VERSION_STRING;
     st.host = host_name();
     st.pid = static_cast<uint32_t>(::getpid());
@@ -525,6 +531,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     plan_pool.start(n, cfg.max_queued_plans);
     load_pool.start(cfg.load_workers, cfg.max_queued_loads);
     status_writer = pub->create_datawriter(topics.status, dds::status_writer_qos());
+    hello_writer = pub->create_datawriter(topics.hello, dds::status_writer_qos());
     default_replies.writer = pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), &default_replies);
     // Requests routed to another server are dropped in on_data_available(); no content filter (Fast DDS 2.9 lost
     // fragmented samples with writer-side filtering: docs/service.md).
@@ -536,10 +543,15 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     routed_sub = participant->create_subscriber(sq);
     if (routed_sub) routed_reader = routed_sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
     req_reader = sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
-    if (!status_writer || !default_replies.writer || !req_reader || !routed_reader) {
+    if (!status_writer || !hello_writer || !default_replies.writer || !req_reader || !routed_reader) {
       *error = "cannot create DDS readers/writers";
       return false;
     }
+    hello::Hello hi;
+    hi.server_id(id);
+    hi.protocol(dds::kProtocolVersion);
+    hi.version(C2G_VERSION_STRING);
+    hello_writer->write(&hi);  // transient local: every later reader gets it
     status_thread = std::thread([this] { status_loop(); });
     spdlog::info("c2g server {} on DDS domain {}: {} planning + {} load workers, cache {} MB, robots [{}]", id,
                  dds::resolve_domain(cfg.dds.domain), n, cfg.load_workers, cfg.cache_bytes >> 20, service.robot_list());
@@ -566,6 +578,11 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       status_writer->dispose(&st, fdds::HANDLE_NIL);
       // Give reliable delivery of the goodbye a moment.
       status_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 300000000));
+    }
+    if (hello_writer) {
+      hello::Hello hi;
+      hi.server_id(id);
+      hello_writer->dispose(&hi, fdds::HANDLE_NIL);
     }
     if (default_replies.writer) default_replies.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
     {

@@ -79,26 +79,30 @@ double reference_duration(const BlendedPath& path, const JointRates& rates, int 
 
 void expect_within_limits(const TimedTrajectory& tr, const JointRates& r, const Path& path) {
   ASSERT_GE(tr.t.size(), 1u);
-  EXPECT_EQ(tr.q.front(), path.front());
-  EXPECT_EQ(tr.q.back(), path.back());
-  EXPECT_EQ(tr.qd.front().norm(), 0.0);
-  EXPECT_EQ(tr.qd.back().norm(), 0.0);
+  ASSERT_EQ(tr.q.rows(), static_cast<Eigen::Index>(tr.t.size()));
+  ASSERT_EQ(tr.qd.rows(), tr.q.rows());
+  ASSERT_EQ(tr.qdd.rows(), tr.q.rows());
+  EXPECT_EQ(Config(tr.q.row(0).transpose()), path.front());
+  EXPECT_EQ(Config(tr.q.row(tr.q.rows() - 1).transpose()), path.back());
+  EXPECT_EQ(tr.qd.row(0).norm(), 0.0);
+  EXPECT_EQ(tr.qd.row(tr.qd.rows() - 1).norm(), 0.0);
   EXPECT_DOUBLE_EQ(tr.t.back(), tr.duration);
-  const std::size_t n = tr.t.size();
-  for (std::size_t i = 0; i < n; ++i)
-    for (int j = 0; j < tr.q[i].size(); ++j) {
+  const auto n = static_cast<Eigen::Index>(tr.t.size());
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < tr.q.cols(); ++j) {
       const double v = r.velocity[static_cast<std::size_t>(j)], a = r.acceleration[static_cast<std::size_t>(j)];
-      EXPECT_LE(std::abs(tr.qd[i][j]), v * (1 + 1e-9)) << "sample " << i << " joint " << j;
-      EXPECT_LE(std::abs(tr.qdd[i][j]), a * (1 + 1e-9)) << "sample " << i << " joint " << j;
+      const auto k = static_cast<std::size_t>(i);
+      EXPECT_LE(std::abs(tr.qd(i, j)), v * (1 + 1e-9)) << "sample " << i << " joint " << j;
+      EXPECT_LE(std::abs(tr.qdd(i, j)), a * (1 + 1e-9)) << "sample " << i << " joint " << j;
       if (i + 1 < n) {
-        const double dt = tr.t[i + 1] - tr.t[i];
-        EXPECT_LE(std::abs(tr.q[i + 1][j] - tr.q[i][j]) / dt, v * (1 + 1e-6)) << "finite difference, sample " << i;
+        const double dt = tr.t[k + 1] - tr.t[k];
+        EXPECT_LE(std::abs(tr.q(i + 1, j) - tr.q(i, j)) / dt, v * (1 + 1e-6)) << "finite difference, sample " << i;
       }
       if (i + 2 < n) {
         // Second difference on a possibly uneven last step: 2 (slope1 - slope0) / (dt0 + dt1).
-        const double d0 = tr.t[i + 1] - tr.t[i], d1 = tr.t[i + 2] - tr.t[i + 1];
+        const double d0 = tr.t[k + 1] - tr.t[k], d1 = tr.t[k + 2] - tr.t[k + 1];
         const double acc =
-            2 * ((tr.q[i + 2][j] - tr.q[i + 1][j]) / d1 - (tr.q[i + 1][j] - tr.q[i][j]) / d0) / (d0 + d1);
+            2 * ((tr.q(i + 2, j) - tr.q(i + 1, j)) / d1 - (tr.q(i + 1, j) - tr.q(i, j)) / d0) / (d0 + d1);
         EXPECT_LE(std::abs(acc), a * (1 + 1e-4) + 1e-9) << "second difference, sample " << i;
       }
     }
@@ -112,7 +116,8 @@ TEST(Timing, AStraightOneJointMoveTakesTheAnalyticTime) {
     const TimedTrajectory tr = time_optimal(path, r, 0.01);
     // v^2 / a = 1 rad: trapezoidal above, triangular below.
     const double analytic = d >= 1.0 ? d / 2.0 + 2.0 / 4.0 : 2 * std::sqrt(d / 4.0);
-    EXPECT_NEAR(tr.duration, analytic, 2e-3 * analytic) << "distance " << d;
+    // Exact but for the solver's margin (the limits shrunk by 2e-4): a straight piece is solved in closed form.
+    EXPECT_NEAR(tr.duration, analytic, 3e-4 * analytic) << "distance " << d;
     expect_within_limits(tr, r, p);
   }
 }
@@ -122,7 +127,7 @@ TEST(Timing, OnePointTakesNoTime) {
   const TimedTrajectory tr = time_optimal(BlendedPath(p, {0.01, 0.01}), JointRates{{1, 1, 1}, {1, 1, 1}}, 0.01);
   EXPECT_EQ(tr.duration, 0.0);
   ASSERT_EQ(tr.t.size(), 1u);
-  EXPECT_EQ(tr.q[0], p[0]);
+  EXPECT_EQ(Config(tr.q.row(0).transpose()), p[0]);
 }
 
 TEST(Timing, RandomPathsAreNearTheReferenceAndNeverSlowerThanStopping) {
@@ -143,6 +148,15 @@ TEST(Timing, RandomPathsAreNearTheReferenceAndNeverSlowerThanStopping) {
     }
     const double tolerance = k % 3 == 0 ? 0.0 : (k % 3 == 1 ? 0.01 : 0.1);
     const BlendedPath path(p, std::vector<double>(p.size(), tolerance));
+    // eval() (one lookup, used by the sampler) gives what q(), dq() and ddq() give.
+    for (int i = 0; i <= 50; ++i) {
+      const double s = path.length() * i / 50.0;
+      Config q(dof), d1(dof), d2(dof);
+      path.eval(s, &q, &d1, &d2);
+      EXPECT_LE((q - path.q(s)).norm(), 1e-12) << "path " << k << " s " << s;
+      EXPECT_LE((d1 - path.dq(s)).norm(), 1e-12);
+      EXPECT_LE((d2 - path.ddq(s)).norm(), 1e-9);
+    }
     const TimedTrajectory tr = time_optimal(path, r, 0.01);
     expect_within_limits(tr, r, p);
     const double ref = reference_duration(path, r, 40000);
@@ -152,7 +166,8 @@ TEST(Timing, RandomPathsAreNearTheReferenceAndNeverSlowerThanStopping) {
       stopping += rest_to_rest_time((p[i + 1] - p[i]).norm(), (p[i + 1] - p[i]).normalized(), r);
     EXPECT_LE(tr.duration, stopping * (1 + 2e-3)) << "path " << k;
     // The blended curve stays within the tolerance of the polyline's corners: its samples are near the path.
-    for (const Config& q : tr.q) {
+    for (Eigen::Index row = 0; row < tr.q.rows(); ++row) {
+      const Config q = tr.q.row(row).transpose();
       double best = 1e9;
       for (std::size_t i = 0; i + 1 < p.size(); ++i) {
         const Config d = p[i + 1] - p[i];
@@ -195,8 +210,9 @@ TEST(Timing, TheTimedCurveOfAVerifiedPlanIsCollisionFree) {
     expect_within_limits(*r.timed, rates, r.trajectory);
     // The samples and the chords between them (0.01 s apart, they stay within about 0.2 mm of the blends' arcs),
     // by the reference at its 0.25 mm spacing.
-    for (std::size_t i = 0; i + 1 < r.timed->q.size(); ++i)
-      EXPECT_TRUE(reference.segment_free(r.timed->q[i], r.timed->q[i + 1])) << "query " << k << " sample " << i;
+    for (Eigen::Index i = 0; i + 1 < r.timed->q.rows(); ++i)
+      EXPECT_TRUE(reference.segment_free(r.timed->q.row(i).transpose(), r.timed->q.row(i + 1).transpose()))
+          << "query " << k << " sample " << i;
   }
   EXPECT_GE(timed, 6);
 }

@@ -251,10 +251,10 @@ std::vector<std::string> table_files(const std::string& dir) {
   return out;
 }
 
-TEST_F(Tool, ShippedRobotByNameWithItsShippedModelPlansWithTheDefaultPlanner) {
+TEST_F(Tool, ShippedRobotByNameWithItsShippedModelPlansWithTheLearnedPlanner) {
   // Before: "bad_request: c2g needs a trained model (--model DIR)" (no --model) and no robot called "planar2".
   const ToolRun r = run("plan --local --robot planar2 --workspace " + image_ +
-                        " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --json");
+                        " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --planner c2g --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "ok") << r.out;
@@ -264,8 +264,13 @@ TEST_F(Tool, ShippedRobotByNameWithItsShippedModelPlansWithTheDefaultPlanner) {
   // The same plan as with the file and the model named explicitly.
   const ToolRun explicit_run =
       run("plan --local --robot " + robot_ + " --model " + test::source_path("models/planar2") + " --workspace " +
-          image_ + " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --json");
+          image_ + " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --planner c2g --json");
   ASSERT_EQ(explicit_run.status, 0) << explicit_run.out;
+  // Without --planner: the default, A* (kDefaultPlanner), which needs no model.
+  const ToolRun plain = run("plan --local --robot planar2 --workspace " + image_ +
+                            " --mpp 0.00390625 --start 0.5,0.3 --goal -2.0,1.0 --json");
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["planner"], "astar");
   EXPECT_EQ(nlohmann::json::parse(explicit_run.out)["trajectory"], j["trajectory"]);
 }
 
@@ -283,21 +288,21 @@ TEST_F(Tool, UnknownRobotNameSaysWhereItLooked) {
 TEST_F(Tool, RobotFileModelKeyPicksTheModelAndARobotWithoutOneNeedsModel) {
   std::ifstream in(robot_);
   const std::string yaml((std::istreambuf_iterator<char>(in)), {});
-  const std::string query = " --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --json";
+  const std::string query = " --workspace " + image_ + " --start 0.5,0.3 --goal -2.0,1.0 --json --planner ";
   // A copy elsewhere with `model:` naming the shipped model (absolute): planned by the network.
   test::write_file(dir_ + "/with_key.yaml", yaml + "model: " + test::source_path("models/planar2") + "\n");
-  const ToolRun keyed = run("plan --local --robot " + dir_ + "/with_key.yaml" + query);
+  const ToolRun keyed = run("plan --local --robot " + dir_ + "/with_key.yaml" + query + "c2g");
   ASSERT_EQ(keyed.status, 0) << keyed.out;
   EXPECT_EQ(nlohmann::json::parse(keyed.out)["status"], "ok");
   // A copy with no key and no models folder beside it: the learned planner asks for --model, a grid planner runs.
   test::write_file(dir_ + "/bare.yaml", yaml);
-  const ToolRun bare = run("plan --local --robot " + dir_ + "/bare.yaml" + query);
+  const ToolRun bare = run("plan --local --robot " + dir_ + "/bare.yaml" + query + "c2g");
   EXPECT_NE(bare.status, 0);
   EXPECT_TRUE(contains(nlohmann::json::parse(bare.out)["message"].get<std::string>(), "--model")) << bare.out;
-  EXPECT_EQ(run("plan --local --planner astar --robot " + dir_ + "/bare.yaml" + query).status, 0);
+  EXPECT_EQ(run("plan --local --robot " + dir_ + "/bare.yaml" + query + "astar").status, 0);
   // `model:` naming a folder without a model is an error that names the key.
   test::write_file(dir_ + "/bad_key.yaml", yaml + "model: ../nowhere\n");
-  const ToolRun bad = run("plan --local --robot " + dir_ + "/bad_key.yaml" + query);
+  const ToolRun bad = run("plan --local --robot " + dir_ + "/bad_key.yaml" + query + "c2g");
   EXPECT_NE(bad.status, 0);
   const auto jb = nlohmann::json::parse(bad.out);
   EXPECT_EQ(jb["status"], "bad_request");

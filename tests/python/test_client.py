@@ -24,6 +24,7 @@ def test_the_server_announces_itself(client):
     servers = client.servers()
     assert [s["server_id"] for s in servers] == ["pytest-server"]
     assert "planar2" in servers[0]["robots"] and "c2g" in servers[0]["planners"]
+    assert servers[0]["protocol"] == 2
 
 
 def test_plan_through_the_server_equals_the_in_process_plan(client, workspace, image_file):
@@ -40,6 +41,20 @@ def test_several_goals_give_one_result_each(client, workspace):
     rs = client.plan(workspace, START, [GOAL, [1.0, 1.0], [0.0, 0.0]], planner="astar")
     assert [r.status for r in rs] == ["ok", "ok", "goal_in_collision"]
     assert rs[2].message
+
+
+def test_timed_plan_through_the_server_equals_the_in_process_one(client, workspace, image_file):
+    r = client.plan(workspace, START, GOAL, planner="astar", timing=True, acceleration_scaling=0.5)
+    assert r.status == "ok" and r.timed is not None, r
+    local = c2g.Scene("planar2", str(image_file)).plan(START, GOAL, planner="astar", timing=True,
+                                                       acceleration_scaling=0.5)
+    np.testing.assert_array_equal(r.trajectory, local.trajectory)
+    assert r.timed.duration == local.timed.duration
+    for name in ("t", "q", "qd", "qdd"):
+        np.testing.assert_array_equal(getattr(r.timed, name), getattr(local.timed, name))
+    assert client.plan(workspace, START, GOAL, planner="astar").timed is None
+    bad = client.plan(workspace, START, GOAL, planner="astar", timing=True, velocity_scaling=2.0)
+    assert bad.status == "bad_request" and "velocity scaling" in bad.message
 
 
 def test_cmap_through_the_server_is_the_in_process_one(client, workspace, image_file):

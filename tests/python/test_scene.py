@@ -26,8 +26,9 @@ def tool_plan(image_file, planner):
     return json.loads(out.stdout)
 
 
-def test_default_planner_is_the_learned_one_with_the_shipped_model(scene):
-    r = scene.plan(START, GOAL)
+def test_the_learned_planner_uses_the_shipped_model_and_the_default_is_astar(scene):
+    assert scene.plan(START, GOAL).planner == "astar"  # kDefaultPlanner: needs no model
+    r = scene.plan(START, GOAL, planner="c2g")
     assert r.status == "ok" and r.ok, r
     assert r.planner == "c2g"
     assert "network" in r.time_ms and r.time_ms["total"] > 0
@@ -92,7 +93,7 @@ def test_bad_input_raises_input_error(image_file, tmp_path):
 def test_without_a_model_the_learned_planner_says_how_to_give_one(image_file):
     bare = c2g.Scene("planar2", str(image_file), model=False)
     assert bare.model_dir == ""
-    r = bare.plan(START, GOAL)
+    r = bare.plan(START, GOAL, planner="c2g")
     assert r.status == "bad_request" and "model=" in r.message
     assert bare.plan(START, GOAL, planner="astar").ok
 

@@ -5,14 +5,19 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "c2g/hello/c2g_hello.h"
+#include "c2g/protocol/dds.hpp"
 #include "service_test_util.hpp"
 
 namespace c2g::test {
@@ -338,6 +343,111 @@ TEST_F(Service, CMapMatchesShape) {
   EXPECT_EQ(c.cells[48 * 64 + 32], 0);
 }
 
+// planar2's joint limits as its robot file gives them: {max_velocity, max_acceleration} per joint.
+std::vector<std::array<double, 2>> planar2_limits() {
+  std::ifstream f(C2G_SOURCE_DIR "/models/robots/planar2.yaml");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string s = text.str();
+  std::vector<std::array<double, 2>> out;
+  const std::regex re(R"(max_velocity:\s*([0-9.]+),\s*max_acceleration:\s*([0-9.]+))");
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+  return out;
+}
+
+// Timing travels both ways: the options reach the planner, the samples come back whole (start and goal exactly, at
+// rest, every sample_period), within the scaled limits of the robot file (and by finite differences of the
+// samples), and slower at half the velocity.
+TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
+  const auto limits = planar2_limits();
+  ASSERT_EQ(limits.size(), 2u);
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  const std::vector<double> start{kPi / 2, 0}, goal{kPi, 0.3};
+  double duration[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    PlanParams p;
+    p.timing.enabled = true;
+    p.timing.velocity_scaling = k == 0 ? 1.0 : 0.5;
+    p.timing.sample_period = 0.02;
+    auto r = client_->plan(ws.workspace_id, start, {goal}, p);
+    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    const GoalResult& g = r.results.at(0);
+    ASSERT_TRUE(g.timed.has_value());
+    const TimedSamples& tr = *g.timed;
+    duration[k] = tr.duration;
+    ASSERT_GT(tr.t.size(), 2u);
+    ASSERT_EQ(tr.q.size(), tr.t.size());
+    ASSERT_EQ(tr.qd.size(), tr.t.size());
+    ASSERT_EQ(tr.qdd.size(), tr.t.size());
+    EXPECT_EQ(tr.t.front(), 0.0);
+    EXPECT_DOUBLE_EQ(tr.t.back(), tr.duration);
+    EXPECT_EQ(tr.q.front(), start);
+    EXPECT_EQ(tr.q.back(), goal);
+    EXPECT_EQ(tr.qd.front(), (std::vector<double>{0, 0}));
+    EXPECT_EQ(tr.qd.back(), (std::vector<double>{0, 0}));
+    EXPECT_GT(g.time_ms.count("timing"), 0u);
+    for (std::size_t i = 0; i < tr.t.size(); ++i) {
+      ASSERT_EQ(tr.q[i].size(), 2u);
+      for (std::size_t j = 0; j < 2; ++j) {
+        const double v = limits[j][0] * p.timing.velocity_scaling, a = limits[j][1];
+        EXPECT_LE(std::abs(tr.qd[i][j]), v * (1 + 1e-9)) << "sample " << i;
+        EXPECT_LE(std::abs(tr.qdd[i][j]), a * (1 + 1e-9)) << "sample " << i;
+        if (i > 0) {
+          const double dt = tr.t[i] - tr.t[i - 1];
+          EXPECT_GT(dt, 0.0);
+          EXPECT_LE(dt, p.timing.sample_period * (1 + 1e-9));
+          EXPECT_LE(std::abs(tr.q[i][j] - tr.q[i - 1][j]) / dt, v * (1 + 1e-6)) << "sample " << i;
+        }
+      }
+    }
+  }
+  EXPECT_GT(duration[1], duration[0] * 1.2);
+
+  PlanParams bad;
+  bad.timing.enabled = true;
+  bad.timing.acceleration_scaling = 1.5;
+  auto r = client_->plan(ws.workspace_id, start, {goal}, bad);
+  ASSERT_EQ(r.results.size(), 1u);
+  EXPECT_EQ(r.results[0].status, S::STATUS_BAD_REQUEST);
+  EXPECT_NE(r.results[0].message.find("acceleration scaling"), std::string::npos) << r.results[0].message;
+  EXPECT_FALSE(r.results[0].timed.has_value());
+}
+
+// Protocol versions: a server says its own in its status; a client that finds only a server of another version
+// (here a participant announcing protocol 1 on the hello topic, the way every server does) names it instead of
+// reporting silence.
+TEST_F(Service, StatusCarriesTheProtocolVersion) {
+  auto servers = client_->servers();
+  ASSERT_EQ(servers.size(), 1u);
+  EXPECT_EQ(servers[0].status.protocol, dds::kProtocolVersion);
+}
+
+TEST(ServiceVersions, AClientThatFindsOnlyAnotherVersionNamesIt) {
+  ClientOptions o = client_options();
+  dds::ParticipantOptions po = o.dds;
+  po.name = "c2g-old-server";
+  std::string why;
+  auto* p = dds::create_participant(po, &why);
+  ASSERT_NE(p, nullptr) << why;
+  const dds::Topics topics = dds::create_topics(p);
+  ASSERT_TRUE(topics.ok());
+  auto* pub = p->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  auto* w = pub->create_datawriter(topics.hello, dds::status_writer_qos());
+  ASSERT_NE(w, nullptr);
+  hello::Hello h;
+  h.server_id("old-1");
+  h.protocol(1);
+  h.version("0.9.0");
+  ASSERT_TRUE(w->write(&h));
+  Client c(o);
+  EXPECT_FALSE(c.connect(10.0));  // room for discovery under the load of other tests
+  EXPECT_NE(c.last_error().find("old-1 (protocol 1, version 0.9.0)"), std::string::npos) << c.last_error();
+  EXPECT_NE(c.last_error().find("speaks protocol " + std::to_string(dds::kProtocolVersion)), std::string::npos);
+  dds::delete_participant(p);
+}
+
 // The learned planners through the service: the server attaches models/planar2/ to planar2 workspaces. c2g plans
 // every goal (verified, "network" timed: the learned function ran); c2g-raw shares its descent, so c2g was
 // repaired exactly where c2g-raw stopped, and the descent alone reaches most goals.
@@ -564,7 +674,9 @@ TEST(ServiceShutdown, SigtermStopsCleanlyAndClientsNotice) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   EXPECT_TRUE(gone);
-  auto r = client.plan("ws-x", {0, 0}, {{1, 1}}, PlanParams{"astar", 0, true, 1, 1.0});
+  PlanParams one_second;
+  one_second.call_timeout_s = 1.0;
+  auto r = client.plan("ws-x", {0, 0}, {{1, 1}}, one_second);
   EXPECT_EQ(r.status, S::STATUS_TIMEOUT);
 }
 

@@ -48,9 +48,7 @@ class RemoteBackend : public Backend {
   RemoteBackend(std::unique_ptr<Client> client, SceneOptions& so, const RemoteOptions& ro)
       : Backend(so), client_(std::move(client)), ro_(ro) {}
   bool remote() const override { return true; }
-  PlanResult plan(const PlanRequest& req) override {
-    return remote_plan(*client_, so_, ro_, req.start, req.goal, req.planner, req.options.timeout_s);
-  }
+  PlanResult plan(const PlanRequest& req) override { return remote_plan(*client_, so_, ro_, req); }
   CMap cmap() override { return remote_cmap(*client_, so_, ro_); }
 
  private:

@@ -86,7 +86,7 @@ void register_bench(CLI::App& app, Registry& reg) {
          std::shared_ptr<const LearnedModel> model;
          if (!a->model.empty()) model = LearnedModel::load(a->model, *robot);
          for (const auto& p : planners)
-           if (p.rfind("c2g", 0) == 0 && !model)
+           if (planner_needs_model(p) && !model)
              throw InputError("--planners includes " + p + ": give --model DIR (or leave it out of --planners)");
          std::filesystem::create_directories(a->out);
          auto tables = std::make_shared<CMapTables>();  // every workspace shares one grid geometry
@@ -114,7 +114,7 @@ void register_bench(CLI::App& app, Registry& reg) {
              // A new scene per planner: its first query pays for the C-map (and the encoding).
              const auto scene = std::make_shared<const PlanningScene>(robot, ws, tables);
              const auto learned =
-                 p.rfind("c2g", 0) == 0 ? std::make_shared<const LearnedContext>(scene, model) : nullptr;
+                 planner_needs_model(p) ? std::make_shared<const LearnedContext>(scene, model) : nullptr;
              for (int k = 0; k < a->queries; ++k) {
                PlanRequest req;
                req.start = queries[static_cast<std::size_t>(k)].start;

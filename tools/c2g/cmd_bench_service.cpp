@@ -130,7 +130,7 @@ class Bench {
                          "/, so the directory must be named " + robot_name_);
     }
     planner_ = a.planner.empty() ? (model_ ? "c2g" : "astar") : a.planner;
-    if (planner_.rfind("c2g", 0) == 0 && !model_) throw InputError("--planner " + planner_ + " needs --model DIR");
+    if (planner_needs_model(planner_) && !model_) throw InputError("--planner " + planner_ + " needs --model DIR");
     main_ = random_image(*robot_, 128, rng_);
   }
 

@@ -15,9 +15,9 @@ void register_plan(CLI::App& app, Registry& reg) {
   auto* cmd = app.add_subcommand("plan", "plan a verified motion from --start to --goal");
   auto so = std::make_shared<SceneOptions>();
   auto start = std::make_shared<std::string>(), goal = std::make_shared<std::string>();
-  auto planner = std::make_shared<std::string>("c2g");
+  auto planner = std::make_shared<std::string>(kDefaultPlanner);
   auto json = std::make_shared<bool>(false), local = std::make_shared<bool>(false);
-  auto timeout = std::make_shared<double>(5.0);
+  auto timeout = std::make_shared<double>(kDefaultTimeoutS);
   auto seed = std::make_shared<unsigned>(PlanOptions().seed);
   auto png = std::make_shared<std::string>();
   auto timing = std::make_shared<bool>(false);
@@ -25,8 +25,7 @@ void register_plan(CLI::App& app, Registry& reg) {
   so->add(cmd, true);
   cmd->add_option("--start", *start, "start configuration a,b[,c] (radians)")->required();
   cmd->add_option("--goal", *goal, "goal configuration a,b[,c] (radians)")->required();
-  cmd->add_option("--planner", *planner, "c2g | c2g-raw | dijkstra | astar | astar-lazy | rrt | rrtconnect")
-      ->capture_default_str();
+  cmd->add_option("--planner", *planner, planner_list())->capture_default_str();
   cmd->add_option("--timeout", *timeout, "seconds of the whole plan; every planner stops at it")->capture_default_str();
   cmd->add_option("--seed", *seed, "seed of every random step (rrt, rrtconnect, repairs); 0: random each call")
       ->capture_default_str();
@@ -59,16 +58,14 @@ void register_plan(CLI::App& app, Registry& reg) {
                      req.options.timing = *timing;
                      req.options.timing_options = *topt;
                      // Only the learned planners need the shipped model (loading it costs about 0.4 s).
-                     so->use_default_model = planner->rfind("c2g", 0) == 0;
+                     so->use_default_model = planner_needs_model(*planner);
                      so->resolve();
                      auto backend = choose_backend(*so, *bo, !*local && !so->model_given(), "plan");
-                     if (*timing && backend->remote())
-                       throw InputError("timing is not carried by the service yet: plan with --local");
                      r = backend->plan(req);
                      if (!png->empty()) scene = backend->scene();
                      // A robot file of the user's own has no shipped model: say how to give one.
                      if (!backend->remote() && r.status == Status::kBadRequest && so->model.empty() &&
-                         !backend->scene().learned && planner->rfind("c2g", 0) == 0)
+                         !backend->scene().learned && planner_needs_model(*planner))
                        r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;

@@ -24,6 +24,7 @@ struct StatusOptions {
 
 nlohmann::json to_json(const ServerStatus& s) {
   return {{"server_id", s.server_id},
+          {"protocol", s.protocol},
           {"version", s.version},
           {"host", s.host},
           {"pid", s.pid},

@@ -19,9 +19,10 @@ inline nlohmann::json to_json(const PlanResult& r) {
   j["repaired"] = r.repaired;
   j["time_ms"] = r.time_ms;
   if (r.timed) {
-    auto rows = [](const Path& p) {
+    auto rows = [](const SampleRows& m) {
       nlohmann::json a = nlohmann::json::array();
-      for (const auto& q : p) a.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+      for (Eigen::Index i = 0; i < m.rows(); ++i)
+        a.push_back(std::vector<double>(m.row(i).data(), m.row(i).data() + m.cols()));
       return a;
     };
     j["timed"] = {{"duration", r.timed->duration},

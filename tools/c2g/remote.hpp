@@ -118,16 +118,18 @@ inline PlanResult to_plan_result(const PlanReply& r, const std::string& planner)
   return out;
 }
 
-inline PlanResult remote_plan(Client& client, SceneOptions& so, const RemoteOptions& ro, const Config& start,
-                              const Config& goal, const std::string& planner, double timeout_s) {
+inline PlanResult remote_plan(Client& client, SceneOptions& so, const RemoteOptions& ro, const PlanRequest& req) {
   std::string ws = remote_load(client, so, ro);
   PlanParams p;
-  p.planner = planner;
-  p.timeout_s = timeout_s;
+  p.planner = req.planner;
+  p.timeout_s = req.options.timeout_s;
+  p.smooth = req.options.smooth;
+  p.seed = req.options.seed;
+  p.timing = server::to_timing_params(req.options.timing_options, req.options.timing);
   p.call_timeout_s = ro.call_timeout_s;
-  PlanReply r = client.plan(ws, std::vector<double>(start.data(), start.data() + start.size()),
-                            {std::vector<double>(goal.data(), goal.data() + goal.size())}, p);
-  return to_plan_result(r, planner);
+  PlanReply r = client.plan(ws, std::vector<double>(req.start.data(), req.start.data() + req.start.size()),
+                            {std::vector<double>(req.goal.data(), req.goal.data() + req.goal.size())}, p);
+  return to_plan_result(r, req.planner);
 }
 
 // The server's centre-state C-map; throws InputError with the server's message on failure.

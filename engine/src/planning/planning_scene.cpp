@@ -168,6 +168,13 @@ PlanResult PlanningScene::plan_with(Planner& planner, const PlanRequest& req) co
 
 PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req, const Termination& stop) const {
   std::string msg;
+  if (req.options.timing) {
+    try {
+      timing_rates(*robot_, req.options.timing_options);  // bad options or a robot without limits: before planning
+    } catch (const InputError& e) {
+      return fail(Status::kBadRequest, e.what());
+    }
+  }
   Status st = check_config(*robot_, req.start, "start", &msg);
   if (st != Status::kOk) return fail(st, msg);
   st = check_config(*robot_, req.goal, "goal", &msg);

@@ -59,13 +59,14 @@ void write_timing_png(const std::string& path, const TimedTrajectory& timed, con
                       const std::vector<std::string>& joint_names, const std::string& title) {
   const int w = 900, h = 220, left = 80, top = 50, gap = 50;
   cv::Mat img(top + 3 * h + 2 * gap + 80, w + left + 30, CV_8UC3, cv::Scalar(255, 255, 255));
-  const std::size_t dof = timed.q.empty() ? 0 : static_cast<std::size_t>(timed.q[0].size());
+  const auto dof = static_cast<std::size_t>(timed.q.cols());
   std::vector<std::vector<double>> q(dof), qd(dof), qdd(dof);
-  for (std::size_t i = 0; i < timed.t.size(); ++i)
+  for (Eigen::Index i = 0; i < timed.q.rows(); ++i)
     for (std::size_t j = 0; j < dof; ++j) {
-      q[j].push_back(timed.q[i][static_cast<int>(j)]);
-      qd[j].push_back(timed.qd[i][static_cast<int>(j)]);
-      qdd[j].push_back(timed.qdd[i][static_cast<int>(j)]);
+      const auto c = static_cast<Eigen::Index>(j);
+      q[j].push_back(timed.q(i, c));
+      qd[j].push_back(timed.qd(i, c));
+      qdd[j].push_back(timed.qdd(i, c));
     }
   const std::vector<double> t = timed.t.size() > 1 ? timed.t : std::vector<double>{0.0, 1e-9};
   if (timed.t.size() <= 1)

@@ -89,6 +89,22 @@ Config BlendedPath::q(double s) const {
   return p.centre + p.radius * (p.x * std::cos(th) + p.y * std::sin(th));
 }
 
+void BlendedPath::eval(double s, Config* q, Config* dq, Config* ddq) const {
+  const Piece& p = piece_at(s);
+  const double u = std::clamp(s - p.s0, 0.0, p.length);
+  if (!p.arc) {
+    q->noalias() = p.start + u * p.direction;
+    *dq = p.direction;
+    ddq->setZero(dof_);
+  } else {
+    const double th = u / p.radius, c = std::cos(th), sn = std::sin(th);
+    q->noalias() = p.centre + (p.radius * c) * p.x + (p.radius * sn) * p.y;
+    dq->noalias() = -sn * p.x + c * p.y;
+    ddq->noalias() = -(c / p.radius) * p.x - (sn / p.radius) * p.y;
+  }
+  if (s >= length_ && length_ > 0) *q = end_;
+}
+
 Config BlendedPath::dq(double s) const {
   const Piece& p = piece_at(s);
   if (!p.arc) return p.direction;

@@ -11,15 +11,65 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Limits are shrunk by this much inside the solver, so that they hold between grid points too.
 constexpr double kMargin = 2e-4;
-// Largest turn of an arc between two grid points (radians), and largest grid step on straight pieces (radians).
-constexpr double kArcStep = 0.005;
-constexpr double kLineStep = 5e-4;
+// Largest turn of an arc between two grid points (radians).
+constexpr double kArcStep = 0.01;
 
-// The path's derivatives at one grid point.
+// One grid point: the path's derivatives there (of the piece that starts at s), and whether the speed must be 0.
 struct Point {
   double s;
   Config d1, d2;  // q'(s), q''(s)
-  bool stop;      // speed must be 0 here
+  bool stop;
+};
+
+// A bound on the path acceleration u that is linear in x = sdot^2: u >= or <= c0 + c1 x.
+struct Linear {
+  double c0, c1;
+};
+
+// The constraints of one grid interval as bounds on u, linear in the speed^2 x at its start. Every constraint of the
+// method is linear in (x, u), so the admissible set is a convex polygon, and x's admissible values form an interval
+// from 0 (x = 0, u = 0 is always admissible): its upper end is the smallest x at which a lower bound crosses an upper
+// one. Solved exactly, pair by pair (a handful of joints: at most (2 dof + 1)^2 pairs).
+class Interval {
+ public:
+  void clear() {
+    lower_.clear();
+    upper_.clear();
+    x_max_ = kInf;
+  }
+  // lo <= c u + e x <= hi.
+  void add(double c, double e, double lo, double hi) {
+    if (std::abs(c) < 1e-15) {  // no u in it: a bound on x alone (x >= 0 is admissible whenever x = 0 is)
+      if (e > 0) x_max_ = std::min(x_max_, hi / e);
+      if (e < 0) x_max_ = std::min(x_max_, lo / e);
+      return;
+    }
+    Linear a{lo / c, -e / c}, b{hi / c, -e / c};
+    if (c < 0) std::swap(a, b);
+    lower_.push_back(a);
+    upper_.push_back(b);
+  }
+  // The largest admissible x in [0, cap].
+  double largest_x(double cap) const {
+    double x = std::min(cap, x_max_);
+    for (const Linear& l : lower_)
+      for (const Linear& h : upper_) {
+        const double slope = l.c1 - h.c1;  // l(x) <= h(x) <=> (l.c0 - h.c0) + slope x <= 0
+        if (slope > 0) x = std::min(x, (h.c0 - l.c0) / slope);
+      }
+    return std::max(x, 0.0);
+  }
+  // The admissible u at speed^2 x (lo > hi when none).
+  void u_range(double x, double* lo, double* hi) const {
+    *lo = -kInf;
+    *hi = kInf;
+    for (const Linear& l : lower_) *lo = std::max(*lo, l.c0 + l.c1 * x);
+    for (const Linear& h : upper_) *hi = std::min(*hi, h.c0 + h.c1 * x);
+  }
+
+ private:
+  std::vector<Linear> lower_, upper_;
+  double x_max_ = kInf;
 };
 
 class Limits {
@@ -37,42 +87,25 @@ class Limits {
     }
     return x;
   }
-  // The interval of path accelerations u allowed at p with speed^2 x (lo > hi when none).
-  void accel_range(const Point& p, double x, double* lo, double* hi) const {
-    *lo = -kInf;
-    *hi = kInf;
+  // The largest path acceleration on a straight piece of direction d (the same at every speed there).
+  double line_accel(const Config& d) const {
+    double u = kInf;
+    for (int j = 0; j < d.size(); ++j)
+      if (std::abs(d[j]) > 1e-12) u = std::min(u, a_[static_cast<std::size_t>(j)] / std::abs(d[j]));
+    return u;
+  }
+  // Joint accelerations at p within the limits: q'' sdot^2 + q' u = d2 x + d1 u.
+  void add_point(const Point& p, Interval* in) const {
     for (int j = 0; j < p.d1.size(); ++j) {
-      const double a = a_[static_cast<std::size_t>(j)], d1 = p.d1[j], c = p.d2[j] * x;
-      if (std::abs(d1) < 1e-12) {
-        if (std::abs(c) > a) {
-          *lo = kInf;
-          *hi = -kInf;
-        }
-        continue;
-      }
-      double u0 = (-a - c) / d1, u1 = (a - c) / d1;
-      if (u0 > u1) std::swap(u0, u1);
-      *lo = std::max(*lo, u0);
-      *hi = std::min(*hi, u1);
+      const double a = a_[static_cast<std::size_t>(j)];
+      in->add(p.d1[j], p.d2[j], -a, a);
     }
   }
-
-  // Narrows [lo, hi] to the u allowed at the interval's end p, where the speed^2 is x + 2 u ds.
-  void accel_range_next(const Point& p, double x, double ds, double* lo, double* hi) const {
+  // The same at the interval's end p, where the speed^2 is x + 2 u ds: d1 u + d2 (x + 2 u ds).
+  void add_end(const Point& p, double ds, Interval* in) const {
     for (int j = 0; j < p.d1.size(); ++j) {
-      const double a = a_[static_cast<std::size_t>(j)], c = p.d1[j] + 2 * ds * p.d2[j];
-      const double b0 = -a - p.d2[j] * x, b1 = a - p.d2[j] * x;  // c u in [b0, b1]
-      if (std::abs(c) < 1e-15) {
-        if (b0 > 0 || b1 < 0) {
-          *lo = kInf;
-          *hi = -kInf;
-        }
-        continue;
-      }
-      double u0 = b0 / c, u1 = b1 / c;
-      if (u0 > u1) std::swap(u0, u1);
-      *lo = std::max(*lo, u0);
-      *hi = std::min(*hi, u1);
+      const double a = a_[static_cast<std::size_t>(j)];
+      in->add(p.d1[j] + 2 * ds * p.d2[j], p.d2[j], -a, a);
     }
   }
 
@@ -80,35 +113,39 @@ class Limits {
   std::vector<double> v_, a_;
 };
 
-// Largest x in [0, cap] with pred(x) true, for a pred that holds on an interval [0, x*].
-template <typename Pred>
-double largest(double cap, Pred pred) {
-  if (pred(cap)) return cap;
-  double lo = 0, hi = cap;
-  for (int i = 0; i < 36; ++i) {  // 2^-36 of the cap: far below the margin
-    const double mid = 0.5 * (lo + hi);
-    (pred(mid) ? lo : hi) = mid;
-  }
-  return lo;
-}
-
-std::vector<Point> grid(const BlendedPath& path) {
+// The grid: every arc in steps that turn by at most kArcStep; a straight piece is one interval (solved exactly).
+std::vector<Point> grid(const BlendedPath& path, std::vector<bool>* line) {
   std::vector<Point> g;
-  std::vector<double> stops = path.stops();
+  const std::vector<double>& stops = path.stops();
+  Config q(path.dof());
+  auto point = [&](double s) {
+    Point p{s, Config(path.dof()), Config(path.dof()), false};
+    path.eval(s, &q, &p.d1, &p.d2);  // at a boundary the path reads the piece that starts there
+    for (double st : stops) p.stop = p.stop || std::abs(st - s) < 1e-12;
+    return p;
+  };
   for (const auto& piece : path.pieces()) {
-    const int n = std::max(8, static_cast<int>(std::ceil(piece.arc ? piece.length / (kArcStep * piece.radius)
-                                                                   : piece.length / kLineStep)));
+    const int n = piece.arc ? std::max(2, static_cast<int>(std::ceil(piece.length / (kArcStep * piece.radius)))) : 1;
     for (int k = 0; k < n; ++k) {
-      const double s = piece.s0 + piece.length * k / n;
-      // At a boundary the path reads the piece that starts there.
-      Point p{s, path.dq(s), path.ddq(s), false};
-      for (double st : stops) p.stop = p.stop || std::abs(st - s) < 1e-12;
-      g.push_back(p);
+      g.push_back(point(piece.s0 + piece.length * k / n));
+      line->push_back(!piece.arc);
     }
   }
-  g.push_back({path.length(), path.dq(path.length()), path.ddq(path.length()), true});
-  g.front().stop = true;
+  g.push_back(point(path.length()));
+  g.front().stop = g.back().stop = true;
   return g;
+}
+
+// The speed^2 profile x(s) = min(x0 + 2 a s, vmax, x1 + 2 a (L - s)) of a straight piece of length L, as the points
+// where its path acceleration changes (+a, 0, -a): from (0, x0) to (L, x1), both excluded.
+void line_profile(double L, double x0, double x1, double a, double vmax, std::vector<std::pair<double, double>>* out) {
+  const double s_peak = std::clamp((x1 - x0) / (4 * a) + L / 2, 0.0, L), x_peak = x0 + 2 * a * s_peak;
+  if (x_peak <= vmax) {
+    out->push_back({s_peak, x_peak});
+    return;
+  }
+  out->push_back({std::clamp((vmax - x0) / (2 * a), 0.0, L), vmax});
+  out->push_back({std::clamp(L - (vmax - x1) / (2 * a), 0.0, L), vmax});
 }
 
 }  // namespace
@@ -128,100 +165,130 @@ double rest_to_rest_time(double length, const Config& u, const JointRates& rates
 TimedTrajectory time_optimal(const BlendedPath& path, const JointRates& rates, double period) {
   TimedTrajectory out;
   if (path.length() <= 0) {
-    const Config q0 = path.q(0), zero = Config::Zero(path.dof());
     out.t = {0.0};
-    out.q = {q0};
-    out.qd = {zero};
-    out.qdd = {zero};
+    out.q = path.q(0).transpose();
+    out.qd = SampleRows::Zero(1, path.dof());
+    out.qdd = SampleRows::Zero(1, path.dof());
     return out;
   }
   const Limits lim(rates);
-  const std::vector<Point> g = grid(path);
+  std::vector<bool> line;
+  const std::vector<Point> g = grid(path, &line);
   const std::size_t n = g.size();
   // Largest admissible speed^2 at each point (velocity limits; and where no acceleration is admissible at all).
   std::vector<double> cap(n);
+  Interval in;
   for (std::size_t k = 0; k < n; ++k) {
-    const double c = std::min(g[k].stop ? 0.0 : lim.velocity_cap(g[k]), 1e12);
-    cap[k] = largest(c, [&](double x) {
-      double lo, hi;
-      lim.accel_range(g[k], x, &lo, &hi);
-      return lo <= hi;
-    });
+    in.clear();
+    lim.add_point(g[k], &in);
+    cap[k] = g[k].stop ? 0.0 : in.largest_x(std::min(lim.velocity_cap(g[k]), 1e12));
   }
-  // The path accelerations u admissible over interval k from speed^2 x at its start: allowed at the start, next
-  // speed^2 x + 2 u ds within [0, next_cap], and allowed at the end with that speed. Every condition is linear in u,
-  // so this is an interval, exact.
-  auto interval = [&](std::size_t k, double x, double next_cap, double* lo, double* hi) {
+  // The u admissible over arc interval k from speed^2 x at its start: allowed at the start, next speed^2 x + 2 u ds
+  // within [0, next_cap], and allowed at the end with that speed.
+  auto arc_interval = [&](std::size_t k, double next_cap) {
     const double ds = g[k + 1].s - g[k].s;
-    lim.accel_range(g[k], x, lo, hi);
-    *lo = std::max(*lo, -x / (2 * ds));
-    *hi = std::min(*hi, (next_cap - x) / (2 * ds));
-    lim.accel_range_next(g[k + 1], x, ds, lo, hi);
+    in.clear();
+    lim.add_point(g[k], &in);
+    in.add(2 * ds, 1, 0, next_cap);
+    lim.add_end(g[k + 1], ds, &in);
   };
-  // Backward pass: beta[k], the largest speed^2 at k from which the end is still reachable. The admissible (x, u)
-  // form a convex set containing (0, 0), so the admissible x are an interval from 0.
+  // On a straight piece |u| <= accel at every speed, and the speed^2 stays within its velocity cap.
+  std::vector<double> accel(n, 0.0), cruise(n, 0.0);
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (line[k]) {
+      accel[k] = lim.line_accel(g[k].d1);
+      cruise[k] = std::min(lim.velocity_cap(g[k]), 1e12);
+    }
+  // Backward pass: beta[k], the largest speed^2 at k from which the end is still reachable.
   std::vector<double> beta(n);
   beta[n - 1] = 0;
   for (std::size_t k = n - 1; k-- > 0;) {
-    beta[k] = largest(cap[k], [&](double x) {
+    if (line[k]) {
+      beta[k] = std::min(cap[k], beta[k + 1] + 2 * accel[k] * (g[k + 1].s - g[k].s));
+    } else {
+      arc_interval(k, beta[k + 1]);
+      beta[k] = in.largest_x(cap[k]);
+    }
+  }
+  // Forward pass: as fast as the limits and beta allow. A straight piece accelerates, cruises at its cap and brakes:
+  // its profile's corners become grid points of constant u, like the arcs' intervals.
+  std::vector<double> S{g[0].s}, x{0.0}, u;
+  std::vector<std::pair<double, double>> corners;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double ds = g[k + 1].s - g[k].s, x0 = x.back();
+    double x1;
+    if (line[k]) {
+      x1 = std::min({x0 + 2 * accel[k] * ds, beta[k + 1], cruise[k]});
+      corners.clear();
+      if (ds > 0 && std::isfinite(accel[k])) line_profile(ds, x0, x1, accel[k], cruise[k], &corners);
+      for (const auto& [sc, xc] : corners) {
+        if (sc - (S.back() - g[k].s) < 1e-12 || ds - sc < 1e-12) continue;
+        S.push_back(g[k].s + sc);
+        x.push_back(xc);
+      }
+    } else {
       double lo, hi;
-      interval(k, x, beta[k + 1], &lo, &hi);
-      return lo <= hi;
-    });
+      arc_interval(k, beta[k + 1]);
+      in.u_range(x0, &lo, &hi);
+      const double uk = hi >= lo ? hi : lo;  // empty only by rounding at beta's edge: the closest
+      x1 = std::clamp(x0 + 2 * uk * ds, 0.0, beta[k + 1]);
+    }
+    S.push_back(g[k + 1].s);
+    x.push_back(x1);
   }
-  // Forward pass: as fast as the limits and beta allow (the largest admissible u).
-  std::vector<double> x(n, 0.0), u(n - 1, 0.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double ds = g[k + 1].s - g[k].s;
-    double lo, hi;
-    interval(k, x[k], beta[k + 1], &lo, &hi);
-    u[k] = hi >= lo ? hi : lo;  // empty only by rounding at beta's edge: the closest
-    x[k + 1] = std::clamp(x[k] + 2 * u[k] * ds, 0.0, beta[k + 1]);
-    u[k] = (x[k + 1] - x[k]) / (2 * ds);
-  }
+  const std::size_t m = S.size();
+  u.assign(m - 1, 0.0);
+  for (std::size_t k = 0; k + 1 < m; ++k) u[k] = S[k + 1] > S[k] ? (x[k + 1] - x[k]) / (2 * (S[k + 1] - S[k])) : 0.0;
   // Times of the grid points: constant path acceleration over each interval.
-  std::vector<double> T(n, 0.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    const double ds = g[k + 1].s - g[k].s, v0 = std::sqrt(x[k]), v1 = std::sqrt(x[k + 1]);
+  std::vector<double> T(m, 0.0);
+  for (std::size_t k = 0; k + 1 < m; ++k) {
+    const double ds = S[k + 1] - S[k], v0 = std::sqrt(x[k]), v1 = std::sqrt(x[k + 1]);
     T[k + 1] = T[k] + (v0 + v1 > 0 ? 2 * ds / (v0 + v1) : 0.0);
   }
   // Samples at t (seconds) of the timing stretched by f >= 1 (f = 1: the optimum).
+  Config q(path.dof()), d1(path.dof()), d2(path.dof());
+  std::size_t k = 0;  // the interval of the last sample: samples come in time order
   auto sample = [&](TimedTrajectory* tr, double t, double f) {
     const double tt = t / f;
-    std::size_t k = static_cast<std::size_t>(std::upper_bound(T.begin(), T.end(), tt) - T.begin());
-    k = std::clamp<std::size_t>(k, 1, n - 1) - 1;
+    while (k + 2 < m && T[k + 1] <= tt) ++k;
     const double tau = std::clamp(tt - T[k], 0.0, T[k + 1] - T[k]), v0 = std::sqrt(x[k]);
-    const double ds = g[k + 1].s - g[k].s;
+    const double ds = S[k + 1] - S[k];
     // With constant u, s(tau) = s_k + v0 tau + u tau^2 / 2 (clamped to the interval against rounding).
-    const double s = g[k].s + std::clamp(v0 * tau + 0.5 * u[k] * tau * tau, 0.0, ds);
+    const double s = S[k] + std::clamp(v0 * tau + 0.5 * u[k] * tau * tau, 0.0, ds);
     const double sd = std::max(0.0, v0 + u[k] * tau);
-    const Config d1 = path.dq(s), d2 = path.ddq(s);
+    path.eval(s, &q, &d1, &d2);
+    const auto row = static_cast<Eigen::Index>(tr->t.size());
     tr->t.push_back(t);
-    tr->q.push_back(path.q(s));
-    tr->qd.push_back(d1 * sd / f);
-    tr->qdd.push_back((d2 * sd * sd + d1 * u[k]) / (f * f));
+    tr->q.row(row) = q.transpose();
+    tr->qd.row(row) = (d1 * (sd / f)).transpose();
+    tr->qdd.row(row) = (d2 * (sd * sd / (f * f)) + d1 * (u[k] / (f * f))).transpose();
   };
   auto sampled = [&](double f) {
     TimedTrajectory tr;
-    tr.duration = T[n - 1] * f;
+    k = 0;
+    tr.duration = T[m - 1] * f;
     const long steps = static_cast<long>(std::floor(tr.duration / period));
+    for (auto* rows : {&tr.q, &tr.qd, &tr.qdd}) rows->resize(steps + 2, path.dof());
+    tr.t.reserve(static_cast<std::size_t>(steps) + 2);
     for (long i = 0; i <= steps; ++i) sample(&tr, static_cast<double>(i) * period, f);
     if (tr.t.back() < tr.duration - 1e-12) sample(&tr, tr.duration, f);
+    const auto n_rows = static_cast<Eigen::Index>(tr.t.size());
+    for (auto* rows : {&tr.q, &tr.qd, &tr.qdd}) rows->conservativeResize(n_rows, path.dof());
     // The ends exactly: the path's first and last points, at rest.
-    tr.q.front() = path.q(0);
-    tr.q.back() = path.q(path.length());
-    tr.qd.front().setZero();
-    tr.qd.back().setZero();
+    tr.q.row(0) = path.q(0).transpose();
+    tr.q.row(n_rows - 1) = path.q(path.length()).transpose();
+    tr.qd.row(0).setZero();
+    tr.qd.row(n_rows - 1).setZero();
     return tr;
   };
   out = sampled(1.0);
   // A guard, not the method: should a sample exceed a limit (the margin covers the grid's interpolation), the whole
   // timing is stretched until none does.
   double worst_v = 0, worst_a = 0;
-  for (std::size_t i = 0; i < out.t.size(); ++i)
+  for (Eigen::Index i = 0; i < out.q.rows(); ++i)
     for (int j = 0; j < path.dof(); ++j) {
-      worst_v = std::max(worst_v, std::abs(out.qd[i][j]) / rates.velocity[static_cast<std::size_t>(j)]);
-      worst_a = std::max(worst_a, std::abs(out.qdd[i][j]) / rates.acceleration[static_cast<std::size_t>(j)]);
+      worst_v = std::max(worst_v, std::abs(out.qd(i, j)) / rates.velocity[static_cast<std::size_t>(j)]);
+      worst_a = std::max(worst_a, std::abs(out.qdd(i, j)) / rates.acceleration[static_cast<std::size_t>(j)]);
     }
   const double f = std::max({1.0, worst_v, std::sqrt(worst_a)});
   if (f > 1) out = sampled(f * (1 + 1e-9));

@@ -53,10 +53,11 @@ struct LoadReply {
 };
 
 struct PlanParams {
-  std::string planner = "astar";
+  std::string planner;   // "" = the server's default (astar unless configured)
   double timeout_s = 0;  // planner budget per goal (0 = server default)
   bool smooth = true;
-  unsigned seed = 1;
+  unsigned seed = 1;          // of every random step (0 = random each call)
+  TimingParams timing;        // off by default; results then carry `timed`
   double call_timeout_s = 0;  // whole call (0 = ClientOptions::request_timeout_s)
 };
 

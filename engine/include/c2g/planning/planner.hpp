@@ -20,9 +20,14 @@ namespace c2g {
 class PlanningScene;
 class LearnedContext;  // learning/learned_context.hpp: the learned planners' state for one scene
 
+// The defaults of a plan, for every caller (CLI, Python, service). A* by default: it needs no trained model, so it
+// answers for every robot (the learned planners need a model of the robot's joint count), and it is deterministic.
+constexpr const char* kDefaultPlanner = "astar";
+constexpr double kDefaultTimeoutS = 5.0;
+
 struct PlanOptions {
-  double timeout_s = 5.0;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
-  bool timing = false;     // also time the verified path (trajectory/verified_timing.hpp)
+  double timeout_s = kDefaultTimeoutS;  // wall-clock budget of the whole call; every planner stops at it with `timeout`
+  bool timing = false;                  // also time the verified path (trajectory/verified_timing.hpp)
   TimingOptions timing_options;
   bool smooth = true;  // verified shortcutting of grid and c2g paths
   unsigned seed = 1;   // seeds every random step (OMPL planners, samplers, simplifier); 0: random each call
@@ -89,10 +94,15 @@ class Planner {
 struct PlannerInfo {
   std::string name;
   std::string summary;
+  bool needs_model;  // a learned planner: needs the trained model of the robot's joint count
   std::function<std::unique_ptr<Planner>(const LearnedContext*)> make;
 };
 const std::vector<PlannerInfo>& planner_table();
 std::vector<std::string> planner_names();
+// "c2g | c2g-raw | ..." (help texts).
+std::string planner_list(const char* separator = " | ");
+// Whether the planner of that name needs a trained model (false for an unknown name).
+bool planner_needs_model(const std::string& name);
 // Creates the planner of that name with its default settings, or nullptr for an unknown name. The learned planners
 // use `learned` (the context of the scene they will plan on, which must outlive them); the others ignore it.
 std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedContext* learned = nullptr);

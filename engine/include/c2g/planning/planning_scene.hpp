@@ -26,7 +26,7 @@ struct PlacedWorkspace;  // workspace/workspace_source.hpp
 
 struct PlanRequest {
   Config start, goal;
-  std::string planner = "astar";
+  std::string planner = kDefaultPlanner;
   PlanOptions options;
 };
 

@@ -27,6 +27,8 @@ class BlendedPath {
   Config q(double s) const;
   Config dq(double s) const;   // unit tangent
   Config ddq(double s) const;  // curvature vector (0 on straight pieces)
+  // q, dq and ddq at s at once, into vectors of dof() entries (one piece lookup; no allocation when sized).
+  void eval(double s, Config* q, Config* dq, Config* ddq) const;
   const std::vector<Piece>& pieces() const { return pieces_; }
   // Arc lengths where the path must stop: unblended corners (the two ends are stops too, not listed).
   const std::vector<double>& stops() const { return stops_; }

@@ -4,9 +4,11 @@
 // reachability method on a grid of the arc length (Pham and Pham, "A New Approach to Time-Optimal Path
 // Parameterization based on Reachability Analysis", 2018): a backward pass computes, at each grid point, the largest
 // speed from which the end can still be reached, and a forward pass accelerates as hard as the limits and that speed
-// allow. The path acceleration is constant between grid points; the limits are imposed at both ends of each grid
-// interval, and intervals on arcs turn by at most 0.005 rad, so that they hold in between (within 0.02%, which the
-// limits are shrunk by). Jerk is not limited.
+// allow. Each interval's step is a two-variable linear program (speed^2 at its start, the path acceleration), solved
+// exactly. Only the blends' arcs need a grid: the path acceleration is constant between grid points, the limits are
+// imposed at both ends of each interval, and intervals turn by at most 0.005 rad, so that the limits hold in between
+// (within 0.02%, which the limits are shrunk by). A straight piece is one interval solved in closed form (its limits
+// do not depend on the speed: accelerate, cruise, brake). Jerk is not limited.
 #include <string>
 #include <vector>
 
@@ -22,10 +24,13 @@ struct TimingOptions {
   double path_tolerance = 0.01;       // radians: how far a blend may pass from a corner
 };
 
+// One row per sample, one column per joint (row-major, as the JSON and numpy forms are).
+using SampleRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct TimedTrajectory {
   double duration = 0;    // seconds
   std::vector<double> t;  // 0, period, 2 period, ..., duration (the last step may be shorter)
-  Path q, qd, qdd;        // radians, rad/s, rad/s^2 at each t
+  SampleRows q, qd, qdd;  // radians, rad/s, rad/s^2 at each t
 };
 
 // Joint limits of the timing, per joint (rad/s, rad/s^2), already scaled.

@@ -14,9 +14,14 @@
 namespace c2g {
 namespace dds {
 
-constexpr const char* kRequestTopic = "c2g/request";  // c2g::msg::Request, clients -> servers
-constexpr const char* kReplyTopic = "c2g/reply";      // c2g::msg::Reply, servers -> clients
-constexpr const char* kStatusTopic = "c2g/status";    // c2g::msg::ServerStatus, keyed by server_id
+// The service's topics carry the protocol version (idl/c2g.idl's PROTOCOL_VERSION), so that peers of two versions
+// never match; the hello topic has none (its type never changes, idl/c2g_hello.idl).
+constexpr const char* kRequestTopic = "c2g/v2/request";  // c2g::msg::Request, clients -> servers
+constexpr const char* kReplyTopic = "c2g/v2/reply";      // c2g::msg::Reply, servers -> clients
+constexpr const char* kStatusTopic = "c2g/v2/status";    // c2g::msg::ServerStatus, keyed by server_id
+constexpr const char* kHelloTopic = "c2g/hello";         // c2g::hello::Hello, keyed by server_id
+// The protocol version spoken here: the IDL's constant (checked against the topic names in dds.cpp).
+constexpr unsigned kProtocolVersion = 2;
 
 // Requests routed to one server travel in that server's partition, so that only it receives them (a 10 MB upload
 // is not delivered to every server). Partition names may hold wildcards: server ids must not contain * ? [ ].
@@ -34,12 +39,13 @@ bool valid_partition_id(const std::string& id);
 eprosima::fastdds::dds::DomainParticipant* create_participant(
     const ParticipantOptions& opt, std::string* error,
     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
-// The service's three topics on `p`, their types registered under the IDL names ("c2g::msg::Request", ...).
+// The service's topics on `p`, their types registered under the IDL names ("c2g::msg::Request", ...).
 struct Topics {
   eprosima::fastdds::dds::Topic* request = nullptr;
   eprosima::fastdds::dds::Topic* reply = nullptr;
   eprosima::fastdds::dds::Topic* status = nullptr;
-  bool ok() const { return request && reply && status; }
+  eprosima::fastdds::dds::Topic* hello = nullptr;
+  bool ok() const { return request && reply && status && hello; }
 };
 Topics create_topics(eprosima::fastdds::dds::DomainParticipant* p);
 // Deletes the participant's entities and the participant.

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,23 @@ struct WorkspaceUpload : WorkspaceParams {
   std::string path;
 };
 
+// Timing of a plan's verified path (docs/contract.md, "Timing"); the defaults are the engine's. On the wire a
+// scaling or a sample period of 0 means its default (a peer that leaves the fields zeroed).
+struct TimingParams {
+  bool enabled = false;
+  double velocity_scaling = 1;      // (0, 1] of each joint's max_velocity
+  double acceleration_scaling = 1;  // (0, 1] of each joint's max_acceleration
+  double sample_period = 0.01;      // seconds
+  double path_tolerance = 0.01;     // radians a corner's blend may pass from the corner (0: stop at corners)
+};
+
+// The timed trajectory: one row per sample time t (seconds; radians, rad/s, rad/s^2).
+struct TimedSamples {
+  double duration = 0;
+  std::vector<double> t;
+  std::vector<std::vector<double>> q, qd, qdd;
+};
+
 // The result of planning one goal.
 struct GoalResult {
   WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
@@ -67,6 +85,7 @@ struct GoalResult {
   double length = 0;                            // radians
   bool verified = false, repaired = false;
   std::map<std::string, double> time_ms;  // "total" and phases
+  std::optional<TimedSamples> timed;      // when timing was asked for and the plan is ok
 };
 
 // One server's announcement on the status topic.
@@ -76,6 +95,7 @@ struct ServerStatus {
     uint64_t bytes = 0, hits = 0;
   };
   std::string server_id, version, host;
+  uint32_t protocol = 0;  // the server's protocol version (idl/c2g.idl's PROTOCOL_VERSION)
   uint32_t pid = 0;
   double uptime_s = 0;
   bool accepting = false;  // false while shutting down

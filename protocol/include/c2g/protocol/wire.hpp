@@ -16,6 +16,10 @@ WireStatus from_wire(msg::Status s);
 void put_upload(const WorkspaceUpload& up, msg::Request* req);
 WorkspaceUpload upload_of(msg::Request&& req);
 
+// Timing options of a plan request; a zero scaling or sample period on the wire reads as its default.
+msg::TimingRequest to_wire(const TimingParams& t);
+TimingParams from_wire(const msg::TimingRequest& w);
+
 msg::PlanResult to_wire(const GoalResult& g);
 GoalResult from_wire(const msg::PlanResult& r);
 

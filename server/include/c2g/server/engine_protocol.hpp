@@ -12,6 +12,9 @@ namespace c2g::server {
 WireStatus to_wire_status(Status s);
 Status to_engine_status(WireStatus s);
 
+TimingOptions to_timing_options(const TimingParams& t);
+TimingParams to_timing_params(const TimingOptions& t, bool enabled);
+
 GoalResult to_goal_result(const PlanResult& r);
 PlanResult to_plan_result(const GoalResult& g);
 

@@ -26,14 +26,14 @@ class RobotModel;
 namespace c2g::server {
 
 struct ServiceOptions {
-  std::size_t cache_bytes = 512u << 20;      // bound of everything workspaces cost (workspace_cache.hpp)
-  std::string robots_dir = "models/robots";  // robots a load may name: <robots_dir>/<name>.yaml
-  std::string models_dir = "models";         // learned models: <models_dir>/<robot name>/, attached when present
-  bool allow_paths = false;                  // loads may name a server file under path_roots (path_policy.hpp)
-  std::vector<std::string> path_roots;       // the folders such loads may read from
-  std::string default_planner = "astar";     // for requests that name none
-  double default_timeout_s = 5.0;            // planner budget when the request gives none
-  double max_timeout_s = 60.0;               // bound of a request's time from arrival, all its goals together
+  std::size_t cache_bytes = 512u << 20;           // bound of everything workspaces cost (workspace_cache.hpp)
+  std::string robots_dir = "models/robots";       // robots a load may name: <robots_dir>/<name>.yaml
+  std::string models_dir = "models";              // learned models: <models_dir>/<robot name>/, attached when present
+  bool allow_paths = false;                       // loads may name a server file under path_roots (path_policy.hpp)
+  std::vector<std::string> path_roots;            // the folders such loads may read from
+  std::string default_planner = kDefaultPlanner;  // for requests that name none
+  double default_timeout_s = kDefaultTimeoutS;    // planner budget when the request gives none
+  double max_timeout_s = 60.0;                    // bound of a request's time from arrival, all its goals together
 };
 
 struct LoadOutcome {
@@ -53,6 +53,8 @@ struct GoalsQuery {
   double timeout_s = 0;       // per goal; 0 = default_timeout_s; bounded by max_timeout_s
   bool smooth = true;
   unsigned seed = 1;
+  bool timing = false;  // also time each verified path
+  TimingOptions timing_options;
 };
 
 struct PlanOutcome {
