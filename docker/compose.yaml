@@ -1,4 +1,4 @@
-# c2g server + demo client. Both use host networking so that the loopback-only DDS defaults (docs/design.md section 3)
+# c2g server + demo client. Both use host networking so that the loopback-only DDS defaults (docs/design.md section 5)
 # work unchanged across containers and with the host: traffic stays on this machine (UDP on loopback; shared memory
 # is off by default, see docker/Dockerfile; ipc: host lets C2G_DDS_SHM=1 use it between these containers).
 #   docker compose -f docker/compose.yaml up --build

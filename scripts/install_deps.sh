@@ -10,6 +10,7 @@ BUILD_PACKAGES=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libopenblas0-pthread
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib liburdfdom-dev libassimp-dev
+  iproute2 nftables
 )
 RUNTIME_PACKAGES=(
   libfastrtps2.9 libfastcdr1 libtorch1.13 libfcl0.7 libccd2 liboctomap1.9 libopencv-core406 libopencv-imgproc406

@@ -14,7 +14,7 @@
 # made) is removed at the end, by name or id; C2G_KEEP_IMAGE=1 keeps the images for a faster second run, and
 # C2G_REUSE_IMAGE=1 with C2G_IMAGE naming a kept image skips the build.
 # Environment: C2G_BUILD_DIR (default build), C2G_IMAGE (default localhost/c2g:test-PID), CONTAINERS_CONF (default: one
-# written here: runtime runc, ulimits within this machine's hard limits; docs/design.md section 3).
+# written here: runtime runc, ulimits within this machine's hard limits; docs/design.md section 5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD

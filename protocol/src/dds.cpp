@@ -1,5 +1,6 @@
 #include "c2g/protocol/dds.hpp"
 
+#include <arpa/inet.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/attributes/LibrarySettingsAttributes.h>
@@ -92,22 +93,35 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
     return nullptr;
   }
   if (!use_profile) {
+    Locator_t meta, self;
+    std::vector<Locator_t> peers;
+    auto ipv4 = [&](const std::string& a, const char* what, Locator_t* loc) {
+      in_addr parsed{};
+      if (::inet_pton(AF_INET, a.c_str(), &parsed) != 1) {
+        if (error) *error = std::string(what) + " '" + a + "' is not an IPv4 address";
+        return false;
+      }
+      return IPLocator::setIPv4(*loc, a);
+    };
+    if (!ipv4(opt.listen, "listen address", &meta) || !ipv4(opt.listen, "listen address", &self)) return nullptr;
+    for (const auto& a : opt.peers) {
+      Locator_t p;
+      if (!ipv4(a, "peer address", &p)) return nullptr;
+      peers.push_back(p);
+    }
+    peers.push_back(self);
     auto& builtin = qos.wire_protocol().builtin;
     // Shorter lease than the default 20 s: a killed server leaves the matched sets within a few seconds.
     builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(6, 0);
     builtin.discovery_config.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(1, 0);
-    // Unicast discovery on loopback, no multicast: a non-empty metatraffic unicast list keeps Fast DDS from
-    // adding the multicast discovery locator; port 0 is filled with the well-known port of this participant.
-    Locator_t meta;
-    IPLocator::setIPv4(meta, 127, 0, 0, 1);
+    // Unicast discovery on the listen address, no multicast: a non-empty metatraffic unicast list keeps Fast DDS
+    // from adding the multicast discovery locator; port 0 is filled with the well-known port of this participant.
     meta.port = 0;
     builtin.metatrafficUnicastLocatorList.clear();
     builtin.metatrafficUnicastLocatorList.push_back(meta);
     builtin.metatrafficMulticastLocatorList.clear();
-    Locator_t peer;
-    IPLocator::setIPv4(peer, 127, 0, 0, 1);
     builtin.initialPeersList.clear();
-    builtin.initialPeersList.push_back(peer);
+    for (const auto& p : peers) builtin.initialPeersList.push_back(p);
     // Initial peers cover participant ids 0..15 (maxInitialPeersRange); a participant with a higher id is still
     // found because it announces itself to the lower ids (the servers start first).
     builtin.discovery_config.initial_announcements.count = 5;
@@ -115,7 +129,7 @@ DomainParticipant* create_participant(const ParticipantOptions& opt, std::string
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
     shm->segment_size(opt.shm_segment_bytes);
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    udp->interfaceWhiteList.push_back("127.0.0.1");
+    udp->interfaceWhiteList.push_back(opt.listen);
     udp->sendBufferSize = opt.socket_buffer_bytes;
     udp->receiveBufferSize = opt.socket_buffer_bytes;
     udp->maxInitialPeersRange = 16;

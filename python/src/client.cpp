@@ -70,10 +70,12 @@ std::vector<uint8_t> encode_array(const py::array& a, std::string* kind) {
 class PyClient {
  public:
   PyClient(const py::object& domain, const std::string& server, double connect_timeout, double call_timeout,
-           const std::string& security) {
+           const std::string& security, const std::string& listen, const std::vector<std::string>& peers) {
     ClientOptions o;
     o.dds.domain = domain.is_none() ? -1 : domain.cast<int>();
     o.dds.security_dir = security;
+    o.dds.listen = listen;
+    o.dds.peers = peers;
     o.server_id = server;
     o.request_timeout_s = call_timeout;
     client_ = std::make_unique<Client>(o);
@@ -244,12 +246,15 @@ void bind_client(py::module_& m) {
   py::class_<PyClient>(m, "Client", R"(The c2g planning service over DDS (a running `c2g serve`).
 
 Connects on construction (raises c2g.ConnectError when no server answers within connect_timeout). domain: the DDS
-domain (None = C2G_DOMAIN_ID, else 0); traffic stays on this machine unless a Fast DDS profile says otherwise.
+domain (None = C2G_DOMAIN_ID, else 0); traffic stays on this machine unless listen (this host's IPv4 address on the
+network) and peers (the servers' addresses) or a Fast DDS profile say otherwise.
 Reply-level errors raise c2g.ServiceError (.status, the server's message); no reply in time raises
 c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c2g.Scene.)")
-      .def(py::init<const py::object&, const std::string&, double, double, const std::string&>(), py::kw_only(),
-           py::arg("domain") = py::none(), py::arg("server") = "", py::arg("connect_timeout") = 10.0,
-           py::arg("call_timeout") = 30.0, py::arg("security") = "")
+      .def(py::init<const py::object&, const std::string&, double, double, const std::string&, const std::string&,
+                    const std::vector<std::string>&>(),
+           py::kw_only(), py::arg("domain") = py::none(), py::arg("server") = "", py::arg("connect_timeout") = 10.0,
+           py::arg("call_timeout") = 30.0, py::arg("security") = "", py::arg("listen") = "127.0.0.1",
+           py::arg("peers") = std::vector<std::string>{})
       .def(
           "load_workspace",
           [](PyClient& c, const std::string& robot, const py::object& ws, const std::string& kind, double mpp,

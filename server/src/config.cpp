@@ -63,6 +63,8 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(d, "domain", &cfg->dds.domain, "dds.");
   get(d, "localhost_only", &cfg->dds.localhost_only, "dds.");
   get(d, "profile_file", &cfg->dds.profile_file, "dds.");
+  get(d, "listen", &cfg->dds.listen, "dds.");
+  get(d, "peers", &cfg->dds.peers, "dds.");
   get(d, "shm_segment_bytes", &cfg->dds.shm_segment_bytes, "dds.");
   get(d, "socket_buffer_bytes", &cfg->dds.socket_buffer_bytes, "dds.");
   get(d, "security_dir", &cfg->dds.security_dir, "dds.");
@@ -99,6 +101,9 @@ void ServerFlags::add_to(CLI::App& app) {
                  "Fast DDS XML profile; its default participant replaces the loopback-only set-up");
   app.add_option("--security", v_.dds.security_dir,
                  "DDS Security identity folder (scripts/make_security.sh; default: C2G_SECURITY_DIR, else none)");
+  app.add_option("--listen", v_.dds.listen,
+                 "IPv4 address of the interface to serve on (default 127.0.0.1: this machine only)");
+  app.add_option("--peer", v_.dds.peers, "IPv4 address of another host's participant to discover (repeatable)");
 }
 
 ServerConfig ServerFlags::apply() const {
@@ -123,6 +128,8 @@ ServerConfig ServerFlags::apply() const {
   if (given("--log-level")) cfg.log_level = v_.log_level;
   if (given("--dds-profile")) cfg.dds.profile_file = v_.dds.profile_file;
   if (given("--security")) cfg.dds.security_dir = v_.dds.security_dir;
+  if (given("--listen")) cfg.dds.listen = v_.dds.listen;
+  if (given("--peer")) cfg.dds.peers = v_.dds.peers;
   check_timeouts(cfg);
   if (cfg.allow_paths) {
     if (cfg.path_roots.empty()) throw std::runtime_error("allow_paths is on but no path_roots (--path-root) are given");

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <csignal>
-#include <deque>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -25,9 +24,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <map>
 #include <mutex>
-#include <set>
 #include <thread>
-#include <unordered_map>
 
 #include "c2g/hello/c2g_hello.h"
 #include "c2g/planning/planner.hpp"
@@ -36,6 +33,8 @@
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/planning_service.hpp"
 #include "plan_chunks.hpp"
+#include "reply_cache.hpp"
+#include "reply_router.hpp"
 #include "worker_pool.hpp"
 
 namespace c2g::server {
@@ -50,9 +49,6 @@ using WS = msg::Status;
 
 namespace {
 
-// Per-client reply writers that have matched nobody for this long are deleted (the client left).
-constexpr double kIdleWriterS = 30.0;
-
 // Goals per queued task of a multi-goal plan: small enough that another client's request waits at most a few
 // goals' planning for a worker, large enough to keep the learned planner's batched goal heads (plan_chunks.hpp).
 constexpr std::size_t kGoalsPerTask = 8;
@@ -64,8 +60,6 @@ std::string host_name() {
   ::gethostname(host, sizeof host - 1);
   return host;
 }
-
-std::string prefix_key(const GuidPrefix_t& p) { return std::string(reinterpret_cast<const char*>(p.value), 12); }
 
 msg::Status wire_of(Status s) { return wire::to_wire(to_wire_status(s)); }
 
@@ -91,32 +85,6 @@ const char* kind_name(RequestKind k) {
 
 // One listener object: the request readers' (on_data_available) and the participant's (discovery only).
 struct Server::Impl : public fdds::DomainParticipantListener {
-  // A reply writer (the default partition's, or one client's partition) and the participants whose reply readers
-  // it has matched (by GUID prefix, with a count of readers).
-  struct ReplyWriter : public fdds::DataWriterListener {
-    Impl* impl = nullptr;
-    fdds::Publisher* pub = nullptr;  // own publisher for a client partition, else null
-    fdds::DataWriter* writer = nullptr;
-    std::mutex write_mu;                          // held while writing and while deleting
-    std::map<std::string, int> matched;           // guarded by impl->match_mu
-    Clock::time_point idle_since = Clock::now();  // guarded by impl->match_mu; when `matched` became empty
-    // No `w == writer` test: matching can happen inside create_datawriter(), before `writer` is assigned.
-    void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
-      auto guid = eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle);
-      std::string key = prefix_key(guid.guidPrefix);
-      {
-        std::lock_guard<std::mutex> lk(impl->match_mu);
-        if (s.current_count_change > 0) {
-          ++matched[key];
-        } else if (s.current_count_change < 0 && --matched[key] <= 0) {
-          matched.erase(key);
-          if (matched.empty()) idle_since = Clock::now();
-        }
-      }
-      impl->match_cv.notify_all();
-    }
-  };
-
   ServerConfig cfg;
   std::string id;
   Clock::time_point started = Clock::now();
@@ -131,7 +99,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   fdds::DataReader* routed_reader = nullptr;  // partition c2g.server.<id>
   fdds::DataWriter* status_writer = nullptr;
   fdds::DataWriter* hello_writer = nullptr;  // c2g/hello: our protocol version, for clients of every version
-  ReplyWriter default_replies;               // for clients whose reply reader is in the default partition
+  ReplyRouter replies;                       // the one reply path: owns the reply writers
+  ReplyCache<Reply> answered;                // re-sent requests
 
   WorkerPool plan_pool, load_pool;
   std::atomic<bool> accepting{false};
@@ -140,31 +109,14 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   std::mutex status_mu;
   std::condition_variable status_cv;
 
-  std::mutex match_mu;
-  std::condition_variable match_cv;
-
-  // Reply writers in client partitions (c2g.client.<client_id>), by client id; `wanted` are client ids whose
-  // partitioned reply reader was discovered, for the status thread to create writers for ahead of their requests.
-  // Lock order: writers_mu, then match_mu. No DDS call is made holding wanted_mu (discovery callbacks take it).
-  std::mutex writers_mu;
-  std::map<std::string, std::shared_ptr<ReplyWriter>> client_writers;
-  std::mutex wanted_mu;
-  std::set<std::string> wanted;
-
-  // Requests seen recently, for idempotent answers to re-sent requests.
-  std::mutex recent_mu;
-  std::unordered_map<std::string, std::shared_ptr<Reply>> recent;
-  std::deque<std::string> recent_order;
-  std::set<std::string> in_progress;
-
   std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0}, n_busy{0};
 
   explicit Impl(ServerConfig c)
       : cfg(std::move(c)),
         id(cfg.id.empty() ? host_name() + "-" + std::to_string(::getpid()) : cfg.id),
-        service(cfg, id) {
-    default_replies.impl = this;
-  }
+        service(cfg, id),
+        replies(cfg.match_wait_s),
+        answered(cfg.reply_cache) {}
 
   // ---- DDS callbacks (Fast DDS threads: keep them short, create no entities) ----
 
@@ -172,17 +124,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     if (info.status != eprosima::fastrtps::rtps::ReaderDiscoveryInfo::DISCOVERED_READER) return;
     if (std::string(info.info.topicName().c_str()) != dds::kReplyTopic) return;
-    bool any = false;
     for (const auto& name : info.info.m_qos.m_partition.names()) {
       std::string client;
-      if (dds::client_of_partition(name, &client)) {
-        std::lock_guard<std::mutex> lk(wanted_mu);
-        any = wanted.insert(client).second || any;
-      }
-    }
-    if (any) {
-      { std::lock_guard<std::mutex> lk(status_mu); }  // the status thread is waiting, not between test and wait
-      status_cv.notify_all();
+      if (dds::client_of_partition(name, &client)) replies.want(client);
     }
   }
 
@@ -204,21 +148,18 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   // ---- requests ----
 
   void dispatch(std::shared_ptr<Request> req, GuidPrefix_t prefix) {
-    std::string key = req->client_id() + "#" + std::to_string(req->request_id());
-    {
-      std::lock_guard<std::mutex> lk(recent_mu);
-      if (in_progress.count(key)) {
+    const std::string key = ReplyCache<Reply>::key(req->client_id(), req->request_id());
+    std::shared_ptr<const Reply> kept;
+    switch (answered.begin(key, &kept)) {
+      case ReplyCache<Reply>::Seen::kInProgress:
         ++n_duplicates;  // the answer is on its way
         return;
-      }
-      auto it = recent.find(key);
-      if (it != recent.end()) {
+      case ReplyCache<Reply>::Seen::kAnswered:
         ++n_duplicates;
-        auto rep = it->second;
-        plan_pool.push({[this, rep, prefix] { send(*rep, prefix); }, nullptr}, req->client_id());
+        replies.post(std::move(kept), prefix);
         return;
-      }
-      in_progress.insert(key);
+      case ReplyCache<Reply>::Seen::kNew:
+        break;
     }
     ++n_requests;
     auto t0 = Clock::now();
@@ -262,7 +203,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
                                  lane);
     }
     if (pushed == WorkerPool::Push::kFull) {
-      // Answered at once, from this (listener) thread; not kept in the reply cache, so a resend gets a new chance.
+      // Answered at once (posted to the reply router); not kept, so a resend gets a new chance.
       ++n_busy;
       Reply rep = make_reply(*req);
       rep.status(WS::STATUS_BUSY);
@@ -351,117 +292,10 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       spdlog::debug("{} {}#{}: ok in {:.2f} ms", kind_name(req.kind()), req.client_id(), req.request_id(),
                     rep.server_ms());
     }
-    auto shared = std::make_shared<Reply>(std::move(rep));
-    {
-      std::lock_guard<std::mutex> lk(recent_mu);
-      in_progress.erase(key);
-      // C-map replies are big and cheap to recompute, busy ones must not stick: neither is kept.
-      if (req.kind() != RequestKind::KIND_CMAP && shared->status() != WS::STATUS_BUSY) {
-        recent[key] = shared;
-        recent_order.push_back(key);
-        while (recent_order.size() > cfg.reply_cache) {
-          recent.erase(recent_order.front());
-          recent_order.pop_front();
-        }
-      }
-    }
-    send(*shared, prefix);
-  }
-
-  // ---- replies ----
-
-  // The writer of client `client`'s partition, created on first use (nullptr for a client id that cannot name a
-  // partition, or when creation failed). Worker and status threads only.
-  std::shared_ptr<ReplyWriter> client_writer(const std::string& client) {
-    if (!dds::valid_partition_id(client)) return nullptr;
-    std::lock_guard<std::mutex> lk(writers_mu);
-    auto it = client_writers.find(client);
-    if (it != client_writers.end()) return it->second;
-    auto rw = std::make_shared<ReplyWriter>();
-    rw->impl = this;
-    fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
-    pq.partition().push_back(dds::client_partition(client).c_str());
-    rw->pub = participant->create_publisher(pq);
-    if (rw->pub) rw->writer = rw->pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), rw.get());
-    if (!rw->writer) {
-      spdlog::warn("cannot create the reply writer of client {}", client);
-      if (rw->pub) participant->delete_publisher(rw->pub);
-      return nullptr;
-    }
-    client_writers[client] = rw;
-    return rw;
-  }
-
-  // Never before the asking participant's reply reader has matched: an early reply would be lost. The reply
-  // goes through the writer of the client's partition when that reader is there (the c2g client's), else
-  // through the default partition's writer (clients that use no partitions).
-  void send(const Reply& rep, GuidPrefix_t prefix) {
-    const std::string key = prefix_key(prefix);
-    bool default_partition;
-    {
-      std::lock_guard<std::mutex> lk(match_mu);
-      default_partition = default_replies.matched.count(key) > 0;
-    }
-    // Usually created at discovery already (maintain_writers); here when the request came first.
-    std::shared_ptr<ReplyWriter> own = default_partition ? nullptr : client_writer(rep.client_id());
-    ReplyWriter* w = nullptr;
-    {
-      std::unique_lock<std::mutex> lk(match_mu);
-      auto pick = [&] {
-        if (own && own->matched.count(key)) return own.get();
-        if (default_replies.matched.count(key)) return &default_replies;
-        return static_cast<ReplyWriter*>(nullptr);
-      };
-      match_cv.wait_for(lk, std::chrono::duration<double>(cfg.match_wait_s), [&] {
-        w = pick();
-        return w != nullptr || stopped.load();
-      });
-    }
-    if (w == nullptr) {
-      spdlog::warn("reply {}#{} dropped: the client's reply reader did not match within {} s", rep.client_id(),
-                   rep.request_id(), cfg.match_wait_s);
-      return;
-    }
-    std::lock_guard<std::mutex> lk(w->write_mu);
-    if (w->writer == nullptr || !w->writer->write(const_cast<Reply*>(&rep))) {
-      spdlog::warn("reply {}#{}: write failed", rep.client_id(), rep.request_id());
-    }
-  }
-
-  // Creates the writers of newly discovered client partitions; deletes those that matched nobody for a while.
-  void maintain_writers() {
-    std::set<std::string> todo;
-    {
-      std::lock_guard<std::mutex> lk(wanted_mu);
-      todo.swap(wanted);
-    }
-    for (const auto& c : todo) client_writer(c);
-    std::vector<std::shared_ptr<ReplyWriter>> idle;
-    {
-      std::lock_guard<std::mutex> wl(writers_mu);
-      std::lock_guard<std::mutex> ml(match_mu);
-      for (auto it = client_writers.begin(); it != client_writers.end();) {
-        const auto& rw = it->second;
-        if (rw->matched.empty() &&
-            std::chrono::duration<double>(Clock::now() - rw->idle_since).count() > kIdleWriterS) {
-          idle.push_back(rw);
-          it = client_writers.erase(it);
-        } else {
-          ++it;
-        }
-      }
-    }
-    for (auto& rw : idle) delete_writer(*rw);
-  }
-
-  void delete_writer(ReplyWriter& rw) {
-    std::lock_guard<std::mutex> lk(rw.write_mu);
-    if (rw.pub) {
-      rw.pub->delete_datawriter(rw.writer);
-      participant->delete_publisher(rw.pub);
-    }
-    rw.writer = nullptr;
-    rw.pub = nullptr;
+    auto shared = std::make_shared<const Reply>(std::move(rep));
+    // C-map replies are big and cheap to recompute, busy ones must not stick: neither is kept.
+    answered.finish(key, shared, req.kind() != RequestKind::KIND_CMAP && shared->status() != WS::STATUS_BUSY);
+    replies.post(std::move(shared), prefix);
   }
 
   // ---- status topic ----
@@ -498,18 +332,12 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     std::unique_lock<std::mutex> lk(status_mu);
     while (!stopped) {
       lk.unlock();
-      maintain_writers();
-      if (Clock::now() >= next_status) {
-        auto st = make_status();
-        status_writer->write(&st);
-        next_status = Clock::now() +
-                      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cfg.status_period_s));
-      }
+      auto st = make_status();
+      status_writer->write(&st);
+      next_status = Clock::now() +
+                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cfg.status_period_s));
       lk.lock();
-      status_cv.wait_until(lk, next_status, [&] {
-        std::lock_guard<std::mutex> wl(wanted_mu);
-        return stopped.load() || !wanted.empty();
-      });
+      status_cv.wait_until(lk, next_status, [&] { return stopped.load(); });
     }
   }
 
@@ -532,7 +360,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     load_pool.start(cfg.load_workers, cfg.max_queued_loads);
     status_writer = pub->create_datawriter(topics.status, dds::status_writer_qos());
     hello_writer = pub->create_datawriter(topics.hello, dds::status_writer_qos());
-    default_replies.writer = pub->create_datawriter(topics.reply, dds::rpc_writer_qos(), &default_replies);
+    if (!replies.start(participant, topics.reply, error)) return false;
     // Requests routed to another server are dropped in on_data_available(); no content filter (Fast DDS 2.9 lost
     // fragmented samples with writer-side filtering: docs/service.md).
     accepting = true;
@@ -543,7 +371,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     routed_sub = participant->create_subscriber(sq);
     if (routed_sub) routed_reader = routed_sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
     req_reader = sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
-    if (!status_writer || !hello_writer || !default_replies.writer || !req_reader || !routed_reader) {
+    if (!status_writer || !hello_writer || !req_reader || !routed_reader) {
       *error = "cannot create DDS readers/writers";
       return false;
     }
@@ -566,7 +394,6 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     service.shutdown();
     if (req_reader) req_reader->set_listener(nullptr);  // no new requests
     if (routed_reader) routed_reader->set_listener(nullptr);
-    match_cv.notify_all();
     { std::lock_guard<std::mutex> lk(status_mu); }
     status_cv.notify_all();
     if (status_thread.joinable()) status_thread.join();
@@ -584,14 +411,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       hi.server_id(id);
       hello_writer->dispose(&hi, fdds::HANDLE_NIL);
     }
-    if (default_replies.writer) default_replies.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-    {
-      std::lock_guard<std::mutex> lk(writers_mu);
-      for (auto& [client, rw] : client_writers) {
-        if (rw->writer) rw->writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 200000000));
-      }
-    }
-    dds::delete_participant(participant);  // the writers' listeners (default_replies, client_writers) outlive it
+    // The pools have answered everything queued; what waits for a reader gets half a second more.
+    replies.stop(0.5);
+    dds::delete_participant(participant);  // the router (its writers' listeners) outlives it
     participant = nullptr;
     spdlog::info("c2g server {} stopped ({} requests, {} ok, {} errors, {} of them busy)", id, n_requests.load(),
                  n_ok.load(), n_error.load(), n_busy.load());

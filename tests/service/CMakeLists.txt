@@ -20,7 +20,7 @@ function(c2g_service_test name)
   gtest_discover_tests(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS service DISCOVERY_TIMEOUT 30)
 endfunction()
 
-c2g_service_test(service_unit_test LIBS c2g_server c2g_client)
+c2g_service_test(service_unit_test LIBS c2g_server c2g_client INCLUDE ${PROJECT_SOURCE_DIR}/server/src)
 
 # The planning service called in this process (no DDS): loads, ids, plans, single-flight, shutdown.
 c2g_service_test(planning_service_test LIBS c2g_server c2g_server_process c2g_client)
@@ -46,6 +46,16 @@ c2g_service_test(load_fault_test LIBS c2g_client c2g_server_process TIMEOUT 600)
 
 # DDS Security: identities made by scripts/make_security.sh (openssl), a secured server, clients here.
 c2g_service_test(security_test LIBS c2g_client c2g_server_process)
+
+# The one reply path: a client whose reply reader matches late delays no one else and still gets its reply.
+c2g_service_test(slow_reader_test LIBS c2g_client c2g_protocol c2g_server_process TIMEOUT 180)
+
+# Across a network: test hosts in network namespaces (scripts/netns.sh), `--listen`/`--peer`, 10% UDP loss both ways.
+if(TARGET c2g)
+  add_test(NAME service_network_namespaces COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/network_test.sh
+                                                   ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(service_network_namespaces PROPERTIES TIMEOUT 900 LABELS service SKIP_RETURN_CODE 77)
+endif()
 
 # A malformed request sample (fuzz/corpus/request/regress_bad_bool) is dropped; the server keeps serving.
 c2g_service_test(malformed_sample_test LIBS c2g_client c2g_protocol c2g_server_process TIMEOUT 120)

@@ -13,6 +13,7 @@
 #include "c2g/server/config.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/workspace_cache.hpp"
+#include "reply_cache.hpp"
 
 namespace c2g {
 namespace {
@@ -57,6 +58,31 @@ TEST(WorkspaceCache, OversizedEntryIsKeptAloneAndResizeEvicts) {
   evicted = cache.resize("small", 95);
   EXPECT_EQ(evicted, std::vector<std::string>{"x"});
   EXPECT_EQ(cache.stats().bytes, 95u);
+}
+
+// Re-sent requests: the first is new, a resend while it runs is in progress, a resend after it is answered gets the
+// kept reply; only the last `capacity` kept answers stay, and one not kept (busy, C-map) gets a new chance.
+TEST(ReplyCache, NewInProgressAnsweredAndBounded) {
+  server::ReplyCache<std::string> cache(2);
+  using Seen = server::ReplyCache<std::string>::Seen;
+  std::shared_ptr<const std::string> r;
+  const std::string a = cache.key("alice", 1), b = cache.key("alice", 2), c = cache.key("bob", 1);
+  EXPECT_NE(a, c);
+  EXPECT_EQ(cache.begin(a, &r), Seen::kNew);
+  EXPECT_EQ(cache.begin(a, &r), Seen::kInProgress);
+  cache.finish(a, std::make_shared<const std::string>("reply a"), true);
+  ASSERT_EQ(cache.begin(a, &r), Seen::kAnswered);
+  EXPECT_EQ(*r, "reply a");
+  EXPECT_EQ(cache.begin(b, &r), Seen::kNew);
+  cache.finish(b, std::make_shared<const std::string>("busy"), false);
+  EXPECT_EQ(cache.begin(b, &r), Seen::kNew);  // not kept: planned again
+  cache.finish(b, std::make_shared<const std::string>("reply b"), true);
+  EXPECT_EQ(cache.begin(c, &r), Seen::kNew);
+  cache.finish(c, std::make_shared<const std::string>("reply c"), true);
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.begin(a, &r), Seen::kNew);  // the oldest answer went
+  EXPECT_EQ(cache.begin(c, &r), Seen::kAnswered);
+  EXPECT_EQ(*r, "reply c");
 }
 
 TEST(WireStatus, NamesMatchTheEngine) {

@@ -11,7 +11,7 @@ namespace c2g::tool {
 
 namespace {
 
-// glibc's default malloc thresholds make each small training step page-fault heavily (docs/design.md section 3);
+// glibc's default malloc thresholds make each small training step page-fault heavily (docs/design.md section 5);
 // re-executing with larger thresholds is measured 3x faster per step.
 void ensure_malloc_tunables(char** argv) {
   if (std::getenv("C2G_MALLOC_TUNED")) return;

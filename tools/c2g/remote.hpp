@@ -26,14 +26,20 @@ struct RemoteOptions {
   double connect_timeout_s = 10.0;
   double call_timeout_s = 120.0;
   bool send_path = false;
-  bool require = false;  // --remote: no fallback to the in-process path
+  bool require = false;              // --remote: no fallback to the in-process path
+  std::string listen = "127.0.0.1";  // the interface to use; another address opens the client to that network
+  std::vector<std::string> peers;    // servers' listen addresses on other hosts
+  CLI::Option* timeout_flag = nullptr;
 
   void add(CLI::App* app) {
     app->add_option("--domain", domain, "DDS domain (default: C2G_DOMAIN_ID, else 0)");
     app->add_option("--server", server, "server id (default: chosen by rendezvous hashing)");
     app->add_option("--security", security,
                     "DDS Security identity folder (scripts/make_security.sh; default: C2G_SECURITY_DIR, else none)");
-    app->add_option("--connect-timeout", connect_timeout_s, "seconds to wait for a server")->capture_default_str();
+    timeout_flag =
+        app->add_option("--connect-timeout", connect_timeout_s, "seconds to wait for a server")->capture_default_str();
+    app->add_option("--listen", listen, "IPv4 address of this host's interface to use (default 127.0.0.1)");
+    app->add_option("--peer", peers, "IPv4 address of a server's host (repeatable; with --listen)");
     app->add_option("--call-timeout", call_timeout_s, "seconds to wait for a reply")->capture_default_str();
     app->add_flag("--send-path", send_path, "send the workspace path (read by the server) instead of its bytes");
   }
@@ -48,19 +54,25 @@ struct RemoteOptions {
   }
 
   // nullptr when no server answered and the caller may fall back; throws InputError when --remote was given.
+  // Under --remote without --connect-timeout a server is waited for longer: discovery across a lossy network, or
+  // with DDS Security's handshakes, takes seconds (docs/reliability.md).
+  double wait_s() const {
+    constexpr double kRemoteConnectTimeoutS = 30.0;
+    return require && timeout_flag && timeout_flag->count() == 0 ? kRemoteConnectTimeoutS : connect_timeout_s;
+  }
+
   std::unique_ptr<Client> try_connect() const {
     auto c = client();
-    if (c->connect(connect_timeout_s)) return c;
+    if (c->connect(wait_s())) return c;
     if (require) throw InputError(c->last_error());
-    std::cerr << "note: no c2g server answered within " << connect_timeout_s << " s; running in this process\n";
+    std::cerr << "note: no c2g server answered within " << wait_s() << " s; running in this process\n";
     return nullptr;
   }
 
   // Throws InputError when no server answers.
   std::unique_ptr<Client> connect() const {
     auto c = client();
-    if (!c->connect(connect_timeout_s))
-      throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
+    if (!c->connect(wait_s())) throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
     return c;
   }
 
@@ -69,6 +81,8 @@ struct RemoteOptions {
     ClientOptions o;
     o.dds.domain = domain;
     o.dds.security_dir = security;
+    o.dds.listen = listen;
+    o.dds.peers = peers;
     o.server_id = server;
     o.request_timeout_s = call_timeout_s;
     return std::make_unique<Client>(o);

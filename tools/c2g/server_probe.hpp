@@ -54,7 +54,7 @@ inline std::unique_ptr<Client> find_server(const RemoteOptions& ro, const std::s
   constexpr double kFallbackConnectTimeoutS = 2.0;  // RemoteOptions::add_for_fallback's default
   const bool quick = !ro.require && ro.connect_timeout_s <= kFallbackConnectTimeoutS;
   const char* profile = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
-  const bool loopback_defaults = profile == nullptr || *profile == '\0';
+  const bool loopback_defaults = (profile == nullptr || *profile == '\0') && ro.peers.empty();
   int domain = 0;
   try {
     domain = dds::resolve_domain(ro.domain);

@@ -3,6 +3,7 @@
 // dds.hpp creates participants from them.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace c2g {
 namespace dds {
@@ -14,6 +15,11 @@ struct ParticipantOptions {
   // FASTRTPS_DEFAULT_PROFILES_FILE: the profile's default participant then applies unchanged.
   bool localhost_only = true;
   std::string profile_file;
+  // Without a profile: UDP on this one IPv4 address only, unicast discovery with initial peers at `peers` (other
+  // hosts' listen addresses) and at `listen` itself; never multicast. The default keeps every packet on loopback;
+  // another address opens the service to that interface's network (docs/service.md, "Running it on a network").
+  std::string listen = "127.0.0.1";
+  std::vector<std::string> peers;
   uint32_t shm_segment_bytes = 32u << 20;  // the default 512 kB made a 2 MB sample take 54 ms
   // Fast DDS shared memory beside loopback UDP (C2G_DDS_SHM=1/0 overrides). Off by default: Fast DDS 2.9.1 never
   // notices a peer SIGKILLed while processing a shared-memory message, so its live peers write to its dead port for

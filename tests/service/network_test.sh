@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# The service across a network, without writing Fast DDS XML: test hosts made by scripts/netns.sh (network
+# namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
+# calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables). Every call
+# is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
+# namespaces or nftables cannot be used.
+#   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
+set -euo pipefail
+BIN=${1:?BIN_DIR}
+SRC=${2:?SOURCE_DIR}
+CALLS=${3:-10}
+NAME="c2g$$"
+NETNS=(bash "$SRC/scripts/netns.sh")
+WORK=$(mktemp -d /tmp/c2g-network-test-XXXXXX)
+SERVER_PID=""
+
+cleanup() {
+  stop_server
+  "${NETNS[@]}" down "$NAME" || true
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
+
+rc=0
+"${NETNS[@]}" up "$NAME" 2 || rc=$?
+if ((rc == 77)); then exit 77; fi
+((rc == 0)) || { echo "network_test: netns.sh up failed ($rc)"; exit 1; }
+A=$("${NETNS[@]}" addr 1)
+B=$("${NETNS[@]}" addr 2)
+
+/usr/bin/python3 - "$WORK/free.pgm" << 'EOF'
+import sys
+with open(sys.argv[1], "wb") as f:
+    f.write(b"P5\n256 256\n255\n" + bytes([255]) * (256 * 256))
+EOF
+
+# A server on host 1; "$1" = its DDS Security folder ("" = none).
+start_server() {
+  local sec=()
+  [[ -n $1 ]] && sec=(--security "$1")
+  ip netns exec "$NAME-h1" "$BIN/c2g-server" --id net-a --domain 7 --listen "$A" --peer "$B" "${sec[@]}" \
+    --robots-dir "$SRC/models/robots" --models-dir "$SRC/models" --status-period 0.5 > "$WORK/server.log" 2>&1 &
+  SERVER_PID=$!
+}
+stop_server() {  # SIGTERM, then at most 10 s for it to stop by itself
+  [[ -n $SERVER_PID ]] || return 0
+  kill "$SERVER_PID" 2> /dev/null || true
+  for _ in $(seq 1 100); do
+    kill -0 "$SERVER_PID" 2> /dev/null || break
+    sleep 0.1
+  done
+  SERVER_PID=""
+}
+CLIENT_SEC=()
+
+# One fresh CLI call from host 2: prints "ok MS" or "fail: REASON".
+call() {
+  local t0 t1 out
+  t0=$(date +%s%N)
+  if out=$(timeout 60 ip netns exec "$NAME-h2" "$BIN/c2g" plan --remote --domain 7 --listen "$B" --peer "$A" "${CLIENT_SEC[@]}" \
+    --robot planar2 --workspace "$WORK/free.pgm" --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json 2>&1); then
+    t1=$(date +%s%N)
+    if grep -q '"status":"ok"' <<< "$out"; then
+      echo "ok $(((t1 - t0) / 1000000))"
+      return
+    fi
+  fi
+  echo "fail: $(tail -c 300 <<< "$out" | tr '\n' ' ')"
+}
+
+run_calls() {  # label
+  local ok=0 ms=()
+  for i in $(seq 1 "$CALLS"); do
+    r=$(call)
+    if [[ $r == ok* ]]; then
+      ok=$((ok + 1))
+      ms+=("${r#ok }")
+    else
+      echo "network_test: $1 call $i: $r"
+    fi
+  done
+  local median="-"
+  if ((${#ms[@]})); then median=$(printf '%s\n' "${ms[@]}" | sort -n | sed -n "$(((${#ms[@]} + 1) / 2))p"); fi
+  echo "network_test: $1: $ok of $CALLS fresh CLI calls ok, median $median ms per call (discovery included)"
+  ((ok == CALLS))
+}
+
+failed=0
+loss() {  # PERCENT on both hosts; 77 without nftables
+  local rc=0
+  "${NETNS[@]}" loss "$NAME" 1 "$1" || rc=$?
+  ((rc == 0)) && { "${NETNS[@]}" loss "$NAME" 2 "$1" || rc=$?; }
+  return $rc
+}
+
+start_server ""
+run_calls "no loss" || failed=1
+kill -0 "$SERVER_PID" 2> /dev/null || { echo "network_test: the server died"; cat "$WORK/server.log"; exit 1; }
+# The server's sockets are on its listen address only.
+bad=$(ip netns exec "$NAME-h1" ss -H -ulnp | grep "pid=$SERVER_PID," | awk '{print $4}' | grep -v "^$A:" || true)
+if [[ -n $bad ]]; then
+  echo "network_test: server sockets outside $A: $bad"
+  failed=1
+fi
+
+have_nft=1
+rc=0
+loss 10 || rc=$?
+if ((rc == 77)); then
+  have_nft=0
+  echo "network_test: no nftables here: the loss parts are skipped"
+elif ((rc != 0)); then
+  echo "network_test: netns.sh loss failed ($rc)"
+  exit 1
+else
+  run_calls "10% UDP loss both ways" || failed=1
+  loss 0
+fi
+
+# The same with DDS Security (keys made here by scripts/make_security.sh).
+bash "$SRC/scripts/make_security.sh" "$WORK/keys" server:net-a client:alice > /dev/null
+stop_server
+start_server "$WORK/keys/net-a"
+CLIENT_SEC=(--security "$WORK/keys/alice")
+run_calls "secured, no loss" || failed=1
+if ((have_nft)); then
+  loss 10
+  run_calls "secured, 10% UDP loss both ways" || failed=1
+  loss 0
+fi
+if ((failed)); then
+  echo "--- server log"
+  tail -n 30 "$WORK/server.log"
+  exit 1
+fi
+echo "network_test: passed"
