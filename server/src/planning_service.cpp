@@ -15,6 +15,7 @@
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/protocol/content_hash.hpp"
+#include "c2g/robot/robot_files.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/path_policy.hpp"
@@ -67,8 +68,19 @@ struct PlanningService::Loaded {
   std::shared_ptr<CachedWorkspace> entry;
 };
 
+namespace {
+ServiceOptions with_shipped_folders(ServiceOptions opt) {
+  if (!opt.robots_dir.empty() && !opt.models_dir.empty()) return opt;
+  const std::vector<std::string> path = models_search_path();
+  const std::string shipped = path.empty() ? "models" : path.front();
+  if (opt.robots_dir.empty()) opt.robots_dir = shipped + "/robots";
+  if (opt.models_dir.empty()) opt.models_dir = shipped;
+  return opt;
+}
+}  // namespace
+
 PlanningService::PlanningService(ServiceOptions opt, std::string name)
-    : opt_(std::move(opt)),
+    : opt_(with_shipped_folders(std::move(opt))),
       name_(std::move(name)),
       cache_(opt_.cache_bytes),
       tables_(std::make_shared<CMapTables>(opt_.cache_bytes / 2)) {}

@@ -6,8 +6,8 @@
 # namespaces or nftables cannot be used.
 #   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
 set -euo pipefail
-BIN=${1:?BIN_DIR}
-SRC=${2:?SOURCE_DIR}
+BIN=$(cd "${1:?BIN_DIR}" && pwd)
+SRC=$(cd "${2:?SOURCE_DIR}" && pwd)
 CALLS=${3:-10}
 NAME="c2g$$"
 NETNS=(bash "$SRC/scripts/netns.sh")
@@ -38,8 +38,9 @@ EOF
 start_server() {
   local sec=()
   [[ -n $1 ]] && sec=(--security "$1")
-  ip netns exec "$NAME-h1" "$BIN/c2g-server" --id net-a --domain 7 --listen "$A" --peer "$B" "${sec[@]}" \
-    --robots-dir "$SRC/models/robots" --models-dir "$SRC/models" --status-period 0.5 > "$WORK/server.log" 2>&1 &
+  # From a folder without robots or models: the server finds the shipped ones beside its binary.
+  (cd "$WORK" && exec ip netns exec "$NAME-h1" "$BIN/c2g-server" --id net-a --domain 7 --listen "$A" --peer "$B" \
+    "${sec[@]}" --status-period 0.5 > "$WORK/server.log" 2>&1) &
   SERVER_PID=$!
 }
 stop_server() {  # SIGTERM, then at most 10 s for it to stop by itself
@@ -96,6 +97,11 @@ loss() {  # PERCENT on both hosts; 77 without nftables
 start_server ""
 run_calls "no loss" || failed=1
 kill -0 "$SERVER_PID" 2> /dev/null || { echo "network_test: the server died"; cat "$WORK/server.log"; exit 1; }
+robots=$(timeout 60 ip netns exec "$NAME-h2" "$BIN/c2g" status --domain 7 --listen "$B" --peer "$A" --timeout 20 --json 2>&1 || true)
+if ! grep -q '"planar2"' <<< "$robots"; then
+  echo "network_test: the server started in $WORK lists no shipped planar2: $robots"
+  failed=1
+fi
 # The server's sockets are on its listen address only.
 bad=$(ip netns exec "$NAME-h1" ss -H -ulnp | grep "pid=$SERVER_PID," | awk '{print $4}' | grep -v "^$A:" || true)
 if [[ -n $bad ]]; then

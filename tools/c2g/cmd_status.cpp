@@ -18,6 +18,8 @@ struct StatusOptions {
   int domain = -1;
   std::string server;
   std::string security;
+  std::string listen = "127.0.0.1";
+  std::vector<std::string> peers;
   double timeout_s = 5.0;
   bool json = false;
 };
@@ -49,6 +51,8 @@ int run_status(const StatusOptions& o) {
   ClientOptions co;
   co.dds.domain = o.domain;
   co.dds.security_dir = o.security;
+  co.dds.listen = o.listen;
+  co.dds.peers = o.peers;
   co.server_id = o.server;
   Client client(co);
   const bool answered = client.connect(o.timeout_s);
@@ -93,6 +97,8 @@ void register_status(CLI::App& app, Registry& reg) {
   cmd->add_option("--server", o->server, "only this server id (default: any server of the domain)");
   cmd->add_option("--security", o->security,
                   "DDS Security identity folder (scripts/make_security.sh; default: C2G_SECURITY_DIR, else none)");
+  cmd->add_option("--listen", o->listen, "IPv4 address of this host's interface to use (default 127.0.0.1)");
+  cmd->add_option("--peer", o->peers, "IPv4 address of a server's host (repeatable; with --listen)");
   cmd->add_option("--timeout", o->timeout_s, "seconds to wait for a server's status")->capture_default_str();
   cmd->add_flag("--json", o->json, "print {ok, servers: [...]} as JSON");
   reg.push_back({cmd, [o] { return run_status(*o); }});

@@ -26,10 +26,12 @@ class RobotModel;
 namespace c2g::server {
 
 struct ServiceOptions {
-  std::size_t cache_bytes = 512u << 20;           // bound of everything workspaces cost (workspace_cache.hpp)
-  std::string robots_dir = "models/robots";       // robots a load may name: <robots_dir>/<name>.yaml
-  std::string models_dir = "models";              // learned models: <models_dir>/<robot name>/, attached when present
-  bool allow_paths = false;                       // loads may name a server file under path_roots (path_policy.hpp)
+  std::size_t cache_bytes = 512u << 20;  // bound of everything workspaces cost (workspace_cache.hpp)
+  // "" = the shipped folders, found by the rule every command uses (robot_files.hpp: $C2G_MODELS_DIR, else beside
+  // the binary), so that a server started from any folder has the shipped robots and models.
+  std::string robots_dir;    // robots a load may name: <robots_dir>/<name>.yaml ("" = <shipped>/robots)
+  std::string models_dir;    // learned models: <models_dir>/<robot name>/, attached when present ("" = <shipped>)
+  bool allow_paths = false;  // loads may name a server file under path_roots (path_policy.hpp)
   std::vector<std::string> path_roots;            // the folders such loads may read from
   std::string default_planner = kDefaultPlanner;  // for requests that name none
   double default_timeout_s = kDefaultTimeoutS;    // planner budget when the request gives none
