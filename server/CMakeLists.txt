@@ -1,10 +1,12 @@
 # c2g_server: the planning service on top of the engine (planning_service: DDS-free request handling, workspace
-# registry and cache) and its DDS adapter (server.cpp: entities, dispatch, status topic; reply_cache.hpp:
-# de-duplication; reply_router.cpp: the one reply path, which owns the reply writers).
+# registry and cache) and its DDS adapter: server.cpp (entities, dispatch, life cycle), request_mapping.cpp (requests
+# <-> the service, plain functions), reply_cache.hpp (re-sent requests), reply_router.cpp (the one reply path, which
+# owns the reply writers), status_publisher.cpp (status and hello topics).
 find_package(CLI11 REQUIRED)
 
-add_library(c2g_server STATIC src/server.cpp src/reply_router.cpp src/config.cpp src/workspace_cache.cpp
-                              src/planning_service.cpp src/engine_protocol.cpp src/path_policy.cpp)
+add_library(c2g_server STATIC src/server.cpp src/reply_router.cpp src/request_mapping.cpp src/status_publisher.cpp
+                              src/run_server.cpp src/config.cpp src/workspace_cache.cpp src/planning_service.cpp src/engine_protocol.cpp
+                              src/path_policy.cpp)
 target_include_directories(c2g_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(c2g_server PUBLIC c2g_engine c2g_protocol CLI11::CLI11 yaml-cpp spdlog::spdlog)
 target_compile_definitions(c2g_server PRIVATE C2G_VERSION_STRING="${PROJECT_VERSION}")

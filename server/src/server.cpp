@@ -1,6 +1,7 @@
-// The DDS adapter of the planning service: entities, request de-duplication, reply routing (a reply goes only to
-// the asking client's reply reader), the status topic and the worker pools. Request handling itself is the
-// PlanningService's (planning_service.hpp): this file converts and routes.
+// The DDS adapter of the planning service: its entities and life cycle, and dispatch of each request to the worker
+// pools (listener threads only take and queue; docs/design.md, "Threads"). Handling is the PlanningService's
+// (request_mapping.cpp maps requests to it), replies go through the reply router, re-sent requests are answered
+// from the reply cache, and the status publisher announces the server.
 #include "c2g/server/server.hpp"
 
 #include <fastdds/rtps/common/InstanceHandle.h>
@@ -8,12 +9,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <condition_variable>
-#include <csignal>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -22,11 +19,9 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
-#include <map>
 #include <mutex>
 #include <thread>
 
-#include "c2g/hello/c2g_hello.h"
 #include "c2g/planning/planner.hpp"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
@@ -35,6 +30,8 @@
 #include "plan_chunks.hpp"
 #include "reply_cache.hpp"
 #include "reply_router.hpp"
+#include "request_mapping.hpp"
+#include "status_publisher.hpp"
 #include "worker_pool.hpp"
 
 namespace c2g::server {
@@ -61,26 +58,6 @@ std::string host_name() {
   return host;
 }
 
-msg::Status wire_of(Status s) { return wire::to_wire(to_wire_status(s)); }
-
-Config to_config(const std::vector<double>& v) {
-  return Eigen::Map<const Config>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
-const char* kind_name(RequestKind k) {
-  switch (k) {
-    case RequestKind::KIND_LOAD_WORKSPACE:
-      return "load";
-    case RequestKind::KIND_PLAN:
-      return "plan";
-    case RequestKind::KIND_CMAP:
-      return "cmap";
-    case RequestKind::KIND_DROP_WORKSPACE:
-      return "drop";
-  }
-  return "?";
-}
-
 }  // namespace
 
 // One listener object: the request readers' (on_data_available) and the participant's (discovery only).
@@ -97,17 +74,13 @@ struct Server::Impl : public fdds::DomainParticipantListener {
   fdds::DataReader* req_reader = nullptr;  // default partition
   fdds::Subscriber* routed_sub = nullptr;
   fdds::DataReader* routed_reader = nullptr;  // partition c2g.server.<id>
-  fdds::DataWriter* status_writer = nullptr;
-  fdds::DataWriter* hello_writer = nullptr;  // c2g/hello: our protocol version, for clients of every version
-  ReplyRouter replies;                       // the one reply path: owns the reply writers
-  ReplyCache<Reply> answered;                // re-sent requests
+  StatusPublisher status;                     // c2g/v<N>/status and c2g/hello
+  ReplyRouter replies;                        // the one reply path: owns the reply writers
+  ReplyCache<Reply> answered;                 // re-sent requests
 
   WorkerPool plan_pool, load_pool;
   std::atomic<bool> accepting{false};
   std::atomic<bool> stopped{false};
-  std::thread status_thread;
-  std::mutex status_mu;
-  std::condition_variable status_cv;
 
   std::atomic<uint64_t> n_requests{0}, n_ok{0}, n_error{0}, n_duplicates{0}, n_foreign{0}, n_busy{0};
 
@@ -115,6 +88,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       : cfg(std::move(c)),
         id(cfg.id.empty() ? host_name() + "-" + std::to_string(::getpid()) : cfg.id),
         service(cfg, id),
+        status(cfg.status_period_s, [this] { return make_status(); }),
         replies(cfg.match_wait_s),
         answered(cfg.reply_cache) {}
 
@@ -192,7 +166,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       pushed = pool.push_bounded({[this, req, prefix, key, t0] {
                                     Reply rep = make_reply(*req);
                                     try {
-                                      handle(*req, &rep);
+                                      handle(service, *req, &rep);
                                     } catch (const std::exception& e) {
                                       rep.status(WS::STATUS_INTERNAL_ERROR);
                                       rep.message(std::string("internal error: ") + e.what());
@@ -213,72 +187,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     }
   }
 
-  static GoalsQuery query_of(const Request& req) {
-    GoalsQuery q;
-    q.workspace_id = req.workspace_id();
-    q.start = to_config(req.start().v());
-    for (const auto& g : req.goals()) q.goals.push_back(to_config(g.v()));
-    q.planner = req.planner();
-    q.timeout_s = req.timeout_s();
-    q.smooth = req.smooth();
-    q.seed = req.seed();
-    const TimingParams t = wire::from_wire(req.timing());
-    q.timing = t.enabled;
-    q.timing_options = to_timing_options(t);
-    return q;
-  }
-
-  static void fill_plan(const PlanOutcome& o, Reply* rep) {
-    rep->status(wire_of(o.status));
-    rep->message(o.message);
-    rep->cache_hit(o.cache_hit);
-    for (const auto& r : o.results) rep->results().push_back(wire::to_wire(to_goal_result(r)));
-  }
-
-  Reply make_reply(const Request& req) {
-    Reply rep;
-    rep.client_id(req.client_id());
-    rep.request_id(req.request_id());
-    rep.server_id(id);
-    rep.kind(req.kind());
-    rep.workspace_id(req.workspace_id());
-    return rep;
-  }
-
-  void handle(Request& req, Reply* rep) {
-    switch (req.kind()) {
-      case RequestKind::KIND_LOAD_WORKSPACE: {
-        const LoadOutcome o = service.load(wire::upload_of(std::move(req)));
-        rep->status(wire_of(o.status));
-        rep->message(o.message);
-        rep->workspace_id(o.workspace_id);
-        rep->cache_hit(o.cache_hit);
-        rep->load_ms(o.load_ms);
-        return;
-      }
-      case RequestKind::KIND_PLAN:  // queued in chunks by dispatch(); here for completeness
-        fill_plan(service.plan(query_of(req)), rep);
-        return;
-      case RequestKind::KIND_CMAP: {
-        const CMapOutcome o = service.cmap(req.workspace_id());
-        rep->status(wire_of(o.status));
-        rep->message(o.message);
-        rep->cache_hit(o.status == Status::kOk);
-        rep->cmap_shape(std::vector<int32_t>(o.cmap.n.begin(), o.cmap.n.end()));
-        rep->cmap_cells(o.cmap.cells);
-        for (const auto& l : o.cmap.limits) {
-          rep->cmap_min().push_back(l.min);
-          rep->cmap_max().push_back(l.max);
-        }
-        return;
-      }
-      case RequestKind::KIND_DROP_WORKSPACE:
-        rep->status(wire_of(service.drop(req.workspace_id())));
-        return;
-    }
-    rep->status(WS::STATUS_BAD_REQUEST);
-    rep->message("unknown request kind");
-  }
+  Reply make_reply(const Request& req) const { return reply_to(req, id); }
 
   void finish(const std::string& key, const Request& req, Reply rep, GuidPrefix_t prefix, Clock::time_point t0) {
     rep.server_ms(ms_since(t0));
@@ -327,20 +236,6 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     return wire::to_wire(st);
   }
 
-  void status_loop() {
-    auto next_status = Clock::now();
-    std::unique_lock<std::mutex> lk(status_mu);
-    while (!stopped) {
-      lk.unlock();
-      auto st = make_status();
-      status_writer->write(&st);
-      next_status = Clock::now() +
-                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cfg.status_period_s));
-      lk.lock();
-      status_cv.wait_until(lk, next_status, [&] { return stopped.load(); });
-    }
-  }
-
   // ---- life cycle ----
 
   bool start(std::string* error) {
@@ -358,8 +253,6 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     int n = cfg.workers > 0 ? cfg.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
     plan_pool.start(n, cfg.max_queued_plans);
     load_pool.start(cfg.load_workers, cfg.max_queued_loads);
-    status_writer = pub->create_datawriter(topics.status, dds::status_writer_qos());
-    hello_writer = pub->create_datawriter(topics.hello, dds::status_writer_qos());
     if (!replies.start(participant, topics.reply, error)) return false;
     // Requests routed to another server are dropped in on_data_available(); no content filter (Fast DDS 2.9 lost
     // fragmented samples with writer-side filtering: docs/service.md).
@@ -371,16 +264,11 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     routed_sub = participant->create_subscriber(sq);
     if (routed_sub) routed_reader = routed_sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
     req_reader = sub->create_datareader(topics.request, dds::rpc_reader_qos(), this);
-    if (!status_writer || !hello_writer || !req_reader || !routed_reader) {
-      *error = "cannot create DDS readers/writers";
+    if (!req_reader || !routed_reader) {
+      *error = "cannot create DDS readers";
       return false;
     }
-    hello::Hello hi;
-    hi.server_id(id);
-    hi.protocol(dds::kProtocolVersion);
-    hi.version(C2G_VERSION_STRING);
-    hello_writer->write(&hi);  // transient local: every later reader gets it
-    status_thread = std::thread([this] { status_loop(); });
+    if (!status.start(pub, topics, id, error)) return false;
     spdlog::info("c2g server {} on DDS domain {}: {} planning + {} load workers, cache {} MB, robots [{}]", id,
                  dds::resolve_domain(cfg.dds.domain), n, cfg.load_workers, cfg.cache_bytes >> 20, service.robot_list());
     return true;
@@ -394,23 +282,9 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     service.shutdown();
     if (req_reader) req_reader->set_listener(nullptr);  // no new requests
     if (routed_reader) routed_reader->set_listener(nullptr);
-    { std::lock_guard<std::mutex> lk(status_mu); }
-    status_cv.notify_all();
-    if (status_thread.joinable()) status_thread.join();
     load_pool.stop();
     plan_pool.stop();
-    if (status_writer) {
-      auto st = make_status();  // accepting = false: clients stop routing here
-      status_writer->write(&st);
-      status_writer->dispose(&st, fdds::HANDLE_NIL);
-      // Give reliable delivery of the goodbye a moment.
-      status_writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 300000000));
-    }
-    if (hello_writer) {
-      hello::Hello hi;
-      hi.server_id(id);
-      hello_writer->dispose(&hi, fdds::HANDLE_NIL);
-    }
+    status.stop();  // the goodbye (accepting = false): clients stop routing here
     // The pools have answered everything queued; what waits for a reader gets half a second more.
     replies.stop(0.5);
     dds::delete_participant(participant);  // the router (its writers' listeners) outlives it
@@ -425,29 +299,5 @@ Server::~Server() { stop(); }
 bool Server::start(std::string* error) { return impl_->start(error); }
 void Server::stop() { impl_->stop(); }
 const std::string& Server::id() const { return impl_->id; }
-
-namespace {
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal = sig; }
-}  // namespace
-
-int run_server(const ServerConfig& cfg) {
-  spdlog::set_level(spdlog::level::from_str(cfg.log_level));
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  Server server(cfg);
-  std::string error;
-  if (!server.start(&error)) {
-    spdlog::error("cannot start the server: {}", error);
-    return 1;
-  }
-  while (g_signal == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  spdlog::info("signal {}: shutting down", g_signal.load());
-  server.stop();
-  return 0;
-}
 
 }  // namespace c2g::server
