@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The service across a network, without writing Fast DDS XML: test hosts made by scripts/netns.sh (network
 # namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
-# calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables). Every call
-# is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
-# namespaces or nftables cannot be used.
+# calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables), plain and
+# with DDS Security, and a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py).
+# Every call is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
+# namespaces cannot be made; the fault parts are skipped without nftables.
 #   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
 set -euo pipefail
 BIN=$(cd "${1:?BIN_DIR}" && pwd)
@@ -133,6 +134,25 @@ if ((have_nft)); then
   loss 10
   run_calls "secured, 10% UDP loss both ways" || failed=1
   loss 0
+fi
+# A 5 s partition of the client's host, healed, under a long-lived secured Python client planning at 4 Hz.
+if ((have_nft)) && [[ -d $BIN/../python/c2g ]]; then
+  (
+    sleep 2.5
+    "${NETNS[@]}" partition "$NAME" 2 on
+    sleep 5
+    "${NETNS[@]}" partition "$NAME" 2 off
+    date +%s.%N > "$WORK/healed"
+  ) &
+  toggler=$!
+  summary=$(timeout 300 ip netns exec "$NAME-h2" env PYTHONPATH="$BIN/../python" /usr/bin/python3 \
+    "$SRC/tests/service/partition_client.py" 7 "$B" "$A" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/healed" 40 2>&1 |
+    tail -n 1 || true)
+  wait "$toggler" || true
+  "${NETNS[@]}" partition "$NAME" 2 off
+  echo "network_test: secured, 5 s partition of the client's host, then healed: $summary"
+  /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["answers"] == r["calls"] and r["crossed"] == 0 else 1)' \
+    "$summary" 2> /dev/null || failed=1
 fi
 if ((failed)); then
   echo "--- server log"
