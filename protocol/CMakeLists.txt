@@ -7,31 +7,26 @@ find_package(fastrtps REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# -replace: otherwise fastddsgen silently keeps stale files; no -typeobject: other vendors reject Fast DDS's type
-# information.
+# The C++ types of one IDL file STEM (idl/STEM.idl) into include/c2g/SUBDIR/ of the build tree. -replace: otherwise
+# fastddsgen silently keeps stale files; no -typeobject: other vendors reject Fast DDS's type information.
+function(c2g_idl stem subdir)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/${subdir})
+  set(idl ${PROJECT_SOURCE_DIR}/idl/${stem}.idl)
+  add_custom_command(
+    OUTPUT ${out}/${stem}.cxx ${out}/${stem}.h ${out}/${stem}PubSubTypes.cxx ${out}/${stem}PubSubTypes.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${out}
+    COMMAND ${FASTDDSGEN} -replace -d ${out} ${idl}
+    DEPENDS ${idl}
+    COMMENT "fastddsgen ${stem}.idl"
+    VERBATIM)
+endfunction()
 set(C2G_IDL ${PROJECT_SOURCE_DIR}/idl/c2g.idl)
 set(C2G_IDL_OUT ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/msg)
-set(C2G_IDL_GENERATED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2g.h ${C2G_IDL_OUT}/c2gPubSubTypes.cxx
-                      ${C2G_IDL_OUT}/c2gPubSubTypes.h)
-add_custom_command(
-  OUTPUT ${C2G_IDL_GENERATED}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${C2G_IDL_OUT}
-  COMMAND ${FASTDDSGEN} -replace -d ${C2G_IDL_OUT} ${C2G_IDL}
-  DEPENDS ${C2G_IDL}
-  COMMENT "fastddsgen c2g.idl"
-  VERBATIM)
+c2g_idl(c2g msg)
 # The version-free hello topic's type (never changes).
 set(C2G_HELLO_IDL ${PROJECT_SOURCE_DIR}/idl/c2g_hello.idl)
 set(C2G_HELLO_OUT ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/hello)
-set(C2G_HELLO_GENERATED ${C2G_HELLO_OUT}/c2g_hello.cxx ${C2G_HELLO_OUT}/c2g_hello.h
-                        ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.h)
-add_custom_command(
-  OUTPUT ${C2G_HELLO_GENERATED}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${C2G_HELLO_OUT}
-  COMMAND ${FASTDDSGEN} -replace -d ${C2G_HELLO_OUT} ${C2G_HELLO_IDL}
-  DEPENDS ${C2G_HELLO_IDL}
-  COMMENT "fastddsgen c2g_hello.idl"
-  VERBATIM)
+c2g_idl(c2g_hello hello)
 
 add_library(c2g_protocol SHARED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2gPubSubTypes.cxx ${C2G_HELLO_OUT}/c2g_hello.cxx
                                 ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx src/types.cpp src/wire.cpp

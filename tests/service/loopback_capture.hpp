@@ -36,16 +36,16 @@ class LoopbackCapture {
     // this one cannot fill its buffer: a dropped packet could have held the needle, so drops fail the capture.
     const unsigned lo_port = 7400u + 250u * static_cast<unsigned>(domain_), hi_port = lo_port + 249u;
     sock_filter code[] = {
-        {BPF_LD | BPF_H | BPF_ABS, 0, 0, 12},          // ethertype
-        {BPF_JMP | BPF_JEQ | BPF_K, 0, 7, 0x0800},     // IPv4, else drop
-        {BPF_LD | BPF_B | BPF_ABS, 0, 0, 23},          // IP protocol
-        {BPF_JMP | BPF_JEQ | BPF_K, 0, 5, 17},         // UDP, else drop
-        {BPF_LDX | BPF_B | BPF_MSH, 0, 0, 14},         // X = IP header length
-        {BPF_LD | BPF_H | BPF_IND, 0, 0, 14 + 2},      // UDP destination port
-        {BPF_JMP | BPF_JGE | BPF_K, 0, 2, lo_port},    // below the domain: drop
-        {BPF_JMP | BPF_JGT | BPF_K, 1, 0, hi_port},    // above the domain: drop
-        {BPF_RET | BPF_K, 0, 0, 0x40000},              // keep the whole packet
-        {BPF_RET | BPF_K, 0, 0, 0},                    // drop
+        {BPF_LD | BPF_H | BPF_ABS, 0, 0, 12},        // ethertype
+        {BPF_JMP | BPF_JEQ | BPF_K, 0, 7, 0x0800},   // IPv4, else drop
+        {BPF_LD | BPF_B | BPF_ABS, 0, 0, 23},        // IP protocol
+        {BPF_JMP | BPF_JEQ | BPF_K, 0, 5, 17},       // UDP, else drop
+        {BPF_LDX | BPF_B | BPF_MSH, 0, 0, 14},       // X = IP header length
+        {BPF_LD | BPF_H | BPF_IND, 0, 0, 14 + 2},    // UDP destination port
+        {BPF_JMP | BPF_JGE | BPF_K, 0, 2, lo_port},  // below the domain: drop
+        {BPF_JMP | BPF_JGT | BPF_K, 1, 0, hi_port},  // above the domain: drop
+        {BPF_RET | BPF_K, 0, 0, 0x40000},            // keep the whole packet
+        {BPF_RET | BPF_K, 0, 0, 0},                  // drop
     };
     sock_fprog prog{static_cast<unsigned short>(sizeof code / sizeof code[0]), code};
     if (::setsockopt(fd_, SOL_SOCKET, SO_ATTACH_FILTER, &prog, sizeof prog) != 0) {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "c2g/protocol/dds.hpp"
+#include "raw_participant.hpp"
 #include "service_test_util.hpp"
 
 namespace c2g::test {
@@ -72,12 +73,8 @@ TEST(MalformedSample, DroppedAndTheServerKeepsServing) {
   ASSERT_TRUE(client.connect(20.0)) << client.last_error() << "\nserver log:\n" << server.log();
   ASSERT_EQ(client.load_workspace(small_upload(1)).status, WireStatus::STATUS_OK);
 
-  dds::ParticipantOptions po;
-  po.domain = test_domain();
-  po.name = "c2g-malformed";
-  po.intraprocess = false;
   std::string error;
-  fdds::DomainParticipant* p = dds::create_participant(po, &error);
+  fdds::DomainParticipant* p = raw_participant("c2g-malformed", &error);
   ASSERT_NE(p, nullptr) << error;
   fdds::TypeSupport type(new RawRequestType());
   ASSERT_EQ(type.register_type(p), ReturnCode_t::RETCODE_OK);
@@ -86,12 +83,7 @@ TEST(MalformedSample, DroppedAndTheServerKeepsServing) {
   ASSERT_TRUE(topic && pub);
   fdds::DataWriter* writer = pub->create_datawriter(topic, dds::rpc_writer_qos());
   ASSERT_NE(writer, nullptr);
-  fdds::PublicationMatchedStatus matched;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (writer->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK && matched.current_count == 0 &&
-         std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_GT(matched.current_count, 0) << "the raw writer never matched the server's request reader";
+  ASSERT_GT(wait_for_match(writer, 20.0), 0) << "the raw writer never matched the server's request reader";
 
   RawSample bad;
   std::ifstream in(C2G_SOURCE_DIR "/fuzz/corpus/request/regress_bad_bool", std::ios::binary);

@@ -18,6 +18,7 @@
 #include "c2g/msg/c2g.h"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
+#include "raw_participant.hpp"
 #include "service_test_util.hpp"
 
 namespace c2g::test {
@@ -44,24 +45,15 @@ TEST(SlowReader, ALateReaderGetsItsReplyAndDelaysNoOneElse) {
   ASSERT_EQ(ws.status, WireStatus::STATUS_OK) << ws.message;
 
   // The late client: a participant that sends a plan request and has no reply reader yet.
-  dds::ParticipantOptions po;
-  po.domain = test_domain();
-  po.name = "c2g-late-client";
-  po.intraprocess = false;
   std::string error;
-  fdds::DomainParticipant* p = dds::create_participant(po, &error);
+  fdds::DomainParticipant* p = raw_participant("c2g-late-client", &error);
   ASSERT_NE(p, nullptr) << error;
   const dds::Topics topics = dds::create_topics(p);
   ASSERT_TRUE(topics.ok());
   fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   fdds::DataWriter* writer = pub->create_datawriter(topics.request, dds::rpc_writer_qos());
   ASSERT_NE(writer, nullptr);
-  fdds::PublicationMatchedStatus matched;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (writer->get_publication_matched_status(matched) == ReturnCode_t::RETCODE_OK && matched.current_count == 0 &&
-         std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_GT(matched.current_count, 0) << "the late client never matched the server's request reader";
+  ASSERT_GT(wait_for_match(writer, 20.0), 0) << "the late client never matched the server's request reader";
   msg::Request req;
   req.client_id("late-1");
   req.request_id(7);
