@@ -435,6 +435,12 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   req.smooth(params.smooth);
   req.seed(params.seed);
   req.timing(wire::to_wire(params.timing));
+  for (const auto& [name, v] : params.settings) {
+    msg::Setting s;
+    s.name(name);
+    s.value(v);
+    req.settings().push_back(std::move(s));
+  }
   // Without an explicit budget, leave room for every goal's planner budget (the server default is 5 s).
   double per_goal = params.timeout_s > 0 ? params.timeout_s : 5.0;
   double budget = params.call_timeout_s > 0 ? params.call_timeout_s

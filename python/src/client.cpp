@@ -150,7 +150,8 @@ class PyClient {
   }
 
   py::object plan(const std::string& ws, const py::object& start, const py::object& goals, const std::string& planner,
-                  double timeout, bool smooth, unsigned seed, const TimingParams& timing, double call_timeout) {
+                  double timeout, bool smooth, unsigned seed, const TimingParams& timing,
+                  const std::map<std::string, double>& settings, double call_timeout) {
     const auto s = config_from(start, "start");
     std::vector<std::vector<double>> gs;
     const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(goals);
@@ -168,6 +169,7 @@ class PyClient {
     p.smooth = smooth;
     p.seed = seed;
     p.timing = timing;
+    p.settings = settings;
     p.call_timeout_s = call_timeout;
     PlanReply r;
     {
@@ -277,15 +279,16 @@ c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c
           [](PyClient& c, const std::string& ws, const py::object& start, const py::object& goals,
              const std::string& planner, double timeout, bool smooth, unsigned seed, bool timing,
              double velocity_scaling, double acceleration_scaling, double sample_period, double path_tolerance,
-             double call_timeout) {
+             const std::map<std::string, double>& settings, double call_timeout) {
             c.get();
             const TimingParams t{timing, velocity_scaling, acceleration_scaling, sample_period, path_tolerance};
-            return c.plan(ws, start, goals, planner, timeout, smooth, seed, t, call_timeout);
+            return c.plan(ws, start, goals, planner, timeout, smooth, seed, t, settings, call_timeout);
           },
           py::arg("workspace_id"), py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("planner") = "",
           py::arg("timeout") = 0.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("timing") = false,
           py::arg("velocity_scaling") = 1.0, py::arg("acceleration_scaling") = 1.0, py::arg("sample_period") = 0.01,
-          py::arg("path_tolerance") = 0.01, py::arg("call_timeout") = 0.0,
+          py::arg("path_tolerance") = 0.01, py::arg("settings") = std::map<std::string, double>{},
+          py::arg("call_timeout") = 0.0,
           "Plans from start to one goal (returns a Result) or to several (a list of Results, one per goal). "
           "timing=True also times each path under the robot's joint limits (Result.timed), as Scene.plan.")
       .def(

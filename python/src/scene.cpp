@@ -103,8 +103,9 @@ class Scene {
 
   Result plan(const py::object& start, const py::object& goal, const std::string& planner, double timeout, bool smooth,
               unsigned seed, bool timing, double velocity_scaling, double acceleration_scaling, double sample_period,
-              double path_tolerance) {
+              double path_tolerance, const std::map<std::string, double>& settings) {
     PlanRequest req;
+    req.settings = settings;
     req.start = to_config(config_from(start, "start"));
     req.goal = to_config(config_from(goal, "goal"));
     req.planner = planner;
@@ -265,7 +266,9 @@ model (loaded on the first learned plan), a folder, or False for none.)")
            py::arg("acceleration_scaling") = TimingOptions().acceleration_scaling,
            py::arg("sample_period") = TimingOptions().sample_period,
            py::arg("path_tolerance") = TimingOptions().path_tolerance,
-           "Plans from start to goal (radians); never raises for planning outcomes: see Result.status.")
+           py::arg("settings") = std::map<std::string, double>{},
+           "Plans from start to goal (radians); never raises for planning outcomes: see Result.status. settings: the "
+           "planner's settings by name over its defaults (docs/contract.md), e.g. {'max_lazy_rounds': 50}.")
       .def("cmap", &Scene::cmap, "The C-map: uint8 array of shape (n0, n1[, n2]), 1 = in collision, axis j = joint j.")
       .def("cost_to_go", &Scene::cost_to_go, py::arg("goal"),
            "Dijkstra's cost-to-go to the goal's cell (radians), the C-map's shape, inf where blocked or unreachable.")

@@ -53,6 +53,16 @@ void load_config_file(const std::string& path, ServerConfig* cfg) {
   get(s, "allow_paths", &cfg->allow_paths, "server.");
   get(s, "path_roots", &cfg->path_roots, "server.");
   get(s, "default_planner", &cfg->default_planner, "server.");
+  get(s, "planner_settings", &cfg->planner_settings, "server.");
+  for (const auto& [planner, settings] : cfg->planner_settings) {
+    if (!find_planner(planner))
+      throw std::runtime_error("config key server.planner_settings: no planner '" + planner + "'");
+    try {
+      check_settings(planner, settings);
+    } catch (const InputError& e) {
+      throw std::runtime_error(std::string("config key server.planner_settings: ") + e.what());
+    }
+  }
   get(s, "default_timeout_s", &cfg->default_timeout_s, "server.");
   get(s, "max_timeout_s", &cfg->max_timeout_s, "server.");
   get(s, "status_period_s", &cfg->status_period_s, "server.");

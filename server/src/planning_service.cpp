@@ -301,6 +301,8 @@ std::shared_ptr<PlanBatch> PlanningService::prepare_plan(const GoalsQuery& q, Pl
   pr.options.timeout_s = q.timeout_s > 0 ? std::min(q.timeout_s, opt_.max_timeout_s) : opt_.default_timeout_s;
   pr.options.smooth = q.smooth;
   pr.options.seed = q.seed;
+  if (auto it = opt_.planner_settings.find(pr.planner); it != opt_.planner_settings.end()) pr.settings = it->second;
+  for (const auto& [k, v] : q.settings) pr.settings[k] = v;
   pr.options.timing = q.timing;
   pr.options.timing_options = q.timing_options;
   pr.options.cancel = &shutting_down_;

@@ -39,6 +39,7 @@ GoalsQuery query_of(const msg::Request& req) {
   const TimingParams t = wire::from_wire(req.timing());
   q.timing = t.enabled;
   q.timing_options = to_timing_options(t);
+  for (const auto& s : req.settings()) q.settings[s.name()] = s.value();
   return q;
 }
 

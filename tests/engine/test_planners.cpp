@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <queue>
+#include <sstream>
 
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
@@ -215,6 +217,74 @@ std::string cli_trajectory(const std::string& args) {
   pclose(p);
   const auto at = out.find("\"trajectory\"");
   return at == std::string::npos ? out : out.substr(at, out.find("]]", at) - at);
+}
+
+// Planner settings by name: every setting of the table is accepted at its default and its ends, an unknown one or
+// one out of range is bad_request naming it, and a setting reaches its planner (RRT-Connect's path without OMPL's
+// simplifier is longer than with it, on the same seed).
+TEST(PlannerSettings, CheckedByNameAndRangeAndReachTheirPlanner) {
+  for (const auto& p : planner_table())
+    for (const auto& s : p.settings) {
+      for (double v : {s.default_value, s.min, s.max})
+        EXPECT_NO_THROW(check_settings(p.name, {{s.name, v}})) << p.name << " " << s.name << " = " << v;
+      EXPECT_THROW(check_settings(p.name, {{s.name, s.max + 1}}), InputError) << p.name << " " << s.name;
+      if (s.whole) {
+        EXPECT_THROW(check_settings(p.name, {{s.name, s.min + 0.5}}), InputError) << s.name;
+      }
+    }
+  auto robot = test::shipped_robot("planar2");
+  std::vector<uint8_t> gray(256 * 256, 255);
+  for (int r = 100; r < 140; ++r)
+    for (int c = 200; c < 230; ++c) gray[static_cast<std::size_t>(r) * 256 + static_cast<std::size_t>(c)] = 0;
+  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, ImageOptions()),
+                                               std::make_shared<CMapTables>());
+  PlanRequest req;
+  req.start = Eigen::Vector2d(0.5, 0.3);
+  req.goal = Eigen::Vector2d(-2.0, 1.0);
+  req.planner = "astar";
+  req.settings = {{"stall_steps", 3}};
+  PlanResult bad = scene->plan(req);
+  EXPECT_EQ(bad.status, Status::kBadRequest);
+  EXPECT_NE(bad.message.find("no setting 'stall_steps'"), std::string::npos) << bad.message;
+  req.settings = {{"max_lazy_rounds", 0}};
+  bad = scene->plan(req);
+  EXPECT_EQ(bad.status, Status::kBadRequest);
+  EXPECT_NE(bad.message.find("max_lazy_rounds"), std::string::npos) << bad.message;
+  req.planner = "rrtconnect";
+  req.options.smooth = false;
+  req.options.seed = 7;
+  double length[2] = {0, 0};
+  for (int simplify = 0; simplify < 2; ++simplify) {
+    req.settings = {{"simplify", simplify}};
+    const PlanResult r = scene->plan(req);
+    ASSERT_EQ(r.status, Status::kOk) << r.message;
+    length[simplify] = r.length;
+  }
+  EXPECT_GT(length[0], length[1] * 1.05) << "the simplifier shortens RRT-Connect's path";
+}
+
+// docs/contract.md's settings table is the code's: a row per setting with its planners, default and range.
+TEST(PlannerSettings, TheContractsTableIsTheTable) {
+  std::ifstream f(C2G_SOURCE_DIR "/docs/contract.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string doc = text.str();
+  auto num = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+  };
+  for (const auto& p : planner_table())
+    for (const auto& s : p.settings) {
+      const std::string cells = "| `" + s.name + "` | " + num(s.default_value) + " | " + num(s.min) + " - " +
+                                num(s.max) + (s.whole ? ", whole" : "") + " |";
+      bool found = false;
+      for (std::size_t at = doc.find(cells); at != std::string::npos && !found; at = doc.find(cells, at + 1)) {
+        const std::size_t row = doc.rfind('\n', at) + 1;
+        found = doc.substr(row, at - row).find(p.name) != std::string::npos;
+      }
+      EXPECT_TRUE(found) << "docs/contract.md lacks the row of " << p.name << ": " << cells;
+    }
 }
 
 TEST(Reproducible, TheSameSeedGivesTheSamePathInOneProcessAndAcrossProcesses) {

@@ -153,3 +153,11 @@ def test_timed_plan_is_numpy_arrays_within_the_limits():
     assert scene.plan([0.5, 0.3], [-2.0, 1.0], planner="astar").timed is None
     bad = scene.plan([0.5, 0.3], [-2.0, 1.0], planner="astar", timing=True, sample_period=0)
     assert bad.status == "bad_request" and "sample period" in bad.message
+
+
+def test_planner_settings_by_name(scene):
+    short = scene.plan(START, GOAL, planner="rrtconnect", smooth=False, seed=7, settings={"simplify": 1})
+    long = scene.plan(START, GOAL, planner="rrtconnect", smooth=False, seed=7, settings={"simplify": 0})
+    assert short.ok and long.ok and long.length > short.length
+    bad = scene.plan(START, GOAL, planner="astar", settings={"max_lazy_rounds": 0})
+    assert bad.status == "bad_request" and "max_lazy_rounds" in bad.message

@@ -415,6 +415,30 @@ TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
   EXPECT_FALSE(r.results[0].timed.has_value());
 }
 
+// Planner settings travel in the request: a setting changes the plan (RRT-Connect without OMPL's simplifier is
+// longer on the same seed), and one the planner does not have is bad_request naming it.
+TEST_F(Service, PlannerSettingsTravelAndABadOneIsNamed) {
+  auto ws = client_->load_workspace(box_upload());
+  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  PlanParams p;
+  p.planner = "rrtconnect";
+  p.smooth = false;
+  p.seed = 7;
+  double length[2] = {0, 0};
+  for (int simplify = 0; simplify < 2; ++simplify) {
+    p.settings = {{"simplify", simplify}};
+    auto r = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}, p);
+    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    length[simplify] = r.results.at(0).length;
+  }
+  EXPECT_GT(length[0], length[1]);
+  p.settings = {{"bogus", 1}};
+  auto r = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}, p);
+  ASSERT_EQ(r.results.size(), 1u);
+  EXPECT_EQ(r.results[0].status, S::STATUS_BAD_REQUEST);
+  EXPECT_NE(r.results[0].message.find("'bogus'"), std::string::npos) << r.results[0].message;
+}
+
 // Protocol versions: a server says its own in its status; a client that finds only a server of another version
 // (here a participant announcing protocol 1 on the hello topic, the way every server does) names it instead of
 // reporting silence.

@@ -160,6 +160,30 @@ TEST(ServerConfig, FileThenDefaults) {
   std::remove(path.c_str());
 }
 
+// Per-server planner settings and the network keys: read, and a bad setting refused naming it.
+TEST(ServerConfig, PlannerSettingsAndNetworkKeys) {
+  const std::string path = "/tmp/c2g-config-settings-" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(path) << "server:\n  planner_settings: {astar: {max_lazy_rounds: 50}, rrt: {simplify: 0}}\n"
+                         "dds:\n  listen: 198.18.0.1\n  peers: [198.18.0.2, 198.18.0.3]\n";
+  server::ServerConfig cfg;
+  server::load_config_file(path, &cfg);
+  EXPECT_EQ(cfg.planner_settings.at("astar").at("max_lazy_rounds"), 50.0);
+  EXPECT_EQ(cfg.planner_settings.at("rrt").at("simplify"), 0.0);
+  EXPECT_EQ(cfg.dds.listen, "198.18.0.1");
+  EXPECT_EQ(cfg.dds.peers, (std::vector<std::string>{"198.18.0.2", "198.18.0.3"}));
+  for (const char* bad : {"{astar: {max_lazy_rounds: 0}}", "{astar: {stall_steps: 3}}", "{astarr: {}}"}) {
+    std::ofstream(path) << "server:\n  planner_settings: " << bad << "\n";
+    server::ServerConfig c;
+    try {
+      server::load_config_file(path, &c);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("planner_settings"), std::string::npos) << e.what();
+    }
+  }
+  std::remove(path.c_str());
+}
+
 TEST(ServerConfig, FlagsOverrideFile) {
   std::string path = "/tmp/c2g-config-flags-" + std::to_string(::getpid()) + ".yaml";
   {

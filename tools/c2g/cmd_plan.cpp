@@ -11,6 +11,22 @@
 
 namespace c2g::tool {
 
+namespace {
+// "NAME=VALUE" pairs; throws InputError naming a malformed one.
+PlannerSettings parse_settings(const std::vector<std::string>& items) {
+  PlannerSettings out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? 0 : std::strtod(item.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || end == item.c_str() + eq + 1 || *end != '\0')
+      throw InputError("--setting " + item + ": expected NAME=VALUE with a number, e.g. max_lazy_rounds=50");
+    out[item.substr(0, eq)] = v;
+  }
+  return out;
+}
+}  // namespace
+
 void register_plan(CLI::App& app, Registry& reg) {
   auto* cmd = app.add_subcommand("plan", "plan a verified motion from --start to --goal");
   auto so = std::make_shared<SceneOptions>();
@@ -22,6 +38,7 @@ void register_plan(CLI::App& app, Registry& reg) {
   auto png = std::make_shared<std::string>();
   auto timing = std::make_shared<bool>(false);
   auto topt = std::make_shared<TimingOptions>();
+  auto settings = std::make_shared<std::vector<std::string>>();
   so->add(cmd, true);
   cmd->add_option("--start", *start, "start configuration a,b[,c] (radians)")->required();
   cmd->add_option("--goal", *goal, "goal configuration a,b[,c] (radians)")->required();
@@ -29,6 +46,8 @@ void register_plan(CLI::App& app, Registry& reg) {
   cmd->add_option("--timeout", *timeout, "seconds of the whole plan; every planner stops at it")->capture_default_str();
   cmd->add_option("--seed", *seed, "seed of every random step (rrt, rrtconnect, repairs); 0: random each call")
       ->capture_default_str();
+  cmd->add_option("--setting", *settings,
+                  "NAME=VALUE: a setting of the planner over its default (repeatable; docs/contract.md lists them)");
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
   cmd->add_flag("--timing", *timing, "time the path under the robot's joint velocity and acceleration limits");
   cmd->add_option("--velocity-scaling", topt->velocity_scaling, "fraction of max_velocity, (0, 1]")
@@ -57,6 +76,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                      req.options.seed = *seed;
                      req.options.timing = *timing;
                      req.options.timing_options = *topt;
+                     req.settings = parse_settings(*settings);
                      // Only the learned planners need the shipped model (loading it costs about 0.4 s).
                      so->use_default_model = planner_needs_model(*planner);
                      so->resolve();

@@ -139,6 +139,7 @@ inline PlanResult remote_plan(Client& client, SceneOptions& so, const RemoteOpti
   p.timeout_s = req.options.timeout_s;
   p.smooth = req.options.smooth;
   p.seed = req.options.seed;
+  p.settings = req.settings;
   p.timing = server::to_timing_params(req.options.timing_options, req.options.timing);
   p.call_timeout_s = ro.call_timeout_s;
   PlanReply r = client.plan(ws, std::vector<double>(req.start.data(), req.start.data() + req.start.size()),

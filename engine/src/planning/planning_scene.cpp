@@ -140,7 +140,15 @@ Status check_config(const RobotModel& robot, const Config& q, const char* what, 
 }  // namespace
 
 PlanResult PlanningScene::plan(const PlanRequest& req, const LearnedContext* learned) const {
-  auto planner = make_planner(req.planner, learned);
+  std::unique_ptr<Planner> planner;
+  try {
+    planner = make_planner(req.planner, learned, req.settings);
+  } catch (const InputError& e) {
+    PlanResult r = fail(Status::kBadRequest, e.what());
+    r.planner = req.planner;
+    r.time_ms["total"] = 0;
+    return r;
+  }
   if (!planner) {
     std::string names;
     for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;

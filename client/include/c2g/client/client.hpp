@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 #include <future>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +59,7 @@ struct PlanParams {
   bool smooth = true;
   unsigned seed = 1;          // of every random step (0 = random each call)
   TimingParams timing;        // off by default; results then carry `timed`
+  std::map<std::string, double> settings;  // the planner's settings over its defaults (docs/contract.md)
   double call_timeout_s = 0;  // whole call (0 = ClientOptions::request_timeout_s)
 };
 

@@ -91,11 +91,26 @@ class Planner {
 };
 
 // The one list of planners: the help text, the server's status, the docs and make_planner read it.
+// A planner's settings by name (docs/contract.md, "Planner names and settings"): what a request or a server's
+// configuration may set; everything not named keeps its default.
+using PlannerSettings = std::map<std::string, double>;
+
+// One setting of a planner: its default (the settings struct's), its range, whether it is a whole number (flags are
+// 0 or 1).
+struct SettingInfo {
+  std::string name;
+  double default_value, min, max;
+  bool whole;
+  std::string summary;
+};
+
 struct PlannerInfo {
   std::string name;
   std::string summary;
   bool needs_model;  // a learned planner: needs the trained model of the robot's joint count
-  std::function<std::unique_ptr<Planner>(const LearnedContext*)> make;
+  std::vector<SettingInfo> settings;
+  // Makes the planner with `settings` (checked by check_settings first).
+  std::function<std::unique_ptr<Planner>(const LearnedContext*, const PlannerSettings&)> make;
 };
 const std::vector<PlannerInfo>& planner_table();
 std::vector<std::string> planner_names();
@@ -103,8 +118,14 @@ std::vector<std::string> planner_names();
 std::string planner_list(const char* separator = " | ");
 // Whether the planner of that name needs a trained model (false for an unknown name).
 bool planner_needs_model(const std::string& name);
-// Creates the planner of that name with its default settings, or nullptr for an unknown name. The learned planners
-// use `learned` (the context of the scene they will plan on, which must outlive them); the others ignore it.
-std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedContext* learned = nullptr);
+// The table's row of that name, nullptr for an unknown name.
+const PlannerInfo* find_planner(const std::string& name);
+// Throws InputError naming the first setting that `name` does not have or whose value is out of its range.
+void check_settings(const std::string& name, const PlannerSettings& settings);
+// Creates the planner of that name with `settings` over its defaults (checked: throws InputError), or nullptr for
+// an unknown name. The learned planners use `learned` (the context of the scene they will plan on, which must
+// outlive them); the others ignore it.
+std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedContext* learned = nullptr,
+                                      const PlannerSettings& settings = {});
 
 }  // namespace c2g

@@ -27,6 +27,7 @@ struct PlacedWorkspace;  // workspace/workspace_source.hpp
 struct PlanRequest {
   Config start, goal;
   std::string planner = kDefaultPlanner;
+  PlannerSettings settings;  // over the planner's defaults (planner_table()); a bad one is bad_request
   PlanOptions options;
 };
 

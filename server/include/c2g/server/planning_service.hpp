@@ -33,7 +33,9 @@ struct ServiceOptions {
   std::string models_dir;    // learned models: <models_dir>/<robot name>/, attached when present ("" = <shipped>)
   bool allow_paths = false;  // loads may name a server file under path_roots (path_policy.hpp)
   std::vector<std::string> path_roots;            // the folders such loads may read from
-  std::string default_planner = kDefaultPlanner;  // for requests that name none
+  std::string default_planner = kDefaultPlanner;
+  // Per planner, settings over its defaults for every request (a request's own win): YAML planner_settings.
+  std::map<std::string, PlannerSettings> planner_settings;  // for requests that name none
   double default_timeout_s = kDefaultTimeoutS;    // planner budget when the request gives none
   double max_timeout_s = 60.0;                    // bound of a request's time from arrival, all its goals together
 };
@@ -57,6 +59,7 @@ struct GoalsQuery {
   unsigned seed = 1;
   bool timing = false;  // also time each verified path
   TimingOptions timing_options;
+  PlannerSettings settings;  // over the server's (ServiceOptions::planner_settings) and the planner's defaults
 };
 
 struct PlanOutcome {
