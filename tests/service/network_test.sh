@@ -2,7 +2,8 @@
 # The service across a network, without writing Fast DDS XML: test hosts made by scripts/netns.sh (network
 # namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
 # calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables), plain and
-# with DDS Security, and a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py).
+# with DDS Security, a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py), and
+# two secured servers (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
 # Every call is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
 # namespaces cannot be made; the fault parts are skipped without nftables.
 #   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
@@ -17,17 +18,19 @@ SERVER_PID=""
 
 cleanup() {
   stop_server
+  if [[ -n ${SERVER2_PID:-} ]]; then kill -9 "$SERVER2_PID" 2> /dev/null || true; fi
   "${NETNS[@]}" down "$NAME" || true
   rm -rf "$WORK"
 }
 trap cleanup EXIT
 
 rc=0
-"${NETNS[@]}" up "$NAME" 2 || rc=$?
+"${NETNS[@]}" up "$NAME" 3 || rc=$?
 if ((rc == 77)); then exit 77; fi
 ((rc == 0)) || { echo "network_test: netns.sh up failed ($rc)"; exit 1; }
 A=$("${NETNS[@]}" addr 1)
 B=$("${NETNS[@]}" addr 2)
+C=$("${NETNS[@]}" addr 3)
 
 /usr/bin/python3 - "$WORK/free.pgm" << 'EOF'
 import sys
@@ -125,7 +128,7 @@ else
 fi
 
 # The same with DDS Security (keys made here by scripts/make_security.sh).
-bash "$SRC/scripts/make_security.sh" "$WORK/keys" server:net-a client:alice > /dev/null
+bash "$SRC/scripts/make_security.sh" "$WORK/keys" server:net-a server:net-c client:alice > /dev/null
 stop_server
 start_server "$WORK/keys/net-a"
 CLIENT_SEC=(--security "$WORK/keys/alice")
@@ -152,6 +155,34 @@ if ((have_nft)) && [[ -d $BIN/../python/c2g ]]; then
   "${NETNS[@]}" partition "$NAME" 2 off
   echo "network_test: secured, 5 s partition of the client's host, then healed: $summary"
   /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["answers"] == r["calls"] and r["crossed"] == 0 else 1)' \
+    "$summary" 2> /dev/null || failed=1
+fi
+# Two secured servers (hosts 1 and 3); a long-lived client on host 2 plans at 4 Hz, and the server that answers
+# it is SIGKILLed after a quarter of the calls: the client moves to the other and reloads the workspace.
+if [[ -d $BIN/../python/c2g ]]; then
+  (cd "$WORK" && exec ip netns exec "$NAME-h3" "$BIN/c2g-server" --id net-c --domain 7 --listen "$C" --peer "$B" \
+    --security "$WORK/keys/net-c" --status-period 0.5 > "$WORK/server2.log" 2>&1) &
+  SERVER2_PID=$!
+  rm -f "$WORK/kill"
+  ip netns exec "$NAME-h2" env PYTHONPATH="$BIN/../python" timeout 300 /usr/bin/python3 \
+    "$SRC/tests/service/failover_client.py" 7 "$B" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/kill" 40 "$A" "$C" \
+    > "$WORK/failover.out" 2>&1 &
+  client_pid=$!
+  for _ in $(seq 1 600); do  # at most 60 s for the client to name its server
+    [[ -s $WORK/kill ]] && break
+    kill -0 "$client_pid" 2> /dev/null || break
+    sleep 0.1
+  done
+  victim=$(cat "$WORK/kill" 2> /dev/null || true)
+  case $victim in
+    net-a) { kill -9 "$SERVER_PID" && wait "$SERVER_PID"; } 2> /dev/null || true; SERVER_PID="" ;;
+    net-c) { kill -9 "$SERVER2_PID" && wait "$SERVER2_PID"; } 2> /dev/null || true; SERVER2_PID="" ;;
+    *) echo "network_test: the failover client named no server: $(tail -c 300 "$WORK/failover.out")" ;;
+  esac
+  wait "$client_pid" || true
+  summary=$(tail -n 1 "$WORK/failover.out")
+  echo "network_test: secured, two servers, $victim SIGKILLed under a 4 Hz client: $summary"
+  /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["answers"] == r["calls"] and r["crossed"] == 0 and r["killed"] not in r["after"] else 1)' \
     "$summary" 2> /dev/null || failed=1
 fi
 if ((failed)); then
