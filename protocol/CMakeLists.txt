@@ -7,7 +7,7 @@ find_package(fastrtps REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-# The C++ types of one IDL file STEM (idl/STEM.idl) into include/c2g/SUBDIR/ of the build tree. -replace: otherwise
+# The C++ types of the IDL file idl/<stem>.idl into include/c2g/<subdir>/ of the build tree. -replace: otherwise
 # fastddsgen silently keeps stale files; no -typeobject: other vendors reject Fast DDS's type information.
 function(c2g_idl stem subdir)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/${subdir})
