@@ -17,7 +17,8 @@ constexpr double kArcStep = 0.01;
 // One grid point: the path's derivatives there (of the piece that starts at s), and whether the speed must be 0.
 struct Point {
   double s;
-  Config d1, d2;  // q'(s), q''(s)
+  Config d1, d2;      // q'(s), q''(s) of the piece that starts here
+  Config end1, end2;  // the same of the piece that ends here: q'' jumps where an arc meets a straight piece
   bool stop;
 };
 
@@ -101,11 +102,12 @@ class Limits {
       in->add(p.d1[j], p.d2[j], -a, a);
     }
   }
-  // The same at the interval's end p, where the speed^2 is x + 2 u ds: d1 u + d2 (x + 2 u ds).
+  // The same at the interval's end p (with the derivatives of the piece that ends there), where the speed^2 is
+  // x + 2 u ds: d1 u + d2 (x + 2 u ds).
   void add_end(const Point& p, double ds, Interval* in) const {
-    for (int j = 0; j < p.d1.size(); ++j) {
+    for (int j = 0; j < p.end1.size(); ++j) {
       const double a = a_[static_cast<std::size_t>(j)];
-      in->add(p.d1[j] + 2 * ds * p.d2[j], p.d2[j], -a, a);
+      in->add(p.end1[j] + 2 * ds * p.end2[j], p.end2[j], -a, a);
     }
   }
 
@@ -119,8 +121,10 @@ std::vector<Point> grid(const BlendedPath& path, std::vector<bool>* line) {
   const std::vector<double>& stops = path.stops();
   Config q(path.dof());
   auto point = [&](double s) {
-    Point p{s, Config(path.dof()), Config(path.dof()), false};
+    Point p{s, Config(path.dof()), Config(path.dof()), Config(path.dof()), Config(path.dof()), false};
     path.eval(s, &q, &p.d1, &p.d2);  // at a boundary the path reads the piece that starts there
+    // Just below s the path reads the piece that ends at s (its limit at s: the pieces are smooth inside).
+    path.eval(s > 0 ? std::nextafter(s, -1.0) : s, &q, &p.end1, &p.end2);
     for (double st : stops) p.stop = p.stop || std::abs(st - s) < 1e-12;
     return p;
   };
