@@ -36,23 +36,31 @@ name=${2:?NAME}
 command -v ip > /dev/null || die77 "no ip command (Debian package iproute2)"
 [[ $(id -u) == 0 ]] || die77 "making network namespaces needs root"
 
+# A step of `up`: on failure the hosts made so far are removed and the caller is told to skip (77).
+try() {
+  "$@" 2> /dev/null || {
+    bash "$0" down "$name" > /dev/null 2>&1 || true
+    die77 "cannot make the test hosts here: '$*' failed"
+  }
+}
+
 case $cmd in
   up)
     n=${3:?N}
     ((n >= 1 && n <= 8)) || { echo "netns.sh: 1 to 8 hosts" >&2; exit 2; }
-    ip netns add "$name-sw" 2> /dev/null || die77 "cannot make a network namespace (ip netns add failed)"
-    ip -n "$name-sw" link add br0 type bridge
-    ip -n "$name-sw" link set br0 up
+    try ip netns add "$name-sw"
+    try ip -n "$name-sw" link add br0 type bridge
+    try ip -n "$name-sw" link set br0 up
     for k in $(seq 1 "$n"); do
       h="$name-h$k"
-      ip netns add "$h"
-      ip -n "$h" link set lo up
+      try ip netns add "$h"
+      try ip -n "$h" link set lo up
       # The pair is made inside the host and its other end moved to the bridge's namespace.
-      ip -n "$h" link add eth0 type veth peer name "p$k"
-      ip -n "$h" link set "p$k" netns "$name-sw"
-      ip -n "$name-sw" link set "p$k" master br0 up
-      ip -n "$h" addr add "$(addr "$k")/24" dev eth0
-      ip -n "$h" link set eth0 up
+      try ip -n "$h" link add eth0 type veth peer name "p$k"
+      try ip -n "$h" link set "p$k" netns "$name-sw"
+      try ip -n "$name-sw" link set "p$k" master br0 up
+      try ip -n "$h" addr add "$(addr "$k")/24" dev eth0
+      try ip -n "$h" link set eth0 up
     done
     # Fast DDS drops an interface that is not running yet ("All whitelist interfaces were filtered out"): wait
     # (at most 5 s) until every host's link has its carrier.
@@ -80,12 +88,12 @@ case $cmd in
     if [[ $cmd == loss ]]; then
       p=${4:?PERCENT}
       [[ $p =~ ^[0-9]+$ ]] && ((p <= 100)) || { echo "netns.sh: PERCENT 0-100" >&2; exit 2; }
-      ((p > 0)) && rule="meta l4proto udp numgen random mod 100 < $p drop"
+      if ((p > 0)); then rule="meta l4proto udp numgen random mod 100 < $p drop"; fi
     else
       [[ ${4:?on|off} == on ]] && rule="drop"
     fi
     if [[ -n $rule ]]; then
-      ip netns exec "$h" nft -f - << EOF
+      ip netns exec "$h" nft -f - 2> /dev/null << EOF || die77 "nftables rules cannot be loaded here (no nf_tables?)"
 table inet c2gfault {
   chain in { type filter hook input priority 0; iifname "eth0" $rule; }
   chain out { type filter hook output priority 0; oifname "eth0" $rule; }
