@@ -10,6 +10,7 @@ foreach(h ${C2G_FUZZ_HARNESSES})
   target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_request PRIVATE c2g_server)
+target_include_directories(fuzz_request PRIVATE ${PROJECT_SOURCE_DIR}/server/src)  # request_mapping.hpp
 
 # Writes corpus/request (CDR-encoded requests); run by hand after an IDL change.
 add_executable(fuzz_request_seeds fuzz_request_seeds.cpp)

@@ -20,6 +20,7 @@
 #include "c2g/server/planning_service.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "fuzz_util.hpp"
+#include "request_mapping.hpp"
 
 using namespace c2g;
 using namespace c2g::server;
@@ -45,10 +46,6 @@ WorkspaceUpload preload_upload() {
   up.data = read_file_bytes(fuzz::source_path("fuzz/corpus/image/block_32.pgm"));
   up.mpp = 1.0 / 32;
   return up;
-}
-
-Config to_config(const std::vector<double>& v) {
-  return Eigen::Map<const Config>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 void check(Status s, const std::string& message) {
@@ -107,17 +104,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return;
       }
       case msg::RequestKind::KIND_PLAN: {
-        GoalsQuery q;
-        q.workspace_id = req.workspace_id();
-        q.start = to_config(req.start().v());
-        for (const auto& g : req.goals()) {
-          if (q.goals.size() == kMaxGoals) break;
-          q.goals.push_back(to_config(g.v()));
-        }
-        q.planner = req.planner();
-        q.timeout_s = req.timeout_s();
-        q.smooth = req.smooth();
-        q.seed = req.seed();
+        GoalsQuery q = server::query_of(req);  // the server's own mapping (timing and settings included)
+        if (q.goals.size() > kMaxGoals) q.goals.resize(kMaxGoals);
         const PlanOutcome o = service.plan(q);
         check(o.status, o.message);
         if (o.status != Status::kBadRequest && o.status != Status::kUnknownWorkspace &&

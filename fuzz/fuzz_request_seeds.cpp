@@ -85,6 +85,18 @@ int main(int argc, char** argv) {
   write(out + "/plan_astar", plan({{-2.0, 1.0}}, "astar"));
   write(out + "/plan_c2g_3goals", plan({{-2.0, 1.0}, {2.0, -1.0}, {1.0, 1.0}}, "c2g"));
   write(out + "/plan_rrtconnect", plan({{-2.0, 1.0}}, "rrtconnect"));
+  msg::Request timed = plan({{-2.0, 1.0}}, "astar");
+  TimingParams t;
+  t.enabled = true;
+  t.velocity_scaling = 0.5;
+  timed.timing(wire::to_wire(t));
+  write(out + "/plan_astar_timed", timed);
+  msg::Request with_settings = plan({{-2.0, 1.0}}, "rrtconnect");
+  msg::Setting simplify;
+  simplify.name("simplify");
+  simplify.value(0);
+  with_settings.settings().push_back(simplify);
+  write(out + "/plan_rrtconnect_settings", with_settings);
   msg::Request cmap;
   cmap.kind(msg::RequestKind::KIND_CMAP);
   cmap.workspace_id("preloaded");
