@@ -99,7 +99,9 @@ const PlannerInfo* find_planner(const std::string& name) {
 void check_settings(const std::string& name, const PlannerSettings& settings) {
   const PlannerInfo* p = find_planner(name);
   if (!p) return;  // an unknown planner is refused by name elsewhere
-  for (const auto& [key, v] : settings) {
+  for (const auto& kv : settings) {
+    const std::string& key = kv.first;  // not a structured binding: clang 14 cannot capture one in the lambda
+    const double v = kv.second;
     auto it = std::find_if(p->settings.begin(), p->settings.end(), [&](const SettingInfo& s) { return s.name == key; });
     if (it == p->settings.end()) {
       std::string known;
