@@ -4,7 +4,7 @@ In this process (no server needed; the shipped model is used by default)::
 
     import c2g
     scene = c2g.Scene("planar2", "map.png", mpp=1 / 256)  # robot name or file; workspace path, bytes or array
-    r = scene.plan([0.5, 0.3], [-2.0, 1.0])               # planner="c2g"
+    r = scene.plan([0.5, 0.3], [-2.0, 1.0])               # planner="astar" (the default); "c2g": learned
     r.status, r.trajectory, r.length, r.verified, r.time_ms
     cmap = scene.cmap()                                   # uint8 (n0, n1[, n2]), 1 = in collision
 
