@@ -13,6 +13,7 @@
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/scene_render.hpp"
 #include "c2g/robot/robot_files.hpp"
+#include "c2g/trajectory/rows.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g::python {
@@ -34,24 +35,14 @@ Result to_result(const PlanResult& r, int dof) {
   out.status = to_string(r.status);
   out.message = r.message;
   out.planner = r.planner;
-  auto rows = [](const Path& p) {
-    std::vector<std::vector<double>> v;
-    for (const auto& q : p) v.emplace_back(q.data(), q.data() + q.size());
-    return v;
-  };
-  out.trajectory = trajectory_array(rows(r.trajectory), dof);
+  out.trajectory = trajectory_array(rows_of(r.trajectory), dof);
   out.length = r.length;
   out.verified = r.verified;
   out.repaired = r.repaired;
   out.time_ms = r.time_ms;
   if (r.timed) {
-    auto sample_rows = [](const SampleRows& m) {
-      std::vector<std::vector<double>> v;
-      for (Eigen::Index i = 0; i < m.rows(); ++i) v.emplace_back(m.row(i).data(), m.row(i).data() + m.cols());
-      return v;
-    };
-    out.timed = timed_arrays(r.timed->duration, r.timed->t, sample_rows(r.timed->q), sample_rows(r.timed->qd),
-                             sample_rows(r.timed->qdd), dof);
+    out.timed = timed_arrays(r.timed->duration, r.timed->t, rows_of(r.timed->q), rows_of(r.timed->qd),
+                             rows_of(r.timed->qdd), dof);
   }
   return out;
 }

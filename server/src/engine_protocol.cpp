@@ -1,5 +1,7 @@
 #include "c2g/server/engine_protocol.hpp"
 
+#include "c2g/trajectory/rows.hpp"
+
 namespace c2g::server {
 
 WireStatus to_wire_status(Status s) {
@@ -23,18 +25,6 @@ TimingParams to_timing_params(const TimingOptions& t, bool enabled) {
 }
 
 namespace {
-std::vector<std::vector<double>> rows_of(const Path& p) {
-  std::vector<std::vector<double>> out;
-  out.reserve(p.size());
-  for (const auto& q : p) out.emplace_back(q.data(), q.data() + q.size());
-  return out;
-}
-std::vector<std::vector<double>> rows_of(const SampleRows& m) {
-  std::vector<std::vector<double>> out;
-  out.reserve(static_cast<std::size_t>(m.rows()));
-  for (Eigen::Index i = 0; i < m.rows(); ++i) out.emplace_back(m.row(i).data(), m.row(i).data() + m.cols());
-  return out;
-}
 SampleRows samples_of(const std::vector<std::vector<double>>& rows) {
   SampleRows m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
