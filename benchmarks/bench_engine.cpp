@@ -8,6 +8,7 @@
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/cmap/distance_field.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/trajectory/verified_timing.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -68,6 +69,15 @@ void BM_CMapTableBuild(benchmark::State& state, const std::string& name) {
   const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
   for (auto _ : state) benchmark::DoNotOptimize(CMapTable(*r, ws).memory_bytes());
   state.counters["table_MB"] = static_cast<double>(CMapTable(*r, ws).memory_bytes()) / 1e6;
+}
+
+// The learned model's per-workspace encoding (the cold cost beyond the C-map): the shipped model on a C-map of
+// the training family, in Eigen on one thread.
+void BM_Encode(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const auto model = LearnedModel::load(std::string(C2G_SOURCE_DIR) + "/models/" + name, *r);
+  const CMap cmap = make_sample(*r, DatasetOptions{}, 4242, 0).cmap;
+  for (auto _ : state) benchmark::DoNotOptimize(model->encode(cmap));
 }
 
 // Warm planner times on fixed random queries of one planar workspace (C-map cached in the scene).
@@ -193,6 +203,8 @@ BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))
 BENCHMARK_CAPTURE(BM_CMapFast, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_CMapTableBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Encode, planar2, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Encode, arm3, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, astar, std::string("astar"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, astar_lazy, std::string("astar-lazy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, dijkstra, std::string("dijkstra"))->Unit(benchmark::kMillisecond);

@@ -17,7 +17,7 @@ WORKDIR /src
 # do not invalidate this layer.
 COPY . .
 RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DC2G_BUILD_TESTS=OFF -DC2G_BUILD_BENCHMARKS=OFF \
-      -DC2G_BUILD_PYTHON=OFF \
+      -DC2G_BUILD_PYTHON=OFF -DC2G_BUILD_TRAINING=OFF \
     && cmake --build /build -j"$(nproc)" --target c2g c2g-server c2g-discovery \
     && cmake --install /build --prefix /opt/c2g --component c2g_client \
     && install -D -s /build/bin/c2g /opt/c2g/bin/c2g && install -D -s /build/bin/c2g-server /opt/c2g/bin/c2g-server \
@@ -28,7 +28,8 @@ RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DC2G_BUILD_TESTS=O
 FROM debian:12-slim AS runtime
 ENV DEBIAN_FRONTEND=noninteractive
 COPY scripts/install_deps.sh /tmp/install_deps.sh
-# Runtime libraries only (Fast DDS, LibTorch, FCL, OctoMap, OpenCV core/imgproc/imgcodecs, OMPL, yaml-cpp, spdlog),
+# Runtime libraries only (Fast DDS, FCL, OctoMap, OpenCV core/imgproc, libpng, libjpeg, OMPL, yaml-cpp, spdlog; no
+# LibTorch: the network runs in Eigen),
 # and tini as PID 1: it forwards SIGTERM to c2g and reaps the health checks' processes.
 RUN bash /tmp/install_deps.sh --runtime && apt-get update -qq && apt-get install -y -qq --no-install-recommends tini \
     && apt-get clean && rm -rf /var/lib/apt/lists/* /tmp/install_deps.sh \

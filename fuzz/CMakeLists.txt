@@ -1,7 +1,7 @@
 # libFuzzer harnesses of every decoder that takes outside bytes (-DC2G_FUZZ=ON, clang only; scripts/fuzz.sh builds
 # them into build-fuzz/ and runs them). The project's code is built with -fsanitize=fuzzer-no-link,address,undefined
 # (top-level CMakeLists.txt); the harnesses link libFuzzer's main. Seed corpora: corpus/<harness>/.
-set(C2G_FUZZ_HARNESSES image depth octomap robot_yaml model request)
+set(C2G_FUZZ_HARNESSES image depth octomap robot_yaml model safetensors request)
 foreach(h ${C2G_FUZZ_HARNESSES})
   add_executable(fuzz_${h} fuzz_${h}.cpp)
   target_compile_options(fuzz_${h} PRIVATE ${C2G_WARNINGS})

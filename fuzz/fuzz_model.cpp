@@ -1,5 +1,5 @@
 // Model files: model.yaml text through LearnedModel::load's parsing and validation, beside the shipped planar2
-// weights.pt (LibTorch reads the weights; its archive format is not fuzzed here, see docs/reliability.md). A model
+// weights.safetensors (the weights parser is fuzzed by fuzz_safetensors). A model
 // it accepts must answer a goal function. Seeds: the shipped model.yaml files and variants.
 #include <unistd.h>
 
@@ -19,8 +19,8 @@ namespace {
 std::string model_dir() {
   const fs::path dir = fs::temp_directory_path() / ("c2g_fuzz_model_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  fs::remove(dir / "weights.pt");
-  fs::create_symlink(fuzz::source_path("models/planar2/weights.pt"), dir / "weights.pt");
+  fs::remove(dir / "weights.safetensors");
+  fs::create_symlink(fuzz::source_path("models/planar2/weights.safetensors"), dir / "weights.safetensors");
   return dir.string();
 }
 

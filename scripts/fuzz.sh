@@ -19,10 +19,10 @@ short=1
 (($#)) && short=0
 seconds=${1:-90}  # the short form's counts end well before this cap; on a slow machine it ends them
 # The short form's input count per harness: about 15 s each on the 2-core VM.
-declare -A short_runs=([image]=30000 [depth]=25000 [octomap]=15000 [robot_yaml]=60000 [model]=6000 [request]=2500)
+declare -A short_runs=([image]=30000 [depth]=25000 [octomap]=15000 [robot_yaml]=60000 [model]=6000 [safetensors]=40000 [request]=2500)
 shift || true
 harnesses=("$@")
-((${#harnesses[@]})) || harnesses=(image depth octomap robot_yaml model request)
+((${#harnesses[@]})) || harnesses=(image depth octomap robot_yaml model safetensors request)
 
 # clang and libFuzzer from Debian (libclang-rt-14-dev holds libclang_rt.fuzzer and the sanitizer runtimes).
 missing=()
@@ -39,7 +39,7 @@ fi
 # -O1 with assertions on (Eigen's index checks included); only the harnesses and the libraries they need.
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DC2G_FUZZ=ON -DC2G_BUILD_TESTS=OFF -DC2G_BUILD_BENCHMARKS=OFF \
-  -DC2G_BUILD_PYTHON=OFF >/dev/null
+  -DC2G_BUILD_PYTHON=OFF -DC2G_BUILD_TRAINING=OFF >/dev/null
 cmake --build build-fuzz -j"${C2G_FUZZ_JOBS:-2}" --target fuzz_all
 
 # LibTorch, OpenCV and Fast DDS are not instrumented; ASan still checks their calls into malloc and memcpy.

@@ -10,12 +10,14 @@ BUILD_PACKAGES=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libopenblas0-pthread
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib liburdfdom-dev libassimp-dev
-  iproute2 nftables
+  iproute2 nftables libpng-dev libjpeg62-turbo-dev
 )
+# The query path's libraries: no LibTorch (training only) and no OpenCV imgcodecs (images go through libpng and
+# libjpeg-turbo); OpenCV's core gets Debian's reference BLAS (libblas3), not OpenBLAS.
 RUNTIME_PACKAGES=(
-  libfastrtps2.9 libfastcdr1 libtorch1.13 libfcl0.7 libccd2 liboctomap1.9 libopencv-core406 libopencv-imgproc406
-  libopencv-imgcodecs406 libompl16 libyaml-cpp0.7 libspdlog1.10 libfmt9 libboost-serialization1.74.0
-  libboost-filesystem1.74.0 libboost-system1.74.0 libopenblas0-pthread liburdfdom-model3.0 libassimp5
+  libfastrtps2.9 libfastcdr1 libfcl0.7 libccd2 liboctomap1.9 libopencv-core406 libopencv-imgproc406 libblas3
+  liblapack3 libpng16-16 libjpeg62-turbo libompl16 libyaml-cpp0.7 libspdlog1.10 libfmt9 libboost-serialization1.74.0
+  libboost-filesystem1.74.0 libboost-system1.74.0 liburdfdom-model3.0 libassimp5
 )
 
 if [[ "${1:-}" == "--runtime" ]]; then

@@ -5,10 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "bindings.hpp"
+#include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
 
 namespace c2g::python {
@@ -49,22 +49,19 @@ Result to_result(const GoalResult& g, const PlanReply& r, std::size_t dof) {
 std::vector<uint8_t> encode_array(const py::array& a, std::string* kind) {
   if (a.ndim() != 2) throw InputError("workspace array: expected a 2-D image (rows x columns)");
   const int rows = static_cast<int>(a.shape(0)), cols = static_cast<int>(a.shape(1));
-  std::vector<uint8_t> png;
   if (a.dtype().is(py::dtype::of<uint16_t>())) {
     auto c = py::array_t<uint16_t, py::array::c_style | py::array::forcecast>::ensure(a);
-    cv::imencode(".png", cv::Mat(rows, cols, CV_16UC1, const_cast<uint16_t*>(c.data())), png);
     *kind = "depth";
-    return png;
+    return encode_png(c.data(), rows, cols, 1, 16, static_cast<std::size_t>(cols) * 2);
   }
   if (!a.dtype().is(py::dtype::of<uint8_t>()) && !a.dtype().is(py::dtype::of<bool>()))
     throw InputError("workspace array: dtype must be uint8 (grey image), bool (True = obstacle) or uint16 (depth, mm)");
   auto c = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(a);
-  cv::Mat m(rows, cols, CV_8UC1);
-  std::copy(c.data(), c.data() + c.size(), m.data);
-  if (a.dtype().is(py::dtype::of<bool>())) m = (m == 0);  // True (1) -> 0 = obstacle, False -> 255 = free
-  cv::imencode(".png", m, png);
+  std::vector<uint8_t> grey(c.data(), c.data() + c.size());
+  if (a.dtype().is(py::dtype::of<bool>()))
+    for (auto& g : grey) g = g ? 0 : 255;  // True -> 0 = obstacle, False -> 255 = free
   *kind = "image";
-  return png;
+  return encode_png(grey.data(), rows, cols, 1, 8, static_cast<std::size_t>(cols));
 }
 
 class PyClient {

@@ -2,10 +2,10 @@
 #include <pybind11/stl.h>
 
 #include <mutex>
-#include <opencv2/imgcodecs.hpp>
 
 #include "bindings.hpp"
 #include "c2g/cmap/cmap_builder.hpp"
+#include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/learned_context.hpp"
@@ -198,9 +198,7 @@ class Scene {
       }
       if (a.dtype().is(py::dtype::of<uint16_t>())) {  // a depth image in millimetres
         auto c = py::array_t<uint16_t, py::array::c_style | py::array::forcecast>::ensure(a);
-        cv::Mat m(rows, cols, CV_16UC1, const_cast<uint16_t*>(c.data()));
-        std::vector<uint8_t> png;
-        cv::imencode(".png", m, png);
+        const std::vector<uint8_t> png = encode_png(c.data(), rows, cols, 1, 16, static_cast<std::size_t>(cols) * 2);
         spec->kind = "depth";
         return load_workspace(png, robot, *spec);
       }

@@ -321,7 +321,8 @@ void PlanningService::plan_goals(PlanBatch& b, std::size_t begin, std::size_t en
   if (end - begin > 1 && b.entry->learned && planner_needs_model(pr.planner) && !shutting_down_) {
     try {
       b.entry->learned->prefetch(std::vector<Config>(b.goals.begin() + static_cast<std::ptrdiff_t>(begin),
-                                                     b.goals.begin() + static_cast<std::ptrdiff_t>(end)));
+                                                     b.goals.begin() + static_cast<std::ptrdiff_t>(end)),
+                                 Termination(pr.options));
     } catch (const std::exception&) {
       // plan() below reports the same failure per goal, as a status
     }

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "c2g/learning/dataset.hpp"
-#include "c2g/learning/hof_training.hpp"
+#include "c2g/training/hof_training.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "hof_torch.hpp"
 #include "test_support.hpp"

@@ -12,7 +12,7 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/learning/dataset.hpp"
-#include "c2g/learning/hof_training.hpp"
+#include "c2g/training/hof_training.hpp"
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -200,11 +200,11 @@ TEST(ModelFiles, CorruptOrMismatchedModelsAreRefused) {
   }
   EXPECT_THROW(LearnedModel::load("/nonexistent/model", *planar), InputError);
   // Truncated weights.
-  const auto size = std::filesystem::file_size(dir + "/weights.pt");
-  std::filesystem::resize_file(dir + "/weights.pt", size / 2);
+  const auto size = std::filesystem::file_size(dir + "/weights.safetensors");
+  std::filesystem::resize_file(dir + "/weights.safetensors", size / 2);
   EXPECT_THROW(LearnedModel::load(dir, *planar), InputError);
   // Garbage weights.
-  test::write_file(dir + "/weights.pt", "definitely not a torch archive");
+  test::write_file(dir + "/weights.safetensors", "definitely not a safetensors file");
   EXPECT_THROW(LearnedModel::load(dir, *planar), InputError);
   // Architecture in model.yaml that does not match the tensors.
   save_hof(HofNet(make_hof_spec(*planar, tiny())), dir, "");
@@ -223,7 +223,7 @@ TEST(ModelFiles, CorruptOrMismatchedModelsAreRefused) {
 // The shipped model of a robot, or nullptr (and a test failure) when models/<name>/ has no weights.
 std::shared_ptr<LearnedModel> shipped_model(const std::string& name) {
   const std::string dir = test::source_path("models/" + name);
-  if (!std::filesystem::exists(dir + "/weights.pt")) {
+  if (!std::filesystem::exists(dir + "/weights.safetensors")) {
     ADD_FAILURE() << "shipped model " << dir << " is missing";
     return nullptr;
   }

@@ -81,8 +81,10 @@ def test_error_statuses_raise_with_the_servers_message(client):
 
 
 def test_no_reply_in_time_raises_timeout_error(client, workspace):
+    # 100 goals of rrt take the server tens of milliseconds: a late wake-up of the waiting client (a loaded machine)
+    # cannot find the reply already there, as it could for one quick plan.
     with pytest.raises(c2g.TimeoutError) as e:
-        client.plan(workspace, START, GOAL, planner="rrtconnect", call_timeout=1e-4)
+        client.plan(workspace, START, [GOAL] * 100, planner="rrt", call_timeout=1e-4)
     assert e.value.status == "timeout"
     assert isinstance(e.value, TimeoutError)
 

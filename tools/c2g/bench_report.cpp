@@ -67,9 +67,9 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         "checker (docs/contract.md). "
         "Lengths in radians of joint space, normalised by `astar` on the same query (and by the Dijkstra grid "
         "optimum).\n\n";
-  md << "| planner | success | warm median ms | warm mean ms | warm sd ms | cold median ms | length / astar (mean +- "
-        "sd) | "
-        "length / Dijkstra (mean, median) |\n|---|---|---|---|---|---|---|---|\n";
+  md << "| planner | success | warm median ms | warm p90 ms | warm p99 ms | warm mean ms | warm sd ms | cold median ms "
+        "| cold p90 ms | cold p99 ms | length / astar (mean +- sd) | length / Dijkstra (mean, median) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<double> bar_time_mean, bar_time_sd, bar_len_mean, bar_len_sd;
   std::vector<Series> hist;
   for (const auto& p : planners) {
@@ -89,8 +89,9 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
       if (r.optimum > 0) norm_opt.push_back(r.length / r.optimum);
     }
     md << "| " << p << " | " << num(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | "
-       << num(median(warm)) << " | " << num(mean(warm)) << " | " << num(stddev(warm)) << " | " << num(median(cold))
-       << " | " << num(mean(norm_astar)) << " +- " << num(stddev(norm_astar)) << " | " << num(mean(norm_opt)) << ", "
+       << num(median(warm)) << " | " << num(percentile(warm, 0.9)) << " | " << num(percentile(warm, 0.99)) << " | "
+       << num(mean(warm)) << " | " << num(stddev(warm)) << " | " << num(median(cold)) << " | "
+       << num(percentile(cold, 0.9)) << " | " << num(percentile(cold, 0.99)) << " | " << num(mean(norm_astar)) << " +- " << num(stddev(norm_astar)) << " | " << num(mean(norm_opt)) << ", "
        << num(median(norm_opt)) << " |\n";
     bar_time_mean.push_back(mean(warm));
     bar_time_sd.push_back(stddev(warm));

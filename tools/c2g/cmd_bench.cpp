@@ -140,7 +140,7 @@ void register_bench(CLI::App& app, Registry& reg) {
                             " --workspaces " + std::to_string(a->workspaces) + " --queries " +
                             std::to_string(a->queries) + " --seed " + std::to_string(a->seed),
                         machine_description(),
-                        "Debian 12: FCL 0.7, OMPL 1.5, LibTorch 1.13, OctoMap 1.9, Eigen 3.4",
+                        "Debian 12: FCL 0.7, OMPL 1.5, OctoMap 1.9, Eigen 3.4 (the network too)",
                         model ? model->description() : "none",
                         a->seed,
                         a->workspaces,

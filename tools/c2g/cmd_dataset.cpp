@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <iostream>
-#include <opencv2/imgcodecs.hpp>
 
+#include "c2g/common/image_codec.hpp"
 #include "c2g/common/progress.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/learning/dataset.hpp"
@@ -60,8 +60,7 @@ void register_dataset(CLI::App& app, Registry& reg) {
                      if (r->dof() == 2) {
                        std::snprintf(name, sizeof name, "/ws%04d.png", i);
                        const auto img = random_workspace_image(*r, *side, opt.narrow_share, rng);
-                       cv::Mat m(*side, *side, CV_8UC1, const_cast<uint8_t*>(img.data()));
-                       if (!cv::imwrite(*out + name, m)) throw InputError("cannot write " + *out + name);
+                       write_png(*out + name, img.data(), *side, *side, 1, 8, static_cast<std::size_t>(*side));
                      } else {
                        std::snprintf(name, sizeof name, "/ws%04d.bt", i);
                        write_octomap(random_workspace(*r, opt, rng), *res, *out + name);

@@ -1,73 +1,35 @@
-// c2g train: trains the c2g-HOF network for a robot and writes a model directory.
+// c2g train: runs c2g-train, the trainer, which alone loads LibTorch (c2g itself stays light to start).
 #include <unistd.h>
 
-#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
-#include "c2g/learning/hof_training.hpp"
 #include "commands.hpp"
 
 namespace c2g::tool {
 
-namespace {
-
-// glibc's default malloc thresholds make each small training step page-fault heavily (docs/design.md section 5);
-// re-executing with larger thresholds is measured 3x faster per step.
-void ensure_malloc_tunables(char** argv) {
-  if (std::getenv("C2G_MALLOC_TUNED")) return;
-  setenv("C2G_MALLOC_TUNED", "1", 1);
-  setenv("GLIBC_TUNABLES", "glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296", 1);
-  execv("/proc/self/exe", argv);  // returns only on failure: then train as we are
-}
-
-}  // namespace
-
 void register_train(CLI::App& app, Registry& reg) {
-  auto* cmd = app.add_subcommand("train", "train the c2g-HOF network on generated workspaces (CPU; CUDA not needed)");
-  auto opt = std::make_shared<TrainOptions>();
-  cmd->add_option("--robot", opt->robot_path, "robot description")->required();
-  cmd->add_option("--out", opt->out_dir, "model directory to write (weights.pt, model.yaml, losses, checkpoint)")
-      ->required();
-  cmd->add_option("--steps", opt->steps, "optimiser steps")->capture_default_str();
-  cmd->add_option("--batch", opt->batch, "workspaces per step")->capture_default_str();
-  cmd->add_option("--points", opt->data.points, "labelled configurations per workspace")->capture_default_str();
-  cmd->add_option("--lr", opt->lr, "Adam learning rate (cosine decay to 5%)")->capture_default_str();
-  cmd->add_option("--generator-lr-scale", opt->generator_lr_scale, "learning-rate factor of the weight generator")
-      ->capture_default_str();
-  cmd->add_option("--seed", opt->seed, "seed of the training workspaces")->capture_default_str();
-  cmd->add_option("--val-seed", opt->val_seed, "seed of the held-out validation workspaces")->capture_default_str();
-  cmd->add_option("--val-samples", opt->val_samples, "held-out validation workspaces")->capture_default_str();
-  cmd->add_option("--threads", opt->threads, "LibTorch threads")->capture_default_str();
-  cmd->add_option("--eval-every", opt->eval_every, "steps between validation passes")->capture_default_str();
-  cmd->add_option("--checkpoint-every", opt->checkpoint_every, "steps between checkpoints")->capture_default_str();
-  cmd->add_option("--time-limit", opt->time_limit_min, "stop and save after this many minutes (0: none)");
-  cmd->add_flag("--resume", opt->resume, "continue from OUT/checkpoint");
-  cmd->add_option("--hidden", opt->arch.hidden, "c2g MLP width")->capture_default_str();
-  cmd->add_option("--latent", opt->arch.latent, "weight generator width")->capture_default_str();
-  cmd->add_option("--goal-head", opt->arch.goal_head, "what the goal generates: full (every weight) or first_layer")
-      ->check(CLI::IsMember({"full", "first_layer"}))
-      ->capture_default_str();
-  cmd->add_option("--goal-hidden", opt->arch.goal_hidden, "width of the first_layer goal head")->capture_default_str();
-  cmd->add_option("--shapes", opt->data.shapes, "obstacle family of the generated workspaces: rects, mixed, shapes")
-      ->check(CLI::IsMember({"rects", "mixed", "shapes"}))
-      ->capture_default_str();
-  cmd->add_option("--image-side", opt->data.image_side, "pixels per side of generated workspaces")
-      ->capture_default_str();
-  cmd->add_option("--clearance-penalty", opt->data.clearance_penalty, "label cost factor next to C-obstacles")
-      ->capture_default_str();
-  cmd->add_option("--narrow-share", opt->data.narrow_share, "share of narrow-passage workspaces")
-      ->capture_default_str();
-  reg.push_back({cmd, [opt] {
-                   const TrainReport r = train_hof(*opt);
-                   std::cout << "trained " << r.steps << " steps in " << r.seconds << " s; train loss " << r.first_loss
-                             << " -> " << r.final_loss << ", held-out validation loss " << r.val_loss << "\n";
-                   return 0;
-                 }});
+  // Listed for --help; main() hands `c2g train ...` to c2g-train before parsing (forward_train).
+  auto* cmd =
+      app.add_subcommand("train", "train the c2g-HOF network (runs c2g-train; `c2g train --help` lists options)");
+  cmd->allow_extras()->prefix_command();
+  reg.push_back({cmd, [] { return 0; }});
 }
 
-void prepare_train_process(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
-    if (std::string(argv[i]) == "train") ensure_malloc_tunables(argv);
+int forward_train(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) != "train") return -1;
+  std::vector<char*> args{const_cast<char*>("c2g-train")};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  std::error_code ec;
+  const auto beside = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path() / "c2g-train";
+  if (!ec && std::filesystem::exists(beside)) execv(beside.c_str(), args.data());
+  execvp("c2g-train", args.data());  // returns only when c2g-train is not on PATH either
+  std::cerr << "c2g train: the trainer c2g-train is not installed beside " << argv[0]
+            << " or on PATH (it is built with LibTorch: -DC2G_BUILD_TRAINING=ON)\n";
+  return 2;
 }
 
 }  // namespace c2g::tool

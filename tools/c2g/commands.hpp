@@ -26,7 +26,7 @@ void register_status(CLI::App& app, Registry& reg);
 void register_dataset(CLI::App& app, Registry& reg);
 void register_robot(CLI::App& app, Registry& reg);
 
-// `c2g train` re-executes itself with tuned malloc settings before anything else runs.
-void prepare_train_process(int argc, char** argv);
+// `c2g train ...` runs c2g-train with the same arguments (it does not return then); -1 for any other command.
+int forward_train(int argc, char** argv);
 
 }  // namespace c2g::tool

@@ -5,7 +5,7 @@
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  c2g::tool::prepare_train_process(argc, argv);
+  if (const int rc = c2g::tool::forward_train(argc, argv); rc >= 0) return rc;
   CLI::App app{"c2g: learned cost-to-go motion planning for arms (C-maps, planners, training, DDS service)"};
   app.require_subcommand(1);
   c2g::tool::Registry reg;

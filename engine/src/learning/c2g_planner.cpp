@@ -182,8 +182,13 @@ class C2GPlanner : public Planner {
     }
     const Config &start = query.start, &goal = query.goal;
     Timer t;
-    auto fn = learned_->function(goal);
+    auto fn = learned_->function(goal, query.stop);
     out.time_ms["network"] = t.ms();
+    if (!fn) {
+      out.status = Status::kTimeout;
+      out.message = "the deadline came while the workspace was being encoded";
+      return out;
+    }
     t.reset();
     Descent d = follow_gradient(*fn, scene, start, goal, settings_, query.stop);
     out.time_ms["descent"] = t.ms();

@@ -4,6 +4,7 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/planning/planner.hpp"
 #include "c2g/planning/planning_scene.hpp"
 
 namespace c2g {
@@ -13,14 +14,14 @@ LearnedContext::LearnedContext(std::shared_ptr<const PlanningScene> scene, std::
   if (!scene_ || !model_) throw InputError("a learned context needs a scene and a model");
 }
 
-std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding_locked() const {
-  if (!encoding_) encoding_ = model_->encode(scene_->cmap());
+std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding_locked(const Termination& stop) const {
+  if (!encoding_) encoding_ = model_->encode(scene_->cmap(), stop);
   return encoding_;
 }
 
-std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding() const {
+std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding(const Termination& stop) const {
   std::lock_guard<std::mutex> lock(mu_);
-  return encoding_locked();
+  return encoding_locked(stop);
 }
 
 long LearnedContext::find_locked(const Config& goal) const {
@@ -37,8 +38,13 @@ void LearnedContext::trim_locked(std::size_t at_least) const {
 }
 
 std::shared_ptr<const C2GFunction> LearnedContext::function(const Config& goal) const {
+  return function(goal, Termination());
+}
+
+std::shared_ptr<const C2GFunction> LearnedContext::function(const Config& goal, const Termination& stop) const {
   std::lock_guard<std::mutex> lock(mu_);
-  const auto enc = encoding_locked();
+  const auto enc = encoding_locked(stop);
+  if (!enc) return nullptr;
   if (const long i = find_locked(goal); i >= 0) {
     auto hit = functions_[static_cast<std::size_t>(i)];
     functions_.erase(functions_.begin() + i);
@@ -51,10 +57,11 @@ std::shared_ptr<const C2GFunction> LearnedContext::function(const Config& goal) 
   return fn;
 }
 
-void LearnedContext::prefetch(const std::vector<Config>& goals) const {
+void LearnedContext::prefetch(const std::vector<Config>& goals, const Termination& stop) const {
   if (goals.empty()) return;
   std::lock_guard<std::mutex> lock(mu_);
-  const auto enc = encoding_locked();
+  const auto enc = encoding_locked(stop);
+  if (!enc) return;
   std::vector<Config> missing;
   for (const auto& g : goals)
     if (find_locked(g) < 0) missing.push_back(g);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "c2g/common/status.hpp"
+#include "mat_png.hpp"
 
 namespace c2g {
 
@@ -71,7 +71,7 @@ void legend(Frame& f, const std::vector<std::string>& names) {
 }
 
 void save(const std::string& path, const cv::Mat& img) {
-  if (!cv::imwrite(path, img)) throw InputError("cannot write " + path);
+  save_png(path, img);
 }
 
 }  // namespace

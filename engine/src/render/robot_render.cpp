@@ -1,8 +1,8 @@
 #include "c2g/render/robot_render.hpp"
+#include "mat_png.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace c2g {
@@ -73,7 +73,7 @@ void write_robot_png(const std::string& path, const RobotModel& robot, const std
     cv::line(img, {p.x, p.y - 4}, {p.x + 20, p.y - 4}, kColours[k % 5], 3);
     text(img, q, {p.x + 26, p.y}, 0.4);
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  save_png(path, img);
 }
 
 }  // namespace c2g

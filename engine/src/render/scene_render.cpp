@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "c2g/common/status.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "mat_png.hpp"
 
 namespace c2g {
 
@@ -275,7 +275,7 @@ Cell workspace_cell(const PlanningScene& scene, const Path& path, const Config& 
 }
 
 void save(const std::string& path, const cv::Mat& img) {
-  if (!cv::imwrite(path, img)) throw InputError("cannot write " + path);
+  save_png(path, img);
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 #include "c2g/render/timing_render.hpp"
+#include "mat_png.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace c2g {
@@ -83,7 +83,7 @@ void write_timing_png(const std::string& path, const TimedTrajectory& timed, con
     cv::line(img, {p.x, p.y - 4}, {p.x + 24, p.y - 4}, kJoint[j % 3], 3);
     label(img, j < joint_names.size() ? joint_names[j] : "joint " + std::to_string(j), {p.x + 30, p.y});
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write " + path);
+  save_png(path, img);
 }
 
 }  // namespace c2g

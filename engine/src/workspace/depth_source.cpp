@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 
+#include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "reach_grid.hpp"
@@ -40,22 +40,15 @@ void check_options(const DepthOptions& opt, const std::string& name) {
     throw InputError(name + ": the maximum range must be a positive number of metres");
 }
 
-cv::Mat decode_depth(const std::vector<uint8_t>& bytes, const std::string& name) {
+DecodedImage decode_depth(const std::vector<uint8_t>& bytes, const std::string& name) {
   if (bytes.empty()) throw InputError(name + ": empty depth image");
   if (bytes.size() > kMaxInputBytes) throw InputError(name + ": depth image file above the size limit");
-  cv::Mat img;
   try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data())),
-                       cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    throw InputError(name + ": cannot decode depth image: " + e.what());
+    return decode_image(bytes, ImageDepth::kGray16, kMaxImageSide, name);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("not a 16-bit single-channel") == std::string::npos) throw;
+    throw InputError(name + ": a depth image must be 16-bit single-channel millimetres (a PNG or PGM)");
   }
-  if (img.empty()) throw InputError(name + ": not an image OpenCV can decode (corrupt or unknown format)");
-  if (img.type() != CV_16UC1) throw InputError(name + ": a depth image must be 16-bit single-channel millimetres");
-  if (img.rows > kMaxImageSide || img.cols > kMaxImageSide)
-    throw InputError(name + ": depth image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                     " pixels, above the limit of " + std::to_string(kMaxImageSide) + " per side");
-  return img;
 }
 
 }  // namespace
@@ -63,7 +56,7 @@ cv::Mat decode_depth(const std::vector<uint8_t>& bytes, const std::string& name)
 Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
                                const std::string& name) {
   check_options(opt, name);
-  const cv::Mat img = decode_depth(bytes, name);
+  const DecodedImage img = decode_depth(bytes, name);
   Workspace ws = reach_grid(robot, opt.resolution, name);
   const double res = opt.resolution;
   const bool on_table = robot.has_table();
@@ -76,7 +69,7 @@ Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotMod
   std::size_t readings = 0;
   for (int v = 0; v < img.rows; ++v) {
     for (int u = 0; u < img.cols; ++u) {
-      const uint16_t mm = img.at<uint16_t>(v, u);
+      const uint16_t mm = img.gray16[static_cast<std::size_t>(v) * img.cols + u];
       const double z = mm / 1000.0;
       if (mm == 0 || z > opt.max_range) continue;
       ++readings;

@@ -1,8 +1,8 @@
 // Overhead images: pixel (r, c) is the square centred at x = (c + 0.5) mpp, y = (rows - r - 0.5) mpp.
 // Messages name the fields (metres per pixel, extrusion height), not CLI flags: DDS clients receive them too.
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 
+#include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
@@ -42,16 +42,8 @@ Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotMod
                                const std::string& name) {
   if (bytes.empty()) throw InputError(name + ": empty image");
   if (bytes.size() > kMaxInputBytes) throw InputError(name + ": image file above the size limit");
-  cv::Mat img;
-  try {
-    img = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<uint8_t*>(bytes.data())),
-                       cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    throw InputError(name + ": cannot decode image: " + e.what());
-  }
-  if (img.empty()) throw InputError(name + ": not an image OpenCV can decode (corrupt or unknown format)");
-  std::vector<uint8_t> gray(img.begin<uint8_t>(), img.end<uint8_t>());
-  return workspace_from_gray(gray, img.rows, img.cols, robot, opt, name);
+  const DecodedImage img = decode_image(bytes, ImageDepth::kGray8, kMaxImageSide, name);
+  return workspace_from_gray(img.gray8, img.rows, img.cols, robot, opt, name);
 }
 
 }  // namespace c2g

@@ -16,6 +16,7 @@ namespace c2g {
 class C2GFunction;
 class LearnedModel;
 class PlanningScene;
+class Termination;
 class WorkspaceEncoding;
 
 class LearnedContext {
@@ -30,16 +31,19 @@ class LearnedContext {
 
   const PlanningScene& scene() const { return *scene_; }
   const LearnedModel& model() const { return *model_; }
-  std::shared_ptr<const WorkspaceEncoding> encoding() const;
-  // The generated cost-to-go for a goal; recent goals are cached.
-  std::shared_ptr<const C2GFunction> function(const Config& goal) const;
+  // The workspace's encoding, computed on first use; nullptr when `stop` fired before it was done (nothing is
+  // cached then, and the next call starts it again).
+  std::shared_ptr<const WorkspaceEncoding> encoding(const Termination& stop) const;
+  // The generated cost-to-go for a goal; recent goals are cached. nullptr when `stop` fired during the encoding.
+  std::shared_ptr<const C2GFunction> function(const Config& goal, const Termination& stop) const;
+  std::shared_ptr<const C2GFunction> function(const Config& goal) const;  // never stops
   // Generates the functions of many goals in one batch (one matrix product) into the cache (a multi-goal request).
-  void prefetch(const std::vector<Config>& goals) const;
+  void prefetch(const std::vector<Config>& goals, const Termination& stop) const;
   // Bytes held: the encoding and the cached goal functions.
   std::size_t memory_bytes() const;
 
  private:
-  std::shared_ptr<const WorkspaceEncoding> encoding_locked() const;
+  std::shared_ptr<const WorkspaceEncoding> encoding_locked(const Termination& stop) const;
   long find_locked(const Config& goal) const;
   // Drops the oldest goals beyond the byte bound, keeping at least `at_least`.
   void trim_locked(std::size_t at_least) const;

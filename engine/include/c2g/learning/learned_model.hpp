@@ -1,6 +1,7 @@
 #pragma once
-// A trained c2g-HOF model (models/<robot>/): the C-map encoder (LibTorch, run once per workspace and cached),
-// the goal head that generates the c2g MLP weights, and the Eigen evaluator of that MLP used on the query path.
+// A trained c2g-HOF model (models/<name>/, hof_spec.hpp): the C-map encoder (run once per workspace and cached),
+// the goal head that generates the c2g MLP weights, and the evaluator of that MLP. All of it runs in Eigen on the
+// calling thread; LibTorch is only in training (training/).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -10,6 +11,8 @@
 #include "c2g/common/types.hpp"
 
 namespace c2g {
+
+class Termination;  // planning/planner.hpp
 
 // The generated cost-to-go function f(q) for one workspace and goal: an MLP with ReLU hidden layers.
 // Input features are (q_n, q_n - g_n) with q_n the configuration normalised to [-1, 1] over the joint limits.
@@ -58,10 +61,12 @@ class WorkspaceEncoding {
 class LearnedModel {
  public:
   virtual ~LearnedModel() = default;
-  // Loads models/<robot>/ (weights + model.yaml); throws InputError on a missing, corrupt or mismatched model.
-  // Inference runs on the calling thread: the loader sets LibTorch and OpenBLAS to one thread.
+  // Loads a model directory (model.yaml + weights.safetensors); throws InputError on a missing, corrupt or
+  // mismatched model.
   static std::shared_ptr<LearnedModel> load(const std::string& dir, const RobotModel& robot);
-  virtual std::shared_ptr<const WorkspaceEncoding> encode(const CMap& cmap) const = 0;
+  // The workspace's encoding; nullptr when `stop` fired first (it is checked between layers).
+  virtual std::shared_ptr<const WorkspaceEncoding> encode(const CMap& cmap, const Termination& stop) const = 0;
+  std::shared_ptr<const WorkspaceEncoding> encode(const CMap& cmap) const;  // never stops
   virtual std::shared_ptr<const C2GFunction> function(const WorkspaceEncoding& enc, const Config& goal) const = 0;
   // The functions of several goals at once (one matrix product instead of one per goal); equal to function().
   virtual std::vector<std::shared_ptr<const C2GFunction>> functions(const WorkspaceEncoding& enc,

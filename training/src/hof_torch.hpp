@@ -1,29 +1,15 @@
 #pragma once
-// The c2g-HOF network in LibTorch (private to the learning sources; include only from the two Torch TUs).
-// trunk:  C-map -> features at 1/4 resolution (goal-independent, cached per workspace)
-// branch: features + goal-distance channel -> pooled code; head: code + goal -> c2g MLP weights (base + delta)
+// The c2g-HOF network in LibTorch, for training (the layers of c2g/learning/hof_spec.hpp; the query path evaluates
+// the same network in Eigen, engine/src/learning/hof_eigen.cpp). Private to training/ and its tests.
 #include <torch/torch.h>
 
 #include <string>
 #include <vector>
 
-#include "c2g/learning/hof_training.hpp"
+#include "c2g/learning/hof_spec.hpp"
 #include "c2g/robot/robot_model.hpp"
 
 namespace c2g {
-
-struct HofSpec {
-  std::string robot_kind;
-  std::vector<int> cells;
-  std::vector<JointLimit> limits;
-  HofArchitecture arch;
-  float value_scale = 1;  // labels are divided by this (radians per normalised unit)
-  int dims() const { return static_cast<int>(cells.size()); }
-  int mlp_inputs() const { return 2 * dims(); }
-  long mlp_params() const;
-  long first_layer_params() const { return (mlp_inputs() + 1) * arch.hidden; }
-  bool first_layer_head() const { return arch.goal_head == "first_layer"; }
-};
 
 class HofNetImpl : public torch::nn::Module {
  public:
@@ -50,8 +36,11 @@ class HofNetImpl : public torch::nn::Module {
 };
 TORCH_MODULE(HofNet);
 
-HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch);
+// Writes dir/model.yaml (the spec and extra_yaml) and dir/weights.safetensors.
 void save_hof(const HofNet& net, const std::string& dir, const std::string& extra_yaml);
+// The network of a model directory (model.yaml + weights.safetensors), for fine-tuning and the equality tests.
+HofNet load_hof(const std::string& dir, const RobotModel& robot);
+
 // Normalised joint coordinates in [-1, 1].
 torch::Tensor normalise(const HofSpec& spec, const torch::Tensor& q);
 

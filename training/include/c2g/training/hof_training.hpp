@@ -1,26 +1,15 @@
 #pragma once
-// Training of the c2g-HOF network (LibTorch, CPU or CUDA when present). The model directory it writes holds
-// model.yaml (architecture, robot, data settings) and weights.pt (named tensors), read by LearnedModel::load.
+// Training of the c2g-HOF network (LibTorch, CPU or CUDA when present; the only code that links LibTorch). The model
+// directory it writes (c2g/learning/hof_spec.hpp) holds model.yaml and weights.safetensors, read by LearnedModel::load.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "c2g/learning/dataset.hpp"
+#include "c2g/learning/hof_spec.hpp"
+#include "c2g/robot/robot_model.hpp"
 
 namespace c2g {
-
-struct HofArchitecture {
-  int hidden = 128;  // c2g MLP width (paper: 128)
-  int layers = 3;    // c2g MLP hidden layers (paper: 3)
-  int trunk = 32;    // C-map encoder channels
-  int branch = 64;   // goal branch channels
-  int latent = 256;  // width of the layer that generates the weights
-  // "full": the goal-conditioned head generates every weight of the c2g MLP (a multi-megabyte GEMV per goal).
-  // "first_layer": the workspace code generates every weight once per workspace and a small goal head generates an
-  // offset of the first layer only (the paper's public code generates only the first layer): microseconds a goal.
-  std::string goal_head = "full";
-  int goal_hidden = 64;  // width of the first_layer goal head
-};
 
 struct TrainOptions {
   std::string robot_path;
@@ -51,5 +40,7 @@ struct TrainReport {
 };
 
 TrainReport train_hof(const TrainOptions& opt);
+// Converts dir/weights.pt (the LibTorch archive of models before weights.safetensors) into dir/weights.safetensors.
+void convert_torch_weights(const std::string& dir, const RobotModel& robot);
 
 }  // namespace c2g

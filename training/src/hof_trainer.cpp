@@ -1,4 +1,4 @@
-// Training loop of the c2g-HOF network (LibTorch TU 2 of 2). Samples are generated on a producer thread while
+// Training loop of the c2g-HOF network (training TU 2 of 2). Samples are generated on a producer thread while
 // the network trains; validation uses held-out seeds; checkpoints allow resuming.
 #include <torch/torch.h>
 
@@ -13,8 +13,8 @@
 #include "c2g/common/progress.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
-#include "c2g/learning/hof_training.hpp"
 #include "c2g/render/plot.hpp"
+#include "c2g/training/hof_training.hpp"
 #include "hof_torch.hpp"
 
 namespace c2g {

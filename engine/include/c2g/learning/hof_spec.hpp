@@ -1,0 +1,53 @@
+#pragma once
+// The c2g-HOF network's architecture and its model directory (models/<name>/): model.yaml (architecture, robot,
+// training settings) and weights.safetensors (named float32 tensors). Shared by the Eigen evaluator on the query path
+// (learned_model.hpp) and the LibTorch trainer (training/), which alone links LibTorch.
+#include <string>
+#include <vector>
+
+#include "c2g/robot/robot_model.hpp"
+
+namespace c2g {
+
+struct HofArchitecture {
+  int hidden = 128;  // c2g MLP width (paper: 128)
+  int layers = 3;    // c2g MLP hidden layers (paper: 3)
+  int trunk = 32;    // C-map encoder channels
+  int branch = 64;   // goal branch channels
+  int latent = 256;  // width of the layer that generates the weights
+  // "full": the goal-conditioned head generates every weight of the c2g MLP (a multi-megabyte GEMV per goal).
+  // "first_layer": the workspace code generates every weight once per workspace and a small goal head generates an
+  // offset of the first layer only (the paper's public code generates only the first layer): microseconds a goal.
+  std::string goal_head = "full";
+  int goal_hidden = 64;  // width of the first_layer goal head
+};
+
+// The network's layers (both implementations build the same ones from it):
+// trunk:  C-map -> conv 3^d (1 -> trunk/2) -> conv stride 2 (-> trunk) -> conv stride 2 (-> trunk), ReLU after each
+// branch: [features (+ goal-distance channel, full head)] -> conv (-> branch) -> conv s2 -> conv s2, ReLU after each
+// fc1:    flattened branch output (+ normalised goal, full head) -> latent, ReLU
+// fc2:    latent -> the c2g MLP's parameters, added to the shared `base`
+// first_layer head: goal1 ([code, goal] -> goal_hidden, ReLU), fc2_goal (-> first-layer offset)
+struct HofSpec {
+  std::string robot_kind;
+  std::vector<int> cells;
+  std::vector<JointLimit> limits;
+  HofArchitecture arch;
+  float value_scale = 1;  // labels are divided by this (radians per normalised unit)
+  int dims() const { return static_cast<int>(cells.size()); }
+  int mlp_inputs() const { return 2 * dims(); }
+  long mlp_params() const;
+  long first_layer_params() const { return (mlp_inputs() + 1) * arch.hidden; }
+  bool first_layer_head() const { return arch.goal_head == "first_layer"; }
+};
+
+inline constexpr const char* kHofWeightsFile = "weights.safetensors";
+
+HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch);
+// model.yaml's network part (format, robot, cells, limits, architecture).
+std::string hof_spec_yaml(const HofSpec& spec);
+// Reads and validates dir/model.yaml against the robot; throws InputError naming the key or the mismatch. Every size
+// is bounded before anyone allocates a network of it: a model file is outside input too.
+HofSpec read_hof_spec(const std::string& dir, const RobotModel& robot);
+
+}  // namespace c2g

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The query path loads no LibTorch: c2g, c2g-server and the Python module resolve (ldd: every shared library they
+# load, transitively) to no libtorch, libc10, oneDNN (libdnnl), MKL, OpenBLAS or OpenCV imgcodecs (GDAL behind it);
+# c2g-train, the trainer, does load LibTorch (so the check would see it). Prints each binary's library count and size.
+# One exception, reported: OpenCV's core needs some libblas.so.3; where Debian's alternatives point that at OpenBLAS
+# (installing libtorch-dev does so) it arrives through libblas.so.3, not through c2g. The runtime image has the
+# reference BLAS (scripts/test_container.sh checks that no OpenBLAS is loaded there).
+#   runtime_libraries_test.sh BUILD_DIR
+set -euo pipefail
+build=${1:?build directory}
+forbidden='libtorch|libc10|libdnnl|libmkl|libopencv_imgcodecs|libgdal'
+status=0
+libs_of() { ldd "$1" | awk '/=> \//{print $3}' | sort -u; }
+for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so; do
+  [[ -e $bin ]] || continue
+  libs=$(libs_of "$bin")
+  mb=$(echo "$libs" | xargs -r stat -L -c %s | awk '{s += $1} END {printf "%.0f", s / 1e6}')
+  printf '%s: %d shared libraries, %s MB on disk\n' "$(basename "$bin")" "$(echo "$libs" | grep -c .)" "$mb"
+  if bad=$(echo "$libs" | grep -E "$forbidden"); then
+    echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')"
+    status=1
+  fi
+  if echo "$libs" | grep -q libopenblas; then
+    if readelf -d "$bin" $(echo "$libs" | grep -E 'libc2g') 2>/dev/null | grep NEEDED | grep -q openblas; then
+      echo "FAIL: $(basename "$bin") links OpenBLAS itself"
+      status=1
+    else
+      echo "  (OpenBLAS arrives as this machine's libblas.so.3 alternative, through OpenCV's core)"
+    fi
+  fi
+done
+if [[ -e $build/bin/c2g-train ]] && ! libs_of "$build/bin/c2g-train" | grep -qE 'libtorch|libc10'; then
+  echo "FAIL: c2g-train does not load LibTorch: the check above cannot be trusted"
+  status=1
+fi
+exit $status
