@@ -3,11 +3,13 @@
 #include <benchmark/benchmark.h>
 #include <octomap/octomap.h>
 
+#include <chrono>
 #include <sstream>
 
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/cmap/distance_field.hpp"
 #include "c2g/learning/dataset.hpp"
+#include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/trajectory/verified_timing.hpp"
@@ -78,6 +80,34 @@ void BM_Encode(benchmark::State& state, const std::string& name) {
   const auto model = LearnedModel::load(std::string(C2G_SOURCE_DIR) + "/models/" + name, *r);
   const CMap cmap = make_sample(*r, DatasetOptions{}, 4242, 0).cmap;
   for (auto _ : state) benchmark::DoNotOptimize(model->encode(cmap));
+}
+
+// A 0.2 ms budget on a new workspace (the scene is made outside the timing; its C-map, components and the network's
+// encoding are not): the time to the answer, which should be within the budget + 1 ms for every planner. The grid
+// geometry's C-map table is built once before (a process's first workspace of a geometry pays for it).
+void BM_ColdDeadline(benchmark::State& state, const std::string& name, const std::string& planner) {
+  auto r = robot(name);
+  const auto model = LearnedModel::load(std::string(C2G_SOURCE_DIR) + "/models/" + name, *r);
+  auto tables = std::make_shared<CMapTables>();
+  std::mt19937_64 rng(7);
+  build_cmap_fast(*r, random_workspace(*r, DatasetOptions{}, rng), tables.get());
+  double over = 0, n = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto scene = std::make_shared<const PlanningScene>(r, random_workspace(*r, DatasetOptions{}, rng), tables);
+    const LearnedContext learned(scene, model);
+    PlanRequest req;
+    req.start = random_free_config(*scene, rng);
+    req.goal = random_free_config(*scene, rng);
+    req.planner = planner;
+    req.options.timeout_s = 0.0002;
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(scene->plan(req, &learned));
+    over += std::chrono::steady_clock::now() - t0 > std::chrono::microseconds(1200);
+    ++n;
+  }
+  state.counters["share_over_1.2ms"] = over / n;
 }
 
 // Warm planner times on fixed random queries of one planar workspace (C-map cached in the scene).
@@ -205,6 +235,24 @@ BENCHMARK_CAPTURE(BM_CMapReference, arm3_octomap, std::string("arm3"))->Unit(ben
 BENCHMARK_CAPTURE(BM_CMapTableBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Encode, planar2, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Encode, arm3, std::string("arm3"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ColdDeadline, planar2_c2g, std::string("planar2"), std::string("c2g"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+BENCHMARK_CAPTURE(BM_ColdDeadline, planar2_astar, std::string("planar2"), std::string("astar"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+BENCHMARK_CAPTURE(BM_ColdDeadline, planar2_rrtconnect, std::string("planar2"), std::string("rrtconnect"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_c2g, std::string("arm3"), std::string("c2g"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_astar, std::string("arm3"), std::string("astar"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_rrtconnect, std::string("arm3"), std::string("rrtconnect"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
 BENCHMARK_CAPTURE(BM_Planner, astar, std::string("astar"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, astar_lazy, std::string("astar-lazy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, dijkstra, std::string("dijkstra"))->Unit(benchmark::kMillisecond);

@@ -79,7 +79,7 @@ TEST(Unreachable, WallAcrossTheReachIsProvenAtOnce) {
 // Returns the straight segment start -> goal without checking it.
 class StraightLine : public Planner {
  public:
-  std::string name() const override { return "straight"; }
+  StraightLine() : Planner("straight") {}
   PlanResult plan(const PlanningScene&, const PlanQuery& q) override {
     PlanResult r;
     r.status = Status::kOk;
@@ -115,7 +115,7 @@ TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   C2GSettings broken;
   broken.budget_tours = 0;            // the descent stops at once
   broken.repair.max_lazy_rounds = 0;  // and the grid repair gives up
-  auto planner = make_c2g_planner(&learned, true, broken);
+  auto planner = make_c2g_planner("c2g", &learned, true, broken);
   const PlanResult r = scene->plan_with(*planner, request(s, g, "c2g"));
   ASSERT_EQ(r.status, Status::kOk) << r.message;
   EXPECT_TRUE(r.verified);
@@ -123,7 +123,7 @@ TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   EXPECT_NE(r.message.find("RRT-Connect"), std::string::npos);
   EXPECT_TRUE(test::ReferenceCheck(scene->robot_ptr(), scene->workspace()).path_free(r.trajectory));
   broken.sampling_fallback = false;
-  const PlanResult none = scene->plan_with(*make_c2g_planner(&learned, true, broken), request(s, g, "c2g"));
+  const PlanResult none = scene->plan_with(*make_c2g_planner("c2g", &learned, true, broken), request(s, g, "c2g"));
   EXPECT_EQ(none.status, Status::kNoSolution) << none.message;
 }
 

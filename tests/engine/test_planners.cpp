@@ -2,6 +2,7 @@
 // query gets its status.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +12,9 @@
 
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/costtogo/dijkstra.hpp"
+#include "c2g/learning/learned_context.hpp"
+#include "c2g/learning/learned_model.hpp"
+#include "c2g/planning/planner.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "reference_check.hpp"
 #include "test_support.hpp"
@@ -205,6 +209,58 @@ TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
     return;
   }
   GTEST_SKIP() << "no random workspace with two components among the seeds tried";
+}
+
+// A deadline already passed, on a new workspace: every planner answers timeout before its C-map is built (the
+// C-map, its components, the unreachability proof and the network's encoding stop at the deadline), and the scene
+// then plans normally, nothing half-built kept.
+TEST(Deadline, APassedDeadlineOnANewWorkspaceIsATimeoutForEveryPlanner) {
+  auto robot = test::shipped_robot("planar2");
+  const auto model = LearnedModel::load(test::source_path("models/planar2"), *robot);
+  std::uint64_t seed = 400;
+  for (const auto& p : planner_table()) {
+    // The queries come from a twin scene: picking free configurations builds the C-map of the scene they use.
+    auto twin = test::random_scene("planar2", seed), scene = test::random_scene("planar2", seed);
+    ++seed;
+    const LearnedContext learned(scene, model);
+    std::mt19937_64 rng(seed);
+    PlanRequest req;
+    req.start = test::random_free_config(*twin, rng);
+    req.goal = test::random_free_config(*twin, rng, req.start);
+    req.planner = p.name;
+    req.options.stop_by = std::chrono::steady_clock::now();
+    const PlanResult late = scene->plan(req, &learned);
+    EXPECT_EQ(late.status, Status::kTimeout) << p.name << ": " << late.message;
+    EXPECT_NE(late.message.find("C-map"), std::string::npos) << p.name << ": " << late.message;
+    req.options.stop_by = std::chrono::steady_clock::time_point::max();
+    const PlanResult r = scene->plan(req, &learned);
+    EXPECT_TRUE(r.status == Status::kOk || r.status == Status::kUnreachable) << p.name << ": " << r.message;
+  }
+  // On a built C-map, start and goal in different components: the proof of unreachability stops at the deadline.
+  for (std::uint64_t s = 200; s < 260; ++s) {
+    auto scene = test::random_scene("planar2", s);
+    const auto& comp = scene->components();
+    const CMap& m = scene->cmap();
+    std::size_t a = m.total(), b = m.total();
+    for (std::size_t c = 0; c < m.total(); ++c) {
+      if (comp[c] < 0 || scene->checker().in_collision(m.center(c))) continue;
+      if (a == m.total())
+        a = c;
+      else if (comp[c] != comp[a])
+        b = c;
+    }
+    if (b == m.total()) continue;
+    PlanRequest req;
+    req.start = m.center(a);
+    req.goal = m.center(b);
+    req.planner = "astar";
+    req.options.stop_by = std::chrono::steady_clock::now();
+    const PlanResult r = scene->plan(req);
+    EXPECT_EQ(r.status, Status::kTimeout) << r.message;
+    EXPECT_NE(r.message.find("proving"), std::string::npos) << r.message;
+    return;
+  }
+  ADD_FAILURE() << "no random workspace with two components among the seeds tried";
 }
 
 // The trajectory of `c2g plan --json` as text: the part between "trajectory": and the next "]]".

@@ -20,8 +20,9 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
     echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')"
     status=1
   fi
-  if echo "$libs" | grep -q libopenblas; then
-    if readelf -d "$bin" $(echo "$libs" | grep -E 'libc2g') 2>/dev/null | grep NEEDED | grep -q openblas; then
+  if [[ $libs == *libopenblas* ]]; then
+    needed=$(readelf -d "$bin" $(echo "$libs" | grep -E 'libc2g') 2>/dev/null | grep NEEDED || true)
+    if [[ $needed == *openblas* ]]; then
       echo "FAIL: $(basename "$bin") links OpenBLAS itself"
       status=1
     else
@@ -29,7 +30,9 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
     fi
   fi
 done
-if [[ -e $build/bin/c2g-train ]] && ! libs_of "$build/bin/c2g-train" | grep -qE 'libtorch|libc10'; then
+# (Whole outputs in variables: grep -q in a pipeline under pipefail can fail by SIGPIPE.)
+train_libs=$([[ -e $build/bin/c2g-train ]] && libs_of "$build/bin/c2g-train" || true)
+if [[ -e $build/bin/c2g-train && $train_libs != *libtorch* ]]; then
   echo "FAIL: c2g-train does not load LibTorch: the check above cannot be trusted"
   status=1
 fi

@@ -185,7 +185,7 @@ std::size_t CMapTable::memory_bytes() const {
   return bytes;
 }
 
-CMap CMapTable::build(const Workspace& ws) const {
+CMap CMapTable::build(const Workspace& ws, const StopCheck& stop) const {
   CMap m;
   m.n = n_;
   m.limits = limits_;
@@ -201,6 +201,7 @@ CMap CMapTable::build(const Workspace& ws) const {
   }
   const std::size_t voxels = ws.occupied.size();
   for (std::size_t v = 0; v < voxels; ++v) {
+    if ((v & 4095) == 0 && stop && stop()) return CMap();
     if (!ws.occupied[v]) continue;
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       const auto& t = bodies_[b];
@@ -273,10 +274,10 @@ std::size_t CMapTables::size() const {
   return tables_.size();
 }
 
-CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables) {
-  if (tables) return tables->table(robot, ws)->build(ws);
+CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables, const StopCheck& stop) {
+  if (tables) return tables->table(robot, ws)->build(ws, stop);
   CMapTables once(std::size_t(1) << 62, 1);
-  return once.table(robot, ws)->build(ws);
+  return once.table(robot, ws)->build(ws, stop);
 }
 
 }  // namespace c2g

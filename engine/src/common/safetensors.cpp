@@ -1,5 +1,10 @@
 #include "c2g/common/safetensors.hpp"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -50,57 +55,84 @@ void write_safetensors(const std::string& path, const NamedTensors& tensors) {
   std::filesystem::rename(tmp, path);
 }
 
-NamedTensors read_safetensors(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read " + path);
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<uint64_t>(in.tellg());
-  in.seekg(0);
-  unsigned char len[8] = {};
-  if (size < 8 || !in.read(reinterpret_cast<char*>(len), 8)) throw InputError(path + ": too short for safetensors");
-  uint64_t n = 0;
-  for (int i = 0; i < 8; ++i) n |= static_cast<uint64_t>(len[i]) << (8 * i);
-  if (n > size - 8 || n > (100u << 20)) throw InputError(path + ": header length " + std::to_string(n) + " is invalid");
-  std::string text(n, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(n));
-  const uint64_t data_bytes = size - 8 - n;
-  nlohmann::json header;
+MappedTensors::MappedTensors(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError("cannot read " + path);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || st.st_size < 8) {
+    ::close(fd);
+    throw InputError(path + ": too short for safetensors");
+  }
+  size_ = static_cast<std::size_t>(st.st_size);
+  base_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (base_ == MAP_FAILED) {
+    base_ = nullptr;
+    throw InputError("cannot map " + path);
+  }
   try {
-    header = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": the header is not JSON: " + e.what());
-  }
-  if (!header.is_object()) throw InputError(path + ": the header is not a JSON object");
-  NamedTensors out;
-  for (const auto& [name, v] : header.items()) {
-    if (name == "__metadata__") continue;
-    FloatTensor t;
-    uint64_t begin = 0, end = 0;
+    const auto* bytes = static_cast<const unsigned char*>(base_);
+    uint64_t n = 0;
+    for (int i = 0; i < 8; ++i) n |= static_cast<uint64_t>(bytes[i]) << (8 * i);
+    if (n > size_ - 8 || n > (100u << 20))
+      throw InputError(path + ": header length " + std::to_string(n) + " is invalid");
+    const uint64_t data_bytes = size_ - 8 - n;
+    const unsigned char* data = bytes + 8 + n;
+    nlohmann::json header;
     try {
-      if (v.at("dtype").get<std::string>() != "F32")
-        throw InputError(path + ": tensor '" + name + "' is " + v.at("dtype").get<std::string>() + ", not F32");
-      t.shape = v.at("shape").get<std::vector<int64_t>>();
-      const auto offsets = v.at("data_offsets").get<std::vector<uint64_t>>();
-      if (offsets.size() != 2) throw InputError(path + ": tensor '" + name + "': data_offsets needs two numbers");
-      begin = offsets[0];
-      end = offsets[1];
+      header = nlohmann::json::parse(bytes + 8, bytes + 8 + n);
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(path + ": tensor '" + name + "': " + e.what());
+      throw InputError(path + ": the header is not JSON: " + e.what());
     }
-    int64_t count = 1;
-    for (int64_t s : t.shape) {
-      if (s < 0 || (s > 0 && count > (int64_t{1} << 40) / s))
-        throw InputError(path + ": tensor '" + name + "' has an invalid shape");
-      count *= s;
+    if (!header.is_object()) throw InputError(path + ": the header is not a JSON object");
+    for (const auto& [name, v] : header.items()) {
+      if (name == "__metadata__") continue;
+      View t;
+      uint64_t begin = 0, end = 0;
+      try {
+        if (v.at("dtype").get<std::string>() != "F32")
+          throw InputError(path + ": tensor '" + name + "' is " + v.at("dtype").get<std::string>() + ", not F32");
+        t.shape = v.at("shape").get<std::vector<int64_t>>();
+        const auto offsets = v.at("data_offsets").get<std::vector<uint64_t>>();
+        if (offsets.size() != 2) throw InputError(path + ": tensor '" + name + "': data_offsets needs two numbers");
+        begin = offsets[0];
+        end = offsets[1];
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(path + ": tensor '" + name + "': " + e.what());
+      }
+      int64_t count = 1;
+      for (int64_t s : t.shape) {
+        if (s < 0 || (s > 0 && count > (int64_t{1} << 40) / s))
+          throw InputError(path + ": tensor '" + name + "' has an invalid shape");
+        count *= s;
+      }
+      if (begin > end || end > data_bytes || end - begin != static_cast<uint64_t>(count) * 4)
+        throw InputError(path + ": tensor '" + name + "' lies outside the file or does not match its shape");
+      if (reinterpret_cast<std::uintptr_t>(data + begin) % alignof(float) != 0)
+        throw InputError(path + ": tensor '" + name + "' is not 4-byte aligned in the file");
+      t.data = reinterpret_cast<const float*>(data + begin);
+      t.count = static_cast<std::size_t>(count);
+      views_.emplace(name, std::move(t));
     }
-    if (begin > end || end > data_bytes || end - begin != static_cast<uint64_t>(count) * 4)
-      throw InputError(path + ": tensor '" + name + "' lies outside the file or does not match its shape");
-    t.data.resize(static_cast<std::size_t>(count));
-    in.seekg(static_cast<std::streamoff>(8 + n + begin));
-    if (!in.read(reinterpret_cast<char*>(t.data.data()), static_cast<std::streamsize>(end - begin)))
-      throw InputError(path + ": truncated in tensor '" + name + "'");
-    out.emplace(name, std::move(t));
+  } catch (...) {
+    ::munmap(base_, size_);
+    throw;
   }
+}
+
+MappedTensors::~MappedTensors() {
+  if (base_) ::munmap(base_, size_);
+}
+
+const MappedTensors::View* MappedTensors::find(const std::string& name) const {
+  const auto it = views_.find(name);
+  return it == views_.end() ? nullptr : &it->second;
+}
+
+NamedTensors read_safetensors(const std::string& path) {
+  const MappedTensors mapped(path);
+  NamedTensors out;
+  for (const auto& [name, v] : mapped.all()) out.emplace(name, FloatTensor{v.shape, {v.data, v.data + v.count}});
   return out;
 }
 

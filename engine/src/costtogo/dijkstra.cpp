@@ -58,16 +58,18 @@ CostField dijkstra_weighted(const CMap& m, std::size_t goal, const std::vector<f
   return field;
 }
 
-std::vector<int> connected_components(const CMap& m) {
+std::vector<int> connected_components(const CMap& m, const StopCheck& stop) {
   std::vector<int> label(m.total(), -1);
   const GridNeighbours neighbours(m);
   int next = 0;
   std::vector<std::size_t> stack;
   for (std::size_t s = 0; s < m.total(); ++s) {
+    if ((s & 1023) == 0 && stop && stop()) return {};
     if (m.blocked(s) || label[s] >= 0) continue;
     label[s] = next;
     stack.push_back(s);
-    while (!stack.empty()) {
+    for (std::size_t popped = 1; !stack.empty(); ++popped) {
+      if ((popped & 1023) == 0 && stop && stop()) return {};
       const std::size_t u = stack.back();
       stack.pop_back();
       neighbours.for_each(u, [&](std::size_t v, float) {

@@ -163,10 +163,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
 
 class C2GPlanner : public Planner {
  public:
-  C2GPlanner(const LearnedContext* learned, bool repair, C2GSettings settings)
-      : learned_(learned), repair_(repair), settings_(settings) {}
-  std::string name() const override { return repair_ ? "c2g" : "c2g-raw"; }
-
+  C2GPlanner(const std::string& name, const LearnedContext* learned, bool repair, C2GSettings settings)
+      : Planner(name), learned_(learned), repair_(repair), settings_(settings) {}
   PlanResult plan(const PlanningScene& scene, const PlanQuery& query) override {
     PlanResult out;
     out.status = Status::kNoSolution;
@@ -262,8 +260,9 @@ class C2GPlanner : public Planner {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_c2g_planner(const LearnedContext* learned, bool repair, C2GSettings settings) {
-  return std::make_unique<C2GPlanner>(learned, repair, settings);
+std::unique_ptr<Planner> make_c2g_planner(const std::string& name, const LearnedContext* learned, bool repair,
+                                          C2GSettings settings) {
+  return std::make_unique<C2GPlanner>(name, learned, repair, settings);
 }
 
 }  // namespace c2g

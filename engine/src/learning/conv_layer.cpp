@@ -7,7 +7,8 @@
 
 namespace c2g {
 
-ConvLayer::ConvLayer(int dims, int stride, const FloatTensor& weight, const FloatTensor& bias, const std::string& name)
+ConvLayer::ConvLayer(int dims, int stride, const MappedTensors::View& weight, const MappedTensors::View& bias,
+                     const std::string& name)
     : dims_(dims), stride_(stride) {
   const auto& s = weight.shape;
   if (s.size() != static_cast<std::size_t>(2 + dims) || bias.shape.size() != 1 || bias.shape[0] != s[0])
@@ -22,7 +23,7 @@ ConvLayer::ConvLayer(int dims, int stride, const FloatTensor& weight, const Floa
     for (int c = 0; c < in_; ++c)
       for (int t = 0; t < taps_; ++t)
         w_(o, t * in_ + c) = weight.data[static_cast<std::size_t>((o * in_ + c) * taps_ + t)];
-  b_ = Eigen::Map<const Eigen::VectorXf>(bias.data.data(), out_);
+  b_ = Eigen::Map<const Eigen::VectorXf>(bias.data, out_);
 }
 
 ConvGrid ConvLayer::output_grid(const ConvGrid& in) const {
@@ -38,8 +39,8 @@ void ConvLayer::forward(const float* x, const ConvGrid& in, float* y, std::vecto
   if (in_ == 1 && stride_ == 1) {     // the first layer, on the C-map itself
     const std::array<int, 3> n = dims_ == 3 ? in.n : std::array<int, 3>{1, in.n[0], in.n[1]};
     const std::array<int, 3> taps = dims_ == 3 ? std::array<int, 3>{3, 3, 3} : std::array<int, 3>{1, 3, 3};
-    const std::size_t need = static_cast<std::size_t>(out_) * og.positions() +
-                             static_cast<std::size_t>(n[0] + taps[0] - 1) * (n[1] + 2) * (n[2] + 2);
+    const std::size_t need =
+        static_cast<std::size_t>(out_) * n[2] + static_cast<std::size_t>(n[0] + taps[0] - 1) * (n[1] + 2) * (n[2] + 2);
     if (cols->size() < need) cols->resize(need);
     return conv_one_channel(x, n.data(), taps.data(), w_.data(), b_.data(), out_, y, cols->data());
   }

@@ -19,7 +19,8 @@ struct ConvGrid {
 class ConvLayer {
  public:
   // weight [out, in, 3, 3(, 3)] and bias [out] as PyTorch stores them; throws InputError on other shapes.
-  ConvLayer(int dims, int stride, const FloatTensor& weight, const FloatTensor& bias, const std::string& name);
+  ConvLayer(int dims, int stride, const MappedTensors::View& weight, const MappedTensors::View& bias,
+            const std::string& name);
   int in_channels() const { return in_; }
   int out_channels() const { return out_; }
   ConvGrid output_grid(const ConvGrid& in) const;

@@ -18,12 +18,14 @@ namespace {
 
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-const FloatTensor& tensor(const NamedTensors& t, const std::string& file, const std::string& name,
-                          const std::vector<int64_t>& shape) {
-  const auto it = t.find(name);
-  if (it == t.end()) throw InputError(file + ": missing tensor '" + name + "'");
-  if (it->second.shape != shape) throw InputError(file + ": tensor '" + name + "' has the wrong shape for model.yaml");
-  return it->second;
+using View = MappedTensors::View;
+
+const View& tensor(const MappedTensors& t, const std::string& file, const std::string& name,
+                   const std::vector<int64_t>& shape) {
+  const View* v = t.find(name);
+  if (!v) throw InputError(file + ": missing tensor '" + name + "'");
+  if (v->shape != shape) throw InputError(file + ": tensor '" + name + "' has the wrong shape for model.yaml");
+  return *v;
 }
 
 struct Dense {
@@ -31,10 +33,10 @@ struct Dense {
   Eigen::VectorXf b;
 };
 
-Dense dense(const NamedTensors& t, const std::string& file, const std::string& name, long out, long in) {
+Dense dense(const MappedTensors& t, const std::string& file, const std::string& name, long out, long in) {
   const auto& w = tensor(t, file, name + ".weight", {out, in});
   const auto& b = tensor(t, file, name + ".bias", {out});
-  return {Eigen::Map<const RowMatrix>(w.data.data(), out, in), Eigen::Map<const Eigen::VectorXf>(b.data.data(), out)};
+  return {Eigen::Map<const RowMatrix>(w.data, out, in), Eigen::Map<const Eigen::VectorXf>(b.data, out)};
 }
 
 // The c2g MLP's layers from its flat parameter vector (per layer: out x in weights row-major, then out biases).
@@ -75,7 +77,7 @@ class EigenEncoding : public WorkspaceEncoding {
 
 class EigenLearnedModel : public LearnedModel {
  public:
-  EigenLearnedModel(HofSpec spec, const NamedTensors& t, const std::string& file, std::string description)
+  EigenLearnedModel(HofSpec spec, const MappedTensors& t, const std::string& file, std::string description)
       : spec_(std::move(spec)), description_(std::move(description)) {
     const int d = spec_.dims();
     const auto& a = spec_.arch;
@@ -101,11 +103,21 @@ class EigenLearnedModel : public LearnedModel {
     const RowMatrix torch_order = fc1_.w;
     for (long c = 0; c < a.branch; ++c)
       for (long p = 0; p < positions; ++p) fc1_.w.col(p * a.branch + c) = torch_order.col(c * positions + p);
-    Dense fc2 = dense(t, file, "fc2", spec_.mlp_params(), a.latent);
-    fc2_w_ = fc2.w;  // column-major: generate() reads whole columns
-    fc2_b_ = fc2.b;
+    // Column-major, as generate() reads whole columns: PyTorch's row-major [parameters, latent] transposed in
+    // blocks that stay in cache (a plain strided copy of arm3's 35 MB took most of the load time).
+    const long params = spec_.mlp_params();
+    const float* w2 = tensor(t, file, "fc2.weight", {params, a.latent}).data;
+    fc2_w_.resize(params, a.latent);
+    constexpr long kTile = 16;
+    float* dst = fc2_w_.data();
+    for (long r0 = 0; r0 < params; r0 += kTile) {
+      const long r1 = std::min(r0 + kTile, params);
+      for (long c = 0; c < a.latent; ++c)
+        for (long r = r0; r < r1; ++r) dst[c * params + r] = w2[r * a.latent + c];
+    }
+    fc2_b_ = Eigen::Map<const Eigen::VectorXf>(tensor(t, file, "fc2.bias", {params}).data, params);
     const auto& base = tensor(t, file, "base", {spec_.mlp_params()});
-    base_ = Eigen::Map<const Eigen::VectorXf>(base.data.data(), spec_.mlp_params());
+    base_ = Eigen::Map<const Eigen::VectorXf>(base.data, spec_.mlp_params());
     if (!full) {
       goal1_ = dense(t, file, "goal1", a.goal_hidden, a.latent + d);
       goal2_ = dense(t, file, "fc2_goal", spec_.first_layer_params(), a.goal_hidden);
@@ -284,7 +296,7 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
         "model directory " + dir + " has no " + kHofWeightsFile +
         (old ? " (it has a LibTorch weights.pt of an older c2g: convert it with c2g-train --convert-pt)" : ""));
   }
-  const NamedTensors t = read_safetensors(file);
+  const MappedTensors t(file);
   const std::string description = dir + " (" + spec.robot_kind + ", hidden " + std::to_string(spec.arch.hidden) + "x" +
                                   std::to_string(spec.arch.layers) + ", " + spec.arch.goal_head + " goal head, Eigen " +
                                   kernel_build() + ")";

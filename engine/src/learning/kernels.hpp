@@ -10,7 +10,7 @@ void matmul(const float* a, const float* b, float* c, long m, long k, long n);
 // matrix of one channel is 27 single floats a position). x: the grid n[0] x n[1] x n[2], row-major; taps[j] is 3 on
 // the kernel's axes and 1 elsewhere (a 2-D grid is passed as 1 x n0 x n1); w: out x taps, column-major (PyTorch's
 // kernel order); b: out. Writes ReLU(conv) into y: out x positions, column-major (channels-last). scratch: at least
-// out * positions + the padded grid's size floats.
+// out * n[2] + the padded grid's size floats.
 void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
                       float* scratch);
 

@@ -23,7 +23,7 @@ std::uint64_t edge_key(std::size_t a, std::size_t b) {
 
 // One search from `goal` backwards (edges are symmetric) until `start` is settled (A*) or everything is (Dijkstra).
 // Returns the cells from start to goal, or empty when none.
-// Sets *stopped and returns empty when `stop` fires (checked every 256 expansions).
+// Sets *stopped and returns empty when `stop` fires (checked every 8 expansions: astar-lazy's cost FCL checks).
 std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t goal, bool heuristic,
                                 const std::function<bool(std::size_t)>& cell_free,
                                 const std::unordered_set<std::uint64_t>& bad_edges, bool settle_all,
@@ -40,7 +40,7 @@ std::vector<std::size_t> search(const CMap& m, std::size_t start, std::size_t go
   open.push({h(goal), goal});
   std::size_t expanded = 0;
   while (!open.empty()) {
-    if ((++expanded & 255) == 0 && stop()) {
+    if ((++expanded & 7) == 0 && stop()) {
       *stopped = true;
       return {};
     }
@@ -144,18 +144,9 @@ PlanResult lazy_search(const PlanningScene& scene, const Config& from, const Con
 
 class GridPlanner : public Planner {
  public:
-  GridPlanner(GridSearch kind, GridSettings settings) : kind_(kind), settings_(settings) {}
-  std::string name() const override {
-    switch (kind_) {
-      case GridSearch::kDijkstra:
-        return "dijkstra";
-      case GridSearch::kAStar:
-        return "astar";
-      case GridSearch::kAStarLazy:
-        return "astar-lazy";
-    }
-    return "?";
-  }
+  GridPlanner(const std::string& name, GridSearch kind, GridSettings settings)
+      : Planner(name), kind_(kind), settings_(settings) {}
+
   PlanResult plan(const PlanningScene& scene, const PlanQuery& q) override {
     return lazy_search(scene, q.start, q.goal, kind_, q.options.smooth, q.stop, settings_);
   }
@@ -186,8 +177,8 @@ Path shortcut_path(const CollisionChecker& checker, const Path& path) {
   return out;
 }
 
-std::unique_ptr<Planner> make_grid_planner(GridSearch kind, GridSettings settings) {
-  return std::make_unique<GridPlanner>(kind, settings);
+std::unique_ptr<Planner> make_grid_planner(const std::string& name, GridSearch kind, GridSettings settings) {
+  return std::make_unique<GridPlanner>(name, kind, settings);
 }
 
 }  // namespace c2g

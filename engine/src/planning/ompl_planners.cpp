@@ -104,8 +104,12 @@ PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const
     out.status = st == ob::PlannerStatus::TIMEOUT || st == ob::PlannerStatus::APPROXIMATE_SOLUTION
                      ? Status::kTimeout
                      : Status::kNoSolution;
-    out.message = std::string(kind == SamplingPlanner::kRRT ? "rrt" : "rrtconnect") + " found no path within " +
-                  std::to_string(query.options.timeout_s) + " s (" + st.asString() + ")";
+    // The call's deadline is the earlier of timeout_s and the request's whole budget (stop_by).
+    out.message = std::string("no path found ") +
+                  (query.stop.cancelled() ? std::string("before it was cancelled")
+                                          : "by the deadline (" + std::to_string(query.options.timeout_s) +
+                                                " s or the request's budget, whichever came first)") +
+                  " (" + st.asString() + ")";
     return out;
   }
   if (settings.simplify) {
@@ -129,8 +133,8 @@ namespace {
 
 class OmplPlanner : public Planner {
  public:
-  OmplPlanner(SamplingPlanner kind, SamplingSettings settings) : kind_(kind), settings_(settings) {}
-  std::string name() const override { return kind_ == SamplingPlanner::kRRT ? "rrt" : "rrtconnect"; }
+  OmplPlanner(const std::string& name, SamplingPlanner kind, SamplingSettings settings)
+      : Planner(name), kind_(kind), settings_(settings) {}
   PlanResult plan(const PlanningScene& scene, const PlanQuery& query) override {
     return sampling_plan(scene, kind_, query, settings_);
   }
@@ -142,8 +146,8 @@ class OmplPlanner : public Planner {
 
 }  // namespace
 
-std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind, SamplingSettings settings) {
-  return std::make_unique<OmplPlanner>(kind, settings);
+std::unique_ptr<Planner> make_ompl_planner(const std::string& name, SamplingPlanner kind, SamplingSettings settings) {
+  return std::make_unique<OmplPlanner>(name, kind, settings);
 }
 
 }  // namespace c2g

@@ -70,22 +70,25 @@ C2GSettings c2g_of(const PlannerSettings& s) {
 
 const std::vector<PlannerInfo>& planner_table() {
   using S = const PlannerSettings&;
+  using N = const std::string&;
   static const std::vector<PlannerInfo> table = {
       {"c2g", "learned cost-to-go descent, verified, repaired by A* (then RRT-Connect) where it stalls, shortcut", true,
-       c2g_settings(), [](const LearnedContext* l, S s) { return make_c2g_planner(l, true, c2g_of(s)); }},
+       c2g_settings(), [](N n, const LearnedContext* l, S s) { return make_c2g_planner(n, l, true, c2g_of(s)); }},
       {"c2g-raw", "gradient following alone (every step checked); no_solution where it stalls", true, c2g_settings(),
-       [](const LearnedContext* l, S s) { return make_c2g_planner(l, false, c2g_of(s)); }},
+       [](N n, const LearnedContext* l, S s) { return make_c2g_planner(n, l, false, c2g_of(s)); }},
       {"dijkstra", "full grid cost-to-go from the goal on the C-map, lazy edge checks", false, grid_settings(),
-       [](const LearnedContext*, S s) { return make_grid_planner(GridSearch::kDijkstra, grid_of(s)); }},
+       [](N n, const LearnedContext*, S s) { return make_grid_planner(n, GridSearch::kDijkstra, grid_of(s)); }},
       {"astar", "grid A* on the C-map, lazy edge checks, shortcut", false, grid_settings(),
-       [](const LearnedContext*, S s) { return make_grid_planner(GridSearch::kAStar, grid_of(s)); }},
+       [](N n, const LearnedContext*, S s) { return make_grid_planner(n, GridSearch::kAStar, grid_of(s)); }},
       {"astar-lazy", "grid A* with collision checks during the search (no C-map), the paper's A* baseline", false,
        grid_settings(),
-       [](const LearnedContext*, S s) { return make_grid_planner(GridSearch::kAStarLazy, grid_of(s)); }},
+       [](N n, const LearnedContext*, S s) { return make_grid_planner(n, GridSearch::kAStarLazy, grid_of(s)); }},
       {"rrt", "OMPL RRT with the product's checker and OMPL's simplifier", false, sampling_settings(),
-       [](const LearnedContext*, S s) { return make_ompl_planner(SamplingPlanner::kRRT, sampling_of(s)); }},
+       [](N n, const LearnedContext*, S s) { return make_ompl_planner(n, SamplingPlanner::kRRT, sampling_of(s)); }},
       {"rrtconnect", "OMPL RRT-Connect with the product's checker and OMPL's simplifier", false, sampling_settings(),
-       [](const LearnedContext*, S s) { return make_ompl_planner(SamplingPlanner::kRRTConnect, sampling_of(s)); }},
+       [](N n, const LearnedContext*, S s) {
+         return make_ompl_planner(n, SamplingPlanner::kRRTConnect, sampling_of(s));
+       }},
   };
   return table;
 }
@@ -138,7 +141,7 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const LearnedCont
   const PlannerInfo* p = find_planner(name);
   if (!p) return nullptr;
   check_settings(name, settings);
-  return p->make(learned, settings);
+  return p->make(p->name, learned, settings);
 }
 
 }  // namespace c2g

@@ -22,21 +22,31 @@ PlanningScene::PlanningScene(std::shared_ptr<const RobotModel> robot, Workspace 
 PlanningScene::PlanningScene(PlacedWorkspace placed, std::shared_ptr<CMapTables> tables)
     : PlanningScene(std::move(placed.robot), std::move(placed.workspace), std::move(tables)) {}
 
-void PlanningScene::build_cmap_locked() const {
-  if (have_cmap_) return;
+bool PlanningScene::build_cmap_locked(const StopCheck& stop) const {
+  if (have_cmap_) return true;
   // The fast builder's table is built once per grid geometry and grows with the grid (measured here: 0.6 s for
   // a 256^2 image, 11 s for an arm3 OctoMap crop of 553 k voxels at 1 cm, 60 s for a 3240^2 image). Past half a
   // million voxels one exact FCL check per C-map cell (0.3 s for arm3) is cheaper than tabulating.
   constexpr std::size_t kFastTableMaxVoxels = 1u << 19;
-  cmap_ = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_, tables_.get())
-                                                     : build_cmap_reference(*robot_, *checker_);
-  components_ = connected_components(cmap_);
+  CMap m = ws_.occupied.size() <= kFastTableMaxVoxels ? build_cmap_fast(*robot_, ws_, tables_.get(), stop)
+                                                      : build_cmap_reference(*robot_, *checker_);
+  if (m.cells.empty()) return false;
+  std::vector<int> components = connected_components(m, stop);
+  if (components.empty()) return false;
+  cmap_ = std::move(m);
+  components_ = std::move(components);
   have_cmap_ = true;
+  return true;
+}
+
+bool PlanningScene::prepare(const StopCheck& stop) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return build_cmap_locked(stop);
 }
 
 const CMap& PlanningScene::cmap() const {
   std::lock_guard<std::mutex> lock(mu_);
-  build_cmap_locked();
+  build_cmap_locked({});
   return cmap_;
 }
 
@@ -45,20 +55,24 @@ const std::vector<int>& PlanningScene::components() const {
   return components_;
 }
 
-const std::vector<int>& PlanningScene::proven_components() const {
+const std::vector<int>* PlanningScene::proven_components(const StopCheck& stop) const {
   std::lock_guard<std::mutex> lock(mu_);
-  build_cmap_locked();
+  if (!build_cmap_locked(stop)) return nullptr;
   if (!have_proof_) {
     // Only cells whose centre collides can be blocked throughout; a free centre is a free configuration.
     CMap conservative = cmap_;
     Eigen::VectorXd half(cmap_.dims());
     for (int j = 0; j < cmap_.dims(); ++j) half[j] = 0.5 * cmap_.step(j);
-    for (std::size_t c = 0; c < conservative.total(); ++c)
+    for (std::size_t c = 0; c < conservative.total(); ++c) {
+      if ((c & 63) == 0 && stop && stop()) return nullptr;
       if (conservative.cells[c]) conservative.cells[c] = checker_->collides_throughout(cmap_.center(c), half) ? 1 : 0;
-    proven_ = connected_components(conservative);
+    }
+    std::vector<int> proven = connected_components(conservative, stop);
+    if (proven.empty()) return nullptr;
+    proven_ = std::move(proven);
     have_proof_ = true;
   }
-  return proven_;
+  return &proven_;
 }
 
 std::size_t PlanningScene::memory_bytes() const {
@@ -193,6 +207,12 @@ PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req,
     return fail(Status::kGoalInCollision, "goal " + describe(req.goal) + " is in collision");
 
   Timer t;
+  if (!prepare(stop)) {
+    PlanResult r = fail(Status::kTimeout, std::string(stop.cancelled() ? "cancelled" : "deadline reached") +
+                                              " while the workspace's C-map was being built (its first plan)");
+    r.time_ms["cmap"] = t.ms();
+    return r;
+  }
   const CMap& m = cmap();
   std::map<std::string, double> phases{{"cmap", t.ms()}};
   const long s = snap_to_free_cell(req.start), g = snap_to_free_cell(req.goal);
@@ -202,8 +222,15 @@ PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req,
     // The centre-state grid cannot join them. Either no motion exists (proven) or a passage narrower than a cell
     // does: then a continuous planner searches within the deadline.
     t.reset();
-    const auto& proven = proven_components();
+    const auto* proof = proven_components(stop);
     phases["proof"] = t.ms();
+    if (!proof) {
+      PlanResult r = fail(Status::kTimeout, std::string(stop.cancelled() ? "cancelled" : "deadline reached") +
+                                                " while proving whether start and goal are connected");
+      r.time_ms = phases;
+      return r;
+    }
+    const auto& proven = *proof;
     const int ps = proven[m.flat(m.cell_of(req.start))], pg = proven[m.flat(m.cell_of(req.goal))];
     if (ps >= 0 && pg >= 0 && ps != pg) {
       PlanResult r = fail(Status::kUnreachable,

@@ -26,7 +26,8 @@ class CMapTable {
   CMapTable(const RobotModel& robot, const Workspace& grid_geometry);
   // True when `ws` has the grid geometry this table was built for.
   bool matches(const Workspace& ws) const;
-  CMap build(const Workspace& ws) const;
+  // The C-map of a workspace on this table's grid; empty cells (n empty) when `stop` fired.
+  CMap build(const Workspace& ws, const StopCheck& stop = {}) const;
   std::size_t memory_bytes() const;
   double build_ms() const { return build_ms_; }
 
@@ -72,7 +73,8 @@ class CMapTables {
 
 // The table of `ws`'s robot and grid geometry (from `tables`, or, without, from the disk cache or built for this
 // call), then the sweep.
-CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables = nullptr);
+CMap build_cmap_fast(const RobotModel& robot, const Workspace& ws, CMapTables* tables = nullptr,
+                     const StopCheck& stop = {});
 
 // Exact capsule vs axis-aligned box overlap (distance from segment to box <= radius).
 bool capsule_overlaps_box(const Capsule& c, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);

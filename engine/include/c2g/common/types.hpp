@@ -1,8 +1,13 @@
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 namespace c2g {
+
+// Asked now and then by long loops below the planners (C-map building, components, the unreachability proof): true
+// means stop now. The planners' Termination (planning/planner.hpp) is one; an empty function never stops.
+using StopCheck = std::function<bool()>;
 
 // A joint configuration in radians, one entry per joint.
 using Config = Eigen::VectorXd;

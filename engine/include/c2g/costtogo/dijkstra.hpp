@@ -30,6 +30,13 @@ class GridNeighbours {
       c[j] = static_cast<int>(rest % static_cast<std::size_t>(n_[j]));
       rest /= static_cast<std::size_t>(n_[j]);
     }
+    bool interior = true;  // most cells: every neighbour exists, no per-axis checks
+    for (int j = 0; j < dims_; ++j) interior = interior && c[j] > 0 && c[j] < n_[j] - 1;
+    if (interior) {
+      for (std::size_t k = 0; k < delta_.size(); ++k)
+        f(static_cast<std::size_t>(static_cast<long>(cell) + delta_[k]), length_[k]);
+      return;
+    }
     for (std::size_t k = 0; k < delta_.size(); ++k) {
       bool in = true;
       for (int j = 0; j < dims_ && in; ++j) {
@@ -52,8 +59,8 @@ CostField dijkstra(const CMap& cmap, std::size_t goal_cell);
 // The same with a per-cell weight: an edge costs its length times the mean weight of its two cells.
 CostField dijkstra_weighted(const CMap& cmap, std::size_t goal_cell, const std::vector<float>* cell_weight);
 
-// Connected components of the free cells (same connectivity); blocked cells get -1.
-std::vector<int> connected_components(const CMap& cmap);
+// Connected components of the free cells (same connectivity); blocked cells get -1. Empty when `stop` fired.
+std::vector<int> connected_components(const CMap& cmap, const StopCheck& stop = {});
 
 // Cost-to-go at an arbitrary configuration by multilinear interpolation of finite neighbours (training labels).
 float interpolate_cost(const CMap& cmap, const CostField& field, const Config& q);

@@ -85,9 +85,14 @@ struct PlanQuery {
 
 class Planner {
  public:
+  // The name is the planner table's (make_planner passes it), so that it is written once.
+  explicit Planner(std::string name) : name_(std::move(name)) {}
   virtual ~Planner() = default;
-  virtual std::string name() const = 0;
+  const std::string& name() const { return name_; }
   virtual PlanResult plan(const PlanningScene& scene, const PlanQuery& query) = 0;
+
+ private:
+  std::string name_;
 };
 
 // The one list of planners: the help text, the server's status, the docs and make_planner read it.
@@ -109,8 +114,8 @@ struct PlannerInfo {
   std::string summary;
   bool needs_model;  // a learned planner: needs the trained model of the robot's joint count
   std::vector<SettingInfo> settings;
-  // Makes the planner with `settings` (checked by check_settings first).
-  std::function<std::unique_ptr<Planner>(const LearnedContext*, const PlannerSettings&)> make;
+  // Makes the planner named `name` (this row's) with `settings` (checked by check_settings first).
+  std::function<std::unique_ptr<Planner>(const std::string& name, const LearnedContext*, const PlannerSettings&)> make;
 };
 const std::vector<PlannerInfo>& planner_table();
 std::vector<std::string> planner_names();

@@ -12,13 +12,14 @@ enum class GridSearch { kDijkstra, kAStar, kAStarLazy };
 struct GridSettings {
   int max_lazy_rounds = 200;  // searches after removing failing edges before giving up
 };
-std::unique_ptr<Planner> make_grid_planner(GridSearch kind, GridSettings settings = {});
+std::unique_ptr<Planner> make_grid_planner(const std::string& name, GridSearch kind, GridSettings settings = {});
 
 enum class SamplingPlanner { kRRT, kRRTConnect };
 struct SamplingSettings {
   bool simplify = true;  // OMPL's path simplifier on the solution
 };
-std::unique_ptr<Planner> make_ompl_planner(SamplingPlanner kind, SamplingSettings settings = {});
+std::unique_ptr<Planner> make_ompl_planner(const std::string& name, SamplingPlanner kind,
+                                           SamplingSettings settings = {});
 
 // Learned planner: gradient following of the model's cost-to-go; with `repair`, completed by lazy A* and, where the
 // grid has no path, by RRT-Connect within the deadline. `learned` holds the model and the scene's encoding and goal
@@ -32,7 +33,8 @@ struct C2GSettings {
   bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
   GridSettings repair;            // the lazy A* that completes a stalled descent
 };
-std::unique_ptr<Planner> make_c2g_planner(const LearnedContext* learned, bool repair, C2GSettings settings = {});
+std::unique_ptr<Planner> make_c2g_planner(const std::string& name, const LearnedContext* learned, bool repair,
+                                          C2GSettings settings = {});
 
 // Grid A* between free cells of `scene`'s C-map whose straight edges are checked lazily: a path is searched,
 // its edges are verified, failing edges are removed and the search repeats. `from` and `to` are exact

@@ -45,10 +45,13 @@ class PlanningScene {
   // Built on first use (fast builder), then cached.
   const CMap& cmap() const;
   const std::vector<int>& components() const;
+  // Builds the C-map and its components now unless they are; false when `stop` fired first (nothing is kept then).
+  // plan() calls it within the request's deadline.
+  bool prepare(const StopCheck& stop) const;
   // Components of the cells in which the robot is not proven to collide everywhere (CollisionChecker::
   // collides_throughout): a motion can only cross cells that are not proven blocked, so start and goal in different
-  // components here means no motion exists. Built on first use.
-  const std::vector<int>& proven_components() const;
+  // components here means no motion exists. Built on first use; nullptr when `stop` fired first.
+  const std::vector<int>* proven_components(const StopCheck& stop = {}) const;
 
   // Validates the query (joint count, NaN, limits, collisions, reachability), runs the planner, verifies
   // the path and fills the result. Never throws; every failure is a status with a message. `learned` is the
@@ -64,7 +67,7 @@ class PlanningScene {
 
  private:
   PlanResult plan_checked(Planner& planner, const PlanRequest& req, const Termination& stop) const;
-  void build_cmap_locked() const;
+  bool build_cmap_locked(const StopCheck& stop) const;
   std::shared_ptr<const RobotModel> robot_;
   Workspace ws_;
   std::unique_ptr<CollisionChecker> checker_;
