@@ -180,26 +180,37 @@ TEST(BadQueries, EachGetsItsStatus) {
   EXPECT_EQ(needs_model.status, Status::kBadRequest);
 }
 
-TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
-  // A ring wall around the base at radius 0.3 m separates configurations that reach through it... instead, use two
-  // C-map components found in a random workspace.
+// A random planar2 scene with free cell centres in two different C-map components (the first such seed from 200).
+bool disconnected_query(std::shared_ptr<PlanningScene>* scene, Config* start, Config* goal) {
   for (std::uint64_t seed = 200; seed < 260; ++seed) {
-    auto scene = test::random_scene("planar2", seed);
-    const auto& comp = scene->components();
-    const CMap& m = scene->cmap();
+    auto s = test::random_scene("planar2", seed);
+    const auto& comp = s->components();
+    const CMap& m = s->cmap();
     std::size_t a = m.total(), b = m.total();
     for (std::size_t c = 0; c < m.total(); ++c) {
-      if (comp[c] < 0) continue;
+      if (comp[c] < 0 || s->checker().in_collision(m.center(c))) continue;
       if (a == m.total())
         a = c;
-      else if (comp[c] != comp[a] && !scene->checker().in_collision(m.center(c)))
+      else if (comp[c] != comp[a])
         b = c;
     }
-    if (b == m.total() || scene->checker().in_collision(m.center(a))) continue;
+    if (b == m.total()) continue;
+    *scene = s;
+    *start = m.center(a);
+    *goal = m.center(b);
+    return true;
+  }
+  return false;
+}
+
+TEST(BadQueries, DisconnectedGoalIsUnreachableAtOnce) {
+  std::shared_ptr<PlanningScene> scene;
+  Config start, goal;
+  if (disconnected_query(&scene, &start, &goal)) {
     for (const std::string planner : {"astar", "rrtconnect"}) {
       PlanRequest req;
-      req.start = m.center(a);
-      req.goal = m.center(b);
+      req.start = start;
+      req.goal = goal;
       req.planner = planner;
       req.options.timeout_s = 30;
       const PlanResult r = scene->plan(req);
@@ -237,30 +248,14 @@ TEST(Deadline, APassedDeadlineOnANewWorkspaceIsATimeoutForEveryPlanner) {
     EXPECT_TRUE(r.status == Status::kOk || r.status == Status::kUnreachable) << p.name << ": " << r.message;
   }
   // On a built C-map, start and goal in different components: the proof of unreachability stops at the deadline.
-  for (std::uint64_t s = 200; s < 260; ++s) {
-    auto scene = test::random_scene("planar2", s);
-    const auto& comp = scene->components();
-    const CMap& m = scene->cmap();
-    std::size_t a = m.total(), b = m.total();
-    for (std::size_t c = 0; c < m.total(); ++c) {
-      if (comp[c] < 0 || scene->checker().in_collision(m.center(c))) continue;
-      if (a == m.total())
-        a = c;
-      else if (comp[c] != comp[a])
-        b = c;
-    }
-    if (b == m.total()) continue;
-    PlanRequest req;
-    req.start = m.center(a);
-    req.goal = m.center(b);
-    req.planner = "astar";
-    req.options.stop_by = std::chrono::steady_clock::now();
-    const PlanResult r = scene->plan(req);
-    EXPECT_EQ(r.status, Status::kTimeout) << r.message;
-    EXPECT_NE(r.message.find("proving"), std::string::npos) << r.message;
-    return;
-  }
-  ADD_FAILURE() << "no random workspace with two components among the seeds tried";
+  std::shared_ptr<PlanningScene> scene;
+  PlanRequest req;
+  ASSERT_TRUE(disconnected_query(&scene, &req.start, &req.goal)) << "no random workspace with two components";
+  req.planner = "astar";
+  req.options.stop_by = std::chrono::steady_clock::now();
+  const PlanResult r = scene->plan(req);
+  EXPECT_EQ(r.status, Status::kTimeout) << r.message;
+  EXPECT_NE(r.message.find("proving"), std::string::npos) << r.message;
 }
 
 // The trajectory of `c2g plan --json` as text: the part between "trajectory": and the next "]]".

@@ -103,8 +103,8 @@ class EigenLearnedModel : public LearnedModel {
     const RowMatrix torch_order = fc1_.w;
     for (long c = 0; c < a.branch; ++c)
       for (long p = 0; p < positions; ++p) fc1_.w.col(p * a.branch + c) = torch_order.col(c * positions + p);
-    // Column-major, as generate() reads whole columns: PyTorch's row-major [parameters, latent] transposed in
-    // blocks that stay in cache (a plain strided copy of arm3's 35 MB took most of the load time).
+    // Column-major, as generate() reads whole columns: PyTorch's row-major [parameters, latent] transposed once at
+    // load, 16 rows at a time so that the reads stay in cache.
     const long params = spec_.mlp_params();
     const float* w2 = tensor(t, file, "fc2.weight", {params, a.latent}).data;
     fc2_w_.resize(params, a.latent);
