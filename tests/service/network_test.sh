@@ -2,7 +2,7 @@
 # The service across a network, without writing Fast DDS XML: test hosts made by scripts/netns.sh (network
 # namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
 # calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables), plain and
-# with DDS Security, a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py), and
+# with DDS Security (and 30% secured in the long form, CALLS >= 20, or with C2G_NET_HEAVY_LOSS=1), a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py), and
 # two secured servers (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
 # Every call is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
 # namespaces cannot be made; the fault parts are skipped without nftables.
@@ -136,6 +136,11 @@ run_calls "secured, no loss" || failed=1
 if ((have_nft)); then
   loss 10
   run_calls "secured, 10% UDP loss both ways" || failed=1
+  # The long form (20 calls or more) adds 30% loss: fresh secured calls there take tens of seconds each.
+  if ((CALLS >= 20)) || [[ -n ${C2G_NET_HEAVY_LOSS:-} ]]; then
+    loss 30
+    run_calls "secured, 30% UDP loss both ways" || failed=1
+  fi
   loss 0
 fi
 # A 5 s partition of the client's host, healed, under a long-lived secured Python client planning at 4 Hz.
