@@ -21,15 +21,6 @@ struct Shipped {
   const char* robot;
 };
 
-Config random_config(const RobotModel& robot, std::mt19937_64& rng) {
-  Config q(robot.dof());
-  for (int j = 0; j < robot.dof(); ++j) {
-    const auto& l = robot.limits()[static_cast<std::size_t>(j)];
-    q[j] = std::uniform_real_distribution<double>(l.min, l.max)(rng);
-  }
-  return q;
-}
-
 // C-maps a model may meet: one of the training family, and two of independent random cells (dense and sparse).
 std::vector<CMap> test_cmaps(const RobotModel& robot) {
   std::vector<CMap> maps{make_sample(robot, DatasetOptions{}, 4242, 0).cmap};
@@ -63,13 +54,13 @@ TEST(EigenEncoder, EqualsLibTorchOnTheShippedModels) {
       torch::NoGradGuard ng;
       const auto features = net->trunk_forward(torch::from_blob(cells.data(), shape, torch::kFloat).clone());
       for (int k = 0; k < 3; ++k) {
-        const Config goal = random_config(*robot, rng);
+        const Config goal = test::random_config(*robot, rng);
         const auto fn = eigen->function(*enc, goal);
         std::vector<float> g(goal.data(), goal.data() + d);
         const auto gn = normalise(spec, torch::from_blob(g.data(), {1, d}, torch::kFloat).clone());
         const auto w = net->weights(features, gn);
         for (int t = 0; t < 20; ++t) {
-          const Config q = random_config(*robot, rng);
+          const Config q = test::random_config(*robot, rng);
           std::vector<float> qv(q.data(), q.data() + d);
           const auto qn = normalise(spec, torch::from_blob(qv.data(), {1, 1, d}, torch::kFloat).clone());
           const double expected = net->apply_mlp(w, torch::cat({qn, qn - gn.unsqueeze(1)}, 2)).item<double>();

@@ -21,19 +21,10 @@
 namespace c2g {
 namespace {
 
-Config random_config(const RobotModel& robot, std::mt19937_64& rng) {
-  Config q(robot.dof());
-  for (int j = 0; j < q.size(); ++j) {
-    const auto& l = robot.limits()[static_cast<std::size_t>(j)];
-    q[j] = std::uniform_real_distribution<double>(l.min, l.max)(rng);
-  }
-  return q;
-}
-
 void expect_same_bodies(const RobotModel& a, const RobotModel& b, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (int k = 0; k < 500; ++k) {
-    const Config q = random_config(a, rng);
+    const Config q = test::random_config(a, rng);
     const auto x = a.bodies(q), y = b.bodies(q);
     ASSERT_EQ(x.size(), y.size());
     for (std::size_t i = 0; i < x.size(); ++i) {

@@ -58,6 +58,15 @@ std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint6
   return std::make_shared<PlanningScene>(r, random_workspace(*r, opt, rng), tables);
 }
 
+Config random_config(const RobotModel& robot, std::mt19937_64& rng) {
+  Config q(robot.dof());
+  for (int j = 0; j < q.size(); ++j) {
+    const auto& l = robot.limits()[static_cast<std::size_t>(j)];
+    q[j] = std::uniform_real_distribution<double>(l.min, l.max)(rng);
+  }
+  return q;
+}
+
 Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other) {
   long want = -1;
   if (other.size()) want = scene.components()[static_cast<std::size_t>(scene.snap_to_free_cell(other))];

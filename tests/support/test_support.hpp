@@ -15,6 +15,8 @@ std::string temp_dir();                                              // fresh, r
 void write_file(const std::string& path, const std::string& bytes);
 // A random workspace (as the trainer makes them) from a seed.
 std::shared_ptr<PlanningScene> random_scene(const std::string& robot, std::uint64_t seed);
+// A uniformly random configuration within the robot's joint limits (free or not).
+Config random_config(const RobotModel& robot, std::mt19937_64& rng);
 // A random free configuration in the component of `other` (or anywhere when other is empty).
 Config random_free_config(PlanningScene& scene, std::mt19937_64& rng, const Config& other = Config());
 
