@@ -155,6 +155,25 @@ TEST_F(Tool, HelpListsTheSubcommands) {
   EXPECT_EQ(listed, expected) << r.out;
 }
 
+// `c2g train ...` is c2g-train's command line (the trainer is its own binary, the one that loads LibTorch): its help
+// comes back through c2g, and its errors name the command.
+TEST_F(Tool, TrainRunsTheTrainer) {
+  const ToolRun help = run("train --help");
+  ASSERT_EQ(help.status, 0) << help.out;
+  EXPECT_NE(help.out.find("--convert-pt"), std::string::npos) << help.out;
+  const ToolRun bad = run("train --robot /nonexistent/robot.yaml --out " + test::temp_dir() + "/m");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  // The message (stderr, which run() drops) names the command and the file.
+  const std::string cmd =
+      std::string(C2G_BIN) + " train --robot /nonexistent/robot.yaml --out " + test::temp_dir() + "/m 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string err;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
+  pclose(p);
+  EXPECT_NE(err.find("c2g train: cannot open robot file /nonexistent/robot.yaml"), std::string::npos) << err;
+}
+
 TEST(ToolBench, QuickModeWritesTheCsvContractAndEveryOkRowIsVerified) {
   const std::string dir = test::temp_dir() + "/bench";
   const std::string cmd = std::string(C2G_BIN) + " bench --quick --robot " +
