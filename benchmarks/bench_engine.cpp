@@ -94,11 +94,14 @@ void BM_ColdDeadline(benchmark::State& state, const std::string& name, const std
   double over = 0, n = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    auto scene = std::make_shared<const PlanningScene>(r, random_workspace(*r, DatasetOptions{}, rng), tables);
+    const Workspace ws = random_workspace(*r, DatasetOptions{}, rng);
+    // The query comes from a twin scene: picking free configurations builds the C-map of the scene it uses.
+    const PlanningScene twin(r, ws, tables);
+    auto scene = std::make_shared<const PlanningScene>(r, ws, tables);
     const LearnedContext learned(scene, model);
     PlanRequest req;
-    req.start = random_free_config(*scene, rng);
-    req.goal = random_free_config(*scene, rng);
+    req.start = random_free_config(twin, rng);
+    req.goal = random_free_config(twin, rng);
     req.planner = planner;
     req.options.timeout_s = 0.0002;
     state.ResumeTiming();

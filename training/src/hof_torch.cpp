@@ -145,15 +145,17 @@ torch::Tensor HofNetImpl::apply_mlp(const torch::Tensor& w, const torch::Tensor&
 
 namespace {
 
+FloatTensor float_tensor(const torch::Tensor& tensor) {
+  const torch::Tensor t = tensor.detach().to(torch::kCPU, torch::kFloat).contiguous();
+  FloatTensor f;
+  f.shape.assign(t.sizes().begin(), t.sizes().end());
+  f.data.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
+  return f;
+}
+
 NamedTensors named_tensors(const HofNet& net) {
   NamedTensors out;
-  for (const auto& p : net->named_parameters()) {
-    const torch::Tensor t = p.value().detach().to(torch::kCPU).contiguous();
-    FloatTensor f;
-    f.shape.assign(t.sizes().begin(), t.sizes().end());
-    f.data.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
-    out.emplace(p.key(), std::move(f));
-  }
+  for (const auto& p : net->named_parameters()) out.emplace(p.key(), float_tensor(p.value()));
   return out;
 }
 
@@ -187,24 +189,20 @@ HofNet load_hof(const std::string& dir, const RobotModel& robot) {
 void convert_torch_weights(const std::string& dir, const RobotModel& robot) {
   const std::string file = dir + "/weights.pt";
   HofNet net(read_hof_spec(dir, robot));
-  NamedTensors tensors;
+  NamedTensors old;
   try {
     torch::serialize::InputArchive archive;
     archive.load_from(file);
     for (const auto& p : net->named_parameters()) {
       torch::Tensor t;
       if (!archive.try_read(p.key(), t)) throw InputError(file + ": missing tensor '" + p.key() + "'");
-      t = t.to(torch::kFloat).contiguous();
-      FloatTensor f;
-      f.shape.assign(t.sizes().begin(), t.sizes().end());
-      f.data.assign(t.data_ptr<float>(), t.data_ptr<float>() + t.numel());
-      tensors.emplace(p.key(), std::move(f));
+      old.emplace(p.key(), float_tensor(t));
     }
   } catch (const c10::Error& e) {
     throw InputError(file + ": corrupt or unreadable weights: " + std::string(e.what_without_backtrace()));
   }
-  copy_into(net, tensors, file);  // checks every shape against model.yaml
-  write_safetensors(dir + "/" + kHofWeightsFile, tensors);
+  copy_into(net, old, file);  // checks every shape against model.yaml
+  write_safetensors(dir + "/" + kHofWeightsFile, old);
 }
 
 }  // namespace c2g

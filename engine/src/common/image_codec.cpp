@@ -20,7 +20,19 @@ namespace {
 struct CodecError {
   std::jmp_buf jump;
   char message[JMSG_LENGTH_MAX > 200 ? JMSG_LENGTH_MAX : 200] = "";
+  // Refusals every format words the same way (decode_image turns them into the messages below).
+  enum class Kind { kCorrupt, kWrongDepth, kTooLarge } kind = Kind::kCorrupt;
+  unsigned long width = 0, height = 0;  // kTooLarge
 };
+
+std::string too_large(const std::string& name, unsigned long w, unsigned long h, int max_side) {
+  return name + ": image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels, above the limit of " +
+         std::to_string(max_side) + " per side";
+}
+
+std::string wrong_depth(const std::string& name) {
+  return name + ": not a 16-bit single-channel image (a 16-bit grey PNG, or a PGM with maximum value 65535)";
+}
 
 // ---- PNG ----
 
@@ -61,7 +73,10 @@ bool decode_png(const std::vector<uint8_t>& bytes, ImageDepth depth, int max_sid
   const int color = png_get_color_type(png, info), bits = png_get_bit_depth(png, info);
   const int w = static_cast<int>(png_get_image_width(png, info)), h = static_cast<int>(png_get_image_height(png, info));
   if (depth == ImageDepth::kGray16) {
-    if (color != PNG_COLOR_TYPE_GRAY || bits != 16) png_error(png, "not a 16-bit single-channel image");
+    if (color != PNG_COLOR_TYPE_GRAY || bits != 16) {
+      e->kind = CodecError::Kind::kWrongDepth;
+      png_error(png, "not 16-bit grey");
+    }
     png_set_swap(png);  // PNG stores big-endian samples
   } else {
     if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
@@ -113,8 +128,9 @@ bool decode_jpeg(const std::vector<uint8_t>& bytes, int max_side, DecodedImage* 
   jpeg_mem_src(&cinfo, bytes.data(), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&cinfo, TRUE);
   if (cinfo.image_width > static_cast<JDIMENSION>(max_side) || cinfo.image_height > static_cast<JDIMENSION>(max_side)) {
-    std::snprintf(e->message, sizeof e->message, "%ux%u pixels, above the limit of %d per side", cinfo.image_width,
-                  cinfo.image_height, max_side);
+    e->kind = CodecError::Kind::kTooLarge;
+    e->width = cinfo.image_width;
+    e->height = cinfo.image_height;
     jpeg_destroy_decompress(&cinfo);
     return false;
   }
@@ -169,13 +185,12 @@ DecodedImage decode_pnm(const std::vector<uint8_t>& b, ImageDepth depth, int max
   const long w = in.number(name, "width"), h = in.number(name, "height"), maxval = in.number(name, "maximum value");
   if (w <= 0 || h <= 0) throw InputError(name + ": image has no pixels");
   if (w > max_side || h > max_side)
-    throw InputError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
-                     " pixels, above the limit of " + std::to_string(max_side) + " per side");
+    throw InputError(too_large(name, static_cast<unsigned long>(w), static_cast<unsigned long>(h), max_side));
   if (maxval != 255 && maxval != 65535)
     throw InputError(name + ": Netpbm maximum value " + std::to_string(maxval) +
                      " is not supported (255 for 8-bit, 65535 for 16-bit samples)");
   const bool wide = maxval == 65535;
-  if (depth == ImageDepth::kGray16 && (!wide || color)) throw InputError(name + ": not a 16-bit single-channel image");
+  if (depth == ImageDepth::kGray16 && (!wide || color)) throw InputError(wrong_depth(name));
   if (depth == ImageDepth::kGray8 && wide) throw InputError(name + ": a 16-bit Netpbm image is not an 8-bit image");
   const int channels = color ? 3 : 1;
   const std::size_t samples = static_cast<std::size_t>(w) * h * channels;
@@ -219,6 +234,11 @@ DecodedImage decode_image(const std::vector<uint8_t>& bytes, ImageDepth depth, i
   if (bytes.empty()) throw InputError(name + ": empty image file");
   DecodedImage out;
   CodecError e;
+  const auto refusal = [&](const char* format) {
+    if (e.kind == CodecError::Kind::kWrongDepth) return InputError(wrong_depth(name));
+    if (e.kind == CodecError::Kind::kTooLarge) return InputError(too_large(name, e.width, e.height, max_side));
+    return InputError(name + ": cannot decode " + format + ": " + e.message);
+  };
   const auto starts = [&](const char* magic, std::size_t n) {
     return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
   };
@@ -231,13 +251,12 @@ DecodedImage decode_image(const std::vector<uint8_t>& bytes, ImageDepth depth, i
       };
       const uint32_t w = be32(16), h = be32(20);
       if (w > static_cast<uint32_t>(max_side) || h > static_cast<uint32_t>(max_side))
-        throw InputError(name + ": image is " + std::to_string(w) + "x" + std::to_string(h) +
-                         " pixels, above the limit of " + std::to_string(max_side) + " per side");
+        throw InputError(too_large(name, w, h, max_side));
     }
-    if (!decode_png(bytes, depth, max_side, &out, &e)) throw InputError(name + ": cannot decode PNG: " + e.message);
+    if (!decode_png(bytes, depth, max_side, &out, &e)) throw refusal("PNG");
   } else if (starts("\xff\xd8\xff", 3)) {
-    if (depth == ImageDepth::kGray16) throw InputError(name + ": not a 16-bit single-channel image (JPEG is 8-bit)");
-    if (!decode_jpeg(bytes, max_side, &out, &e)) throw InputError(name + ": cannot decode JPEG: " + e.message);
+    if (depth == ImageDepth::kGray16) throw InputError(wrong_depth(name));  // JPEG is 8-bit
+    if (!decode_jpeg(bytes, max_side, &out, &e)) throw refusal("JPEG");
   } else if (bytes.size() >= 3 && bytes[0] == 'P' && std::strchr("2356", bytes[1]) && bytes[1] != 0) {
     out = decode_pnm(bytes, depth, max_side, name);
   } else {

@@ -86,7 +86,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   for (int k = 0; k < budget; ++k) {
     if (stop()) {
       out.stopped = true;
-      out.why = stop.cancelled() ? "cancelled" : "deadline reached";
+      out.why = stop.reason();
       return out;
     }
     // Near the goal any free straight segment joins it; farther away (every fourth step) only one the distance
@@ -184,7 +184,7 @@ class C2GPlanner : public Planner {
     out.time_ms["network"] = t.ms();
     if (!fn) {
       out.status = Status::kTimeout;
-      out.message = "the deadline came while the workspace was being encoded";
+      out.message = std::string(query.stop.reason()) + " while the workspace was being encoded";
       return out;
     }
     t.reset();

@@ -100,8 +100,8 @@ PlanResult lazy_search(const PlanningScene& scene, const Config& from, const Con
                bad, kind == GridSearch::kDijkstra, stop, &stopped);
     if (stopped || (round > 0 && stop())) {
       out.status = Status::kTimeout;
-      out.message = std::string(stop.cancelled() ? "cancelled" : "deadline reached") + " during grid search round " +
-                    std::to_string(round + 1) + " (" + std::to_string(bad.size()) + " blocked edges removed)";
+      out.message = std::string(stop.reason()) + " during grid search round " + std::to_string(round + 1) + " (" +
+                    std::to_string(bad.size()) + " blocked edges removed)";
       return out;
     }
     if (cells.empty()) {

@@ -105,11 +105,10 @@ PlanResult sampling_plan(const PlanningScene& scene, SamplingPlanner kind, const
                      ? Status::kTimeout
                      : Status::kNoSolution;
     // The call's deadline is the earlier of timeout_s and the request's whole budget (stop_by).
-    out.message = std::string("no path found ") +
-                  (query.stop.cancelled() ? std::string("before it was cancelled")
-                                          : "by the deadline (" + std::to_string(query.options.timeout_s) +
-                                                " s or the request's budget, whichever came first)") +
-                  " (" + st.asString() + ")";
+    out.message = std::string("no path found (") + st.asString() + ")" +
+                  (stop() ? std::string(": ") + stop.reason() + " (" + std::to_string(query.options.timeout_s) +
+                                " s or the request's budget, whichever came first)"
+                          : std::string());
     return out;
   }
   if (settings.simplify) {

@@ -208,8 +208,8 @@ PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req,
 
   Timer t;
   if (!prepare(stop)) {
-    PlanResult r = fail(Status::kTimeout, std::string(stop.cancelled() ? "cancelled" : "deadline reached") +
-                                              " while the workspace's C-map was being built (its first plan)");
+    PlanResult r = fail(Status::kTimeout,
+                        std::string(stop.reason()) + " while the workspace's C-map was being built (its first plan)");
     r.time_ms["cmap"] = t.ms();
     return r;
   }
@@ -225,8 +225,8 @@ PlanResult PlanningScene::plan_checked(Planner& planner, const PlanRequest& req,
     const auto* proof = proven_components(stop);
     phases["proof"] = t.ms();
     if (!proof) {
-      PlanResult r = fail(Status::kTimeout, std::string(stop.cancelled() ? "cancelled" : "deadline reached") +
-                                                " while proving whether start and goal are connected");
+      PlanResult r =
+          fail(Status::kTimeout, std::string(stop.reason()) + " while proving whether start and goal are connected");
       r.time_ms = phases;
       return r;
     }

@@ -43,12 +43,7 @@ void check_options(const DepthOptions& opt, const std::string& name) {
 DecodedImage decode_depth(const std::vector<uint8_t>& bytes, const std::string& name) {
   if (bytes.empty()) throw InputError(name + ": empty depth image");
   if (bytes.size() > kMaxInputBytes) throw InputError(name + ": depth image file above the size limit");
-  try {
-    return decode_image(bytes, ImageDepth::kGray16, kMaxImageSide, name);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find("not a 16-bit single-channel") == std::string::npos) throw;
-    throw InputError(name + ": a depth image must be 16-bit single-channel millimetres (a PNG or PGM)");
-  }
+  return decode_image(bytes, ImageDepth::kGray16, kMaxImageSide, name);
 }
 
 }  // namespace

@@ -56,6 +56,8 @@ class Termination {
   }
   double seconds_left() const;
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  // Why a stop fired, for messages: "cancelled" or "deadline reached".
+  const char* reason() const { return cancelled() ? "cancelled" : "deadline reached"; }
 
  private:
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
