@@ -133,21 +133,37 @@ std::string PlanningService::own_robot_name(const std::string& text) {
   return "inline";
 }
 
+// A robot of ours has its own model (models/<name>) where one is shipped; any other robot, an uploaded one too, the
+// model of its joint count (models/joints-<N>). A joint-count model takes the robot's limits, so it is loaded once
+// per robot definition.
 std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string& robot_name, const RobotModel& robot) {
+  std::string dir;
+  const fs::path own = fs::path(opt_.models_dir) / robot_name;
+  std::error_code ec;
+  if (robot_name != "inline" && fs::is_regular_file(own / "model.yaml", ec)) {
+    dir = own.string();
+  } else {
+    dir = joint_count_model_dir(opt_.models_dir, robot.dof());
+  }
+  const std::string key = dir + "\n" + robot.definition();
   std::lock_guard<std::mutex> lk(robots_mu_);
-  auto it = models_.find(robot_name);
+  auto it = models_.find(key);
   if (it != models_.end()) return it->second;
   std::shared_ptr<const LearnedModel> m;
-  fs::path dir = fs::path(opt_.models_dir) / robot_name;
-  if (robot_name != "inline" && fs::is_directory(dir)) {
+  if (!dir.empty()) {
     try {
-      m = LearnedModel::load(dir.string(), robot);
+      m = LearnedModel::load(dir, robot);
       spdlog::info("learned model for {}: {}", robot_name, m->description());
     } catch (const std::exception& e) {
       spdlog::warn("no learned model for {}: {}", robot_name, e.what());
     }
   }
-  models_[robot_name] = m;
+  // Uploaded robots each load their own copy: keep at most 16, dropping those no cached workspace holds.
+  constexpr std::size_t kMaxModels = 16;
+  if (models_.size() >= kMaxModels)
+    for (auto i = models_.begin(); i != models_.end();)
+      i = i->second.use_count() <= 1 ? models_.erase(i) : std::next(i);
+  models_[key] = m;
   return m;
 }
 

@@ -12,9 +12,11 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/learning/dataset.hpp"
-#include "c2g/training/hof_training.hpp"
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/robot/arm_family.hpp"
+#include "c2g/robot/robot_files.hpp"
+#include "c2g/training/hof_training.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "hof_torch.hpp"
 #include "test_support.hpp"
@@ -186,6 +188,67 @@ TEST(Training, TinyModelOverfitsOneWorkspaceAndPlansThroughIt) {
   EXPECT_EQ(train_hof(opt).steps, 420);
 }
 
+// A model for every 2-joint arm: trained on drawn arms, it records no robot kind or limits, loads for an arm it never
+// saw (other limits) and for planar2, and is refused, by name, for a 3-joint arm and for other C-map cells.
+TEST(Training, AnyArmModelTrainsOnDrawnArmsAndServesOtherArms) {
+  TrainOptions opt;
+  opt.arm_joints = 2;
+  opt.arms = 3;
+  opt.out_dir = test::temp_dir() + "/any2";
+  opt.steps = 6;
+  opt.batch = 2;
+  opt.val_samples = 2;
+  opt.threads = 1;
+  opt.eval_every = 3;
+  opt.checkpoint_every = 6;
+  opt.progress = false;
+  opt.data.points = 64;
+  opt.arch = tiny();
+  const TrainReport r = train_hof(opt);
+  EXPECT_EQ(r.steps, 6);
+  EXPECT_TRUE(std::isfinite(r.val_loss));
+  EXPECT_TRUE(std::filesystem::exists(opt.out_dir + "/checkpoint/arms/train-002.yaml"));
+  std::ifstream in(opt.out_dir + "/model.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(yaml.find("robot_kind: any"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("limits:"), std::string::npos) << "an any-arm model takes the limits of the robot it serves";
+
+  const auto unseen = write_arms(arm_family(2, true), 77, 1, test::temp_dir() + "/unseen");
+  auto arm = load_robot(unseen[0]);
+  auto model = LearnedModel::load(opt.out_dir, *arm);
+  EXPECT_NE(model->description().find("any 2-joint arm"), std::string::npos) << model->description();
+  EXPECT_NO_THROW(LearnedModel::load(opt.out_dir, *test::shipped_robot("planar2")));
+  try {
+    LearnedModel::load(opt.out_dir, *test::shipped_robot("arm3"));
+    FAIL() << "a 2-joint model loaded for arm3";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 planned joints"), std::string::npos) << e.what();
+  }
+  std::string text;
+  {
+    std::ifstream f(unseen[0]);
+    text.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  const auto pos = text.find("[64, 64]");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 8, "[32, 32]");
+  test::write_file(unseen[0], text);
+  try {
+    LearnedModel::load(opt.out_dir, *load_robot(unseen[0]));
+    FAIL() << "a model of 64 x 64 cells loaded for a 32 x 32 C-map";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("[64, 64]"), std::string::npos) << e.what();
+  }
+  // Fine-tuning: a run may start from a model's weights and architecture.
+  TrainOptions more = opt;
+  more.out_dir = test::temp_dir() + "/any2b";
+  more.init_dir = opt.out_dir;
+  more.arch = HofArchitecture();  // replaced by the init model's
+  more.steps = 1;
+  more.eval_every = 1;
+  EXPECT_NO_THROW(train_hof(more));
+}
+
 TEST(ModelFiles, CorruptOrMismatchedModelsAreRefused) {
   auto planar = test::shipped_robot("planar2");
   auto arm3 = test::shipped_robot("arm3");
@@ -271,6 +334,34 @@ TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
       }
     }
     EXPECT_GE(ok, n * 8 / 10) << name << ": c2g-raw reached " << ok << " of " << n << " goals";
+  }
+}
+
+// The joint-count models (models/joints-2, models/joints-3) on arms of the held-out ranges, which training never saw,
+// found as a user's robot file finds them (no `model:` key, no model of its own): every c2g answer ok and verified,
+// most of them from the network alone.
+TEST(ShippedModels, JointCountModelsPlanForHeldOutArms) {
+  DatasetOptions data;
+  data.image_side = 128;
+  for (int joints : {2, 3}) {
+    const auto files =
+        write_arms(arm_family(joints, true), 4242, 3, test::temp_dir() + "/held" + std::to_string(joints));
+    for (const auto& f : files) {
+      const std::string dir = default_model_dir(f);
+      if (dir.empty()) {
+        ADD_FAILURE() << "no models/joints-" << joints << " for " << f;
+        continue;
+      }
+      auto robot = load_robot(f);
+      auto model = LearnedModel::load(dir, *robot);
+      std::mt19937_64 rng(joints * 100 + 1);
+      auto scene = std::make_shared<PlanningScene>(robot, random_workspace(*robot, data, rng));
+      const LearnedContext learned(scene, model);
+      const LearnedQuality q = learned_quality(*scene, learned, random_queries(*scene, 10, 10));
+      std::printf("%s: c2g ok %d, unrepaired %d, c2g-raw ok %d of 10\n", f.c_str(), q.c2g_ok, q.unrepaired, q.raw_ok);
+      EXPECT_EQ(q.c2g_ok, 10) << f;
+      EXPECT_GE(q.raw_ok, 7) << f;
+    }
   }
 }
 

@@ -119,6 +119,79 @@ TEST(UrdfRobot, RandomChainsFastCMapAgreesWithTheReference) {
   }
 }
 
+// Links that branch off the chain are checked with the chain link they hang from: a camera on arm3's upper arm
+// (fixed joint) and a finger beside the tool frame (revolute, held by `fixed:`), against hand-computed poses; an
+// obstacle that only the camera touches makes the configuration collide; a mimic of a planned joint is refused.
+TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
+  std::string urdf = arm3_urdf();
+  const std::string branches = R"(
+  <joint name="camera_mount" type="fixed"><parent link="upper"/><child link="camera"/><origin xyz="0.1 0.06 0"/></joint>
+  <link name="camera"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <joint name="tool_joint" type="fixed"><parent link="fore"/><child link="tool"/><origin xyz="0.2 0 0"/></joint>
+  <link name="tool"/>
+  <joint name="finger_joint" type="revolute"><parent link="fore"/><child link="finger"/><origin xyz="0.2 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="finger"><collision><origin xyz="0.03 0 0" rpy="0 1.5707963267948966 0"/>
+    <geometry><cylinder radius="0.01" length="0.06"/></geometry></collision></link>
+</robot>)";
+  urdf.replace(urdf.find("</robot>"), 8, branches);
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/arm.urdf", urdf);
+  test::write_file(dir + "/arm.yaml",
+                   "urdf: arm.urdf\ntip_link: tool\njoints: [yaw, shoulder, elbow]\nfixed: {finger_joint: 0.5}\n"
+                   "cmap: {cells: [32, 32, 32]}\nbase: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
+  auto robot = load_robot(dir + "/arm.yaml");
+  std::mt19937_64 rng(4);
+  for (int k = 0; k < 200; ++k) {
+    const Config q = test::random_config(*robot, rng);
+    const auto bodies = robot->bodies(q);
+    ASSERT_EQ(bodies.size(), 5u);  // column, upper, camera, fore, finger
+    // Hand-computed: yaw q0 about z at (0.5, 0.5, 0.1); pitch q1 about -y; the upper arm's frame R = Rz(q0) Ry(-q1).
+    const Eigen::Matrix3d r1 =
+        (Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(-q[1], Eigen::Vector3d::UnitY()))
+            .toRotationMatrix();
+    const Eigen::Vector3d shoulder(0.5, 0.5, 0.1);
+    const Eigen::Vector3d camera = shoulder + r1 * Eigen::Vector3d(0.1, 0.06, 0);
+    EXPECT_LT((bodies[2].a - camera).norm(), 1e-9);
+    EXPECT_LT((bodies[2].b - camera).norm(), 1e-9);
+    EXPECT_DOUBLE_EQ(bodies[2].radius, 0.03);
+    const Eigen::Matrix3d r2 = r1 * Eigen::AngleAxisd(-q[2], Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Vector3d wrist = shoulder + r1 * Eigen::Vector3d(0.25, 0, 0) + r2 * Eigen::Vector3d(0.2, 0, 0);
+    const Eigen::Matrix3d rf = r2 * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    EXPECT_LT((bodies[4].a - wrist).norm(), 1e-9);
+    EXPECT_LT((bodies[4].b - (wrist + rf * Eigen::Vector3d(0.06, 0, 0))).norm(), 1e-9);
+  }
+  // A small box where only the camera is, at q = (0, 0.5, 0): colliding with the branch, free without it.
+  const Config q = (Eigen::VectorXd(3) << 0.0, 0.5, 0.0).finished();
+  const Eigen::Vector3d cam = robot->bodies(q)[2].a;
+  Workspace ws;
+  ws.origin = Eigen::Vector3d(0, 0, 0);
+  ws.voxel = Eigen::Vector3d::Constant(0.01);
+  ws.size = Eigen::Vector3i(100, 100, 50);
+  ws.occupied.assign(100 * 100 * 50, 0);
+  const Eigen::Vector3i c = ((cam - ws.origin).array() / ws.voxel.array()).floor().cast<int>();
+  ws.occupied[ws.index(c.x(), c.y(), c.z())] = 1;
+  EXPECT_TRUE(CollisionChecker(robot, ws).in_collision(q));
+  std::string plain = arm3_urdf();
+  test::write_file(dir + "/plain.urdf", plain);
+  test::write_file(dir + "/plain.yaml",
+                   "urdf: plain.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n"
+                   "base: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
+  EXPECT_FALSE(CollisionChecker(load_robot(dir + "/plain.yaml"), ws).in_collision(q));
+  // A finger that mimics a planned joint would move with it: refused by name.
+  std::string mimic = urdf;
+  mimic.replace(mimic.find("<axis xyz=\"0 0 1\"/><limit lower=\"-1\""), 0, "<mimic joint=\"elbow\"/>");
+  test::write_file(dir + "/arm.urdf", mimic);
+  test::write_file(dir + "/mimic.yaml",
+                   "urdf: arm.urdf\ntip_link: tool\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n");
+  try {
+    load_robot(dir + "/mimic.yaml");
+    FAIL() << "a mimic of a planned joint was held fixed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mimics planned joint 'elbow'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(UrdfRobot, CapsulesContainTheirShapes) {
   std::mt19937_64 rng(6);
   std::normal_distribution<double> g(0, 1);

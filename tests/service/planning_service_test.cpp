@@ -359,5 +359,33 @@ TEST(PlanningService, UrdfRobotsByNameAndNotInline) {
   EXPECT_EQ(svc.load(box_upload()).status, Status::kOk);  // and it keeps serving
 }
 
+// A robot without a model of its own, by name (desk2, a URDF) or inline (a planar arm of other links), gets the model
+// of its joint count (models/joints-2) and plans with the learned planner.
+TEST(PlanningService, RobotsWithoutTheirOwnModelUseTheJointCountModel) {
+  ServiceOptions o = options();
+  o.models_dir = C2G_SOURCE_DIR "/models";
+  server::PlanningService svc(o, "unit");
+  WorkspaceUpload by_name = box_upload();
+  by_name.robot = "desk2";
+  WorkspaceUpload in_line = box_upload();
+  in_line.robot = "";
+  in_line.robot_yaml =
+      "kind: planar\nbase: [0.5, 0.5]\nlinks:\n  - {length: 0.2, radius: 0.02}\n  - {length: 0.25, radius: 0.02}\n"
+      "joints:\n  - {min: -3.14159265, max: 3.14159265}\n  - {min: -3.14159265, max: 3.14159265}\ncmap: {cells: [64, "
+      "64]}\n";
+  for (const auto& up : {by_name, in_line}) {
+    const auto ws = svc.load(up);
+    ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+    GoalsQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0.3), q2(-1.0, -2.0)});
+    q.planner = "c2g";
+    const auto p = svc.plan(q);
+    ASSERT_EQ(p.status, Status::kOk) << up.robot << ": " << p.message;
+    for (const auto& r : p.results) {
+      EXPECT_TRUE(r.verified);
+      EXPECT_EQ(r.planner, "c2g");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace c2g::test

@@ -29,7 +29,12 @@ int main(int argc, char** argv) {
   auto* cmd = &app;
   auto opt = std::make_shared<c2g::TrainOptions>();
   bool convert = false;
-  cmd->add_option("--robot", opt->robot_path, "robot description")->required();
+  cmd->add_option("--robot", opt->robot_path, "robot description (not with --arm-joints)");
+  cmd->add_option("--arm-joints", opt->arm_joints,
+                  "train one model for every arm of this joint count (2 or 3) on randomly drawn arms instead")
+      ->check(CLI::IsMember({2, 3}));
+  cmd->add_option("--arms", opt->arms, "with --arm-joints: arms drawn for training")->capture_default_str();
+  cmd->add_option("--init", opt->init_dir, "start from this model directory's weights and architecture");
   cmd->add_option("--out", opt->out_dir,
                   "model directory to write (weights.safetensors, model.yaml, losses, checkpoint)")
       ->required();
@@ -67,6 +72,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (convert) {
+      if (opt->robot_path.empty()) throw c2g::InputError("--convert-pt needs the model's robot (--robot)");
       c2g::convert_torch_weights(opt->out_dir, *c2g::load_robot(opt->robot_path));
       std::cout << "wrote " << opt->out_dir << "/" << c2g::kHofWeightsFile << "\n";
       return 0;

@@ -14,6 +14,7 @@
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
+#include "c2g/robot/robot_files.hpp"
 #include "commands.hpp"
 
 namespace c2g::tool {
@@ -58,7 +59,8 @@ void register_bench(CLI::App& app, Registry& reg) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--robot", a->robot, "robot description")->required();
-  cmd->add_option("--model", a->model, "trained model directory (needed for c2g and c2g-raw)");
+  cmd->add_option("--model", a->model,
+                  "trained model directory for c2g and c2g-raw (default: the robot's, or its joint count's)");
   cmd->add_option("--out", a->out, "output directory (results.csv, summary.md, *.png)")->required();
   cmd->add_option("--workspaces", a->workspaces, "random workspaces")->capture_default_str();
   cmd->add_option("--queries", a->queries, "random start/goal pairs per workspace")->capture_default_str();
@@ -84,6 +86,7 @@ void register_bench(CLI::App& app, Registry& reg) {
            planners.push_back(p);
          }
          std::shared_ptr<const LearnedModel> model;
+         if (a->model.empty()) a->model = default_model_dir(resolve_robot_file(a->robot));
          if (!a->model.empty()) model = LearnedModel::load(a->model, *robot);
          for (const auto& p : planners)
            if (planner_needs_model(p) && !model)

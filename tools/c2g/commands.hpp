@@ -25,6 +25,7 @@ void register_load(CLI::App& app, Registry& reg);
 void register_status(CLI::App& app, Registry& reg);
 void register_dataset(CLI::App& app, Registry& reg);
 void register_robot(CLI::App& app, Registry& reg);
+void register_arms(CLI::App& app, Registry& reg);
 
 // `c2g train ...` runs c2g-train with the same arguments (it does not return then); -1 for any other command.
 int forward_train(int argc, char** argv);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   c2g::tool::register_train(app, reg);
   c2g::tool::register_dataset(app, reg);
   c2g::tool::register_robot(app, reg);
+  c2g::tool::register_arms(app, reg);
   c2g::tool::register_bench(app, reg);
 #ifdef C2G_WITH_SERVICE
   c2g::tool::register_serve(app, reg);

@@ -179,10 +179,14 @@ void save_hof(const HofNet& net, const std::string& dir, const std::string& extr
   yaml << hof_spec_yaml(net->spec()) << "\n" << extra_yaml;
 }
 
-HofNet load_hof(const std::string& dir, const RobotModel& robot) {
-  HofNet net(read_hof_spec(dir, robot));
+void load_weights(HofNet& net, const std::string& dir) {
   const std::string file = dir + "/" + kHofWeightsFile;
   copy_into(net, read_safetensors(file), file);
+}
+
+HofNet load_hof(const std::string& dir, const RobotModel& robot) {
+  HofNet net(read_hof_spec(dir, robot));
+  load_weights(net, dir);
   return net;
 }
 

@@ -40,6 +40,8 @@ TORCH_MODULE(HofNet);
 void save_hof(const HofNet& net, const std::string& dir, const std::string& extra_yaml);
 // The network of a model directory (model.yaml + weights.safetensors), for fine-tuning and the equality tests.
 HofNet load_hof(const std::string& dir, const RobotModel& robot);
+// Copies dir/weights.safetensors into `net` (every shape checked): fine-tuning from another robot's model.
+void load_weights(HofNet& net, const std::string& dir);
 
 // Normalised joint coordinates in [-1, 1].
 torch::Tensor normalise(const HofSpec& spec, const torch::Tensor& q);

@@ -14,6 +14,7 @@
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 #include "c2g/render/plot.hpp"
+#include "c2g/robot/arm_family.hpp"
 #include "c2g/training/hof_training.hpp"
 #include "hof_torch.hpp"
 
@@ -25,6 +26,8 @@ struct Batch {
   torch::Tensor cmaps, goals, x, y;
 };
 
+// Each sample is normalised by its own C-map's joint limits and value scale (an any-arm model's samples come from
+// arms of different ranges).
 Batch make_batch(const HofSpec& spec, const std::vector<Sample>& samples, int points) {
   const int d = spec.dims();
   const int64_t b = static_cast<int64_t>(samples.size());
@@ -32,25 +35,29 @@ Batch make_batch(const HofSpec& spec, const std::vector<Sample>& samples, int po
   for (int c : spec.cells) shape.push_back(c);
   const int64_t cells = samples[0].cmap.cells.size();
   auto cm = torch::empty(shape, torch::kFloat);
-  auto goals = torch::empty({b, d}, torch::kFloat);
-  auto q = torch::empty({b, points, d}, torch::kFloat);
+  auto gn = torch::empty({b, d}, torch::kFloat);
+  auto qn = torch::empty({b, points, d}, torch::kFloat);
   auto y = torch::empty({b, points}, torch::kFloat);
   for (int64_t i = 0; i < b; ++i) {
     const Sample& s = samples[static_cast<std::size_t>(i)];
     float* c = cm.data_ptr<float>() + i * cells;
     for (int64_t k = 0; k < cells; ++k) c[k] = s.cmap.cells[static_cast<std::size_t>(k)];
-    for (int j = 0; j < d; ++j) goals[i][j] = static_cast<float>(s.goal[j]);
+    const auto& lim = s.cmap.limits;
+    auto norm = [&](int j, double v) {
+      const auto& l = lim[static_cast<std::size_t>(j)];
+      return static_cast<float>(2 * (v - l.min) / (l.max - l.min) - 1);
+    };
+    const float scale = hof_value_scale(lim);
+    for (int j = 0; j < d; ++j) gn[i][j] = norm(j, s.goal[j]);
     const int have = static_cast<int>(s.label.size());
-    float* qp = q.data_ptr<float>() + i * points * d;
+    float* qp = qn.data_ptr<float>() + i * points * d;
     float* yp = y.data_ptr<float>() + i * points;
     for (int p = 0; p < points; ++p) {
       const int src = have ? p % have : 0;  // short samples repeat their points
-      for (int j = 0; j < d; ++j) qp[p * d + j] = have ? s.q[static_cast<std::size_t>(src * d + j)] : 0.0f;
-      yp[p] = have ? s.label[static_cast<std::size_t>(src)] / spec.value_scale : 0.0f;
+      for (int j = 0; j < d; ++j) qp[p * d + j] = have ? norm(j, s.q[static_cast<std::size_t>(src * d + j)]) : 0.0f;
+      yp[p] = have ? s.label[static_cast<std::size_t>(src)] / scale : 0.0f;
     }
   }
-  auto gn = normalise(spec, goals);
-  auto qn = normalise(spec, q);
   auto x = torch::cat({qn, qn - gn.unsqueeze(1)}, 2);
   return {cm, gn, x, y};
 }
@@ -63,8 +70,9 @@ torch::Tensor batch_loss(HofNet& net, const Batch& b) {
 // Bounded queue fed by one producer thread.
 class SampleStream {
  public:
-  SampleStream(const RobotModel& robot, const TrainOptions& opt, int first_step, CMapTables* tables)
-      : robot_(robot), opt_(opt), tables_(tables), next_step_(first_step), worker_([this] { run(); }) {}
+  SampleStream(const std::vector<std::shared_ptr<RobotModel>>& robots, const TrainOptions& opt, int first_step,
+               CMapTables* tables)
+      : robots_(robots), opt_(opt), tables_(tables), next_step_(first_step), worker_([this] { run(); }) {}
   ~SampleStream() {
     {
       std::lock_guard<std::mutex> l(mu_);
@@ -89,7 +97,7 @@ class SampleStream {
       const int step = next_step_++;
       for (int i = 0; i < opt_.batch; ++i) {
         const std::uint64_t index = opt_.overfit_one ? 0 : static_cast<std::uint64_t>(step) * opt_.batch + i;
-        batch.push_back(make_sample(robot_, opt_.data, opt_.seed, index, nullptr, tables_));
+        batch.push_back(make_sample(*robots_[index % robots_.size()], opt_.data, opt_.seed, index, nullptr, tables_));
       }
       std::unique_lock<std::mutex> l(mu_);
       cv_.wait(l, [&] { return stop_ || queue_.size() < 4; });
@@ -98,7 +106,7 @@ class SampleStream {
       cv_.notify_all();
     }
   }
-  const RobotModel& robot_;
+  const std::vector<std::shared_ptr<RobotModel>>& robots_;
   TrainOptions opt_;
   CMapTables* tables_;
   int next_step_;
@@ -130,11 +138,28 @@ void write_curves(const std::string& dir, const TrainReport& r) {
 
 TrainReport train_hof(const TrainOptions& opt) {
   if (opt.out_dir.empty()) throw InputError("train: --out DIR is required");
-  auto robot = load_robot(opt.robot_path);
+  if (opt.robot_path.empty() && opt.arm_joints <= 0) throw InputError("train: give a robot, or arm joints (2 or 3)");
+  // The robots samples are drawn on: the one robot, or the drawn arms (written beside the checkpoint, so that a
+  // resumed run and a reader of the model card see the same files).
+  std::vector<std::shared_ptr<RobotModel>> robots, val_robots;
+  auto load_all = [](const std::vector<std::string>& files, std::vector<std::shared_ptr<RobotModel>>* out) {
+    for (const auto& f : files) out->push_back(load_robot(f));
+  };
+  if (opt.arm_joints > 0) {
+    if (opt.arms < 1) throw InputError("train: arms must be at least 1");
+    const std::string dir = opt.out_dir + "/checkpoint/arms";
+    load_all(write_arms(arm_family(opt.arm_joints, false), opt.seed, opt.arms, dir, "train"), &robots);
+    load_all(write_arms(arm_family(opt.arm_joints, false), opt.val_seed, 16, dir, "val"), &val_robots);
+  } else {
+    robots.push_back(load_robot(opt.robot_path));
+    val_robots = robots;
+  }
   torch::set_num_threads(std::max(1, opt.threads));
   torch::manual_seed(opt.seed);
-  const HofSpec spec = make_hof_spec(*robot, opt.arch);
+  const HofArchitecture arch = opt.init_dir.empty() ? opt.arch : read_hof_architecture(opt.init_dir);
+  const HofSpec spec = make_hof_spec(*robots[0], arch, opt.arm_joints > 0);
   HofNet net(spec);
+  if (!opt.init_dir.empty()) load_weights(net, opt.init_dir);
   // The weight generator (fc2) fans out to every weight of the c2g MLP: at the trunk's learning rate its updates
   // swamp the generated weights with noise, so it trains with a smaller rate (measured: validation loss stalls
   // at the level of a goal-distance function otherwise).
@@ -165,10 +190,13 @@ TrainReport train_hof(const TrainOptions& opt) {
     while (st >> split >> s >> l) (split == 't' ? report.train_curve : report.val_curve).push_back({s, l});
   }
   // Held-out validation batch (seed never used for training).
-  CMapTables tables;  // every sample shares one grid geometry: one table
+  // Every sample shares one grid geometry: one C-map table per robot, all kept in memory.
+  CMapTables tables(std::size_t(16) << 30, robots.size() + val_robots.size());
   std::vector<Sample> val_samples;
   for (int i = 0; i < opt.val_samples; ++i) {
-    val_samples.push_back(make_sample(*robot, opt.data, opt.val_seed, static_cast<std::uint64_t>(i), nullptr, &tables));
+    const auto index = static_cast<std::uint64_t>(i);
+    val_samples.push_back(
+        make_sample(*val_robots[index % val_robots.size()], opt.data, opt.val_seed, index, nullptr, &tables));
   }
   const Batch val = make_batch(spec, val_samples, opt.data.points);
   auto validate = [&] {
@@ -188,7 +216,7 @@ TrainReport train_hof(const TrainOptions& opt) {
     for (const auto& [s, l] : report.val_curve) st << "v " << s << " " << l << "\n";
   };
 
-  SampleStream stream(*robot, opt, start, &tables);
+  SampleStream stream(robots, opt, start, &tables);
   Timer timer;
   Progress bar("train " + spec.robot_kind, static_cast<std::size_t>(opt.steps), opt.progress);
   double running = 0, wait_ms = 0, compute_ms = 0;  // where the time goes: waiting for data vs the network
@@ -248,8 +276,9 @@ TrainReport train_hof(const TrainOptions& opt) {
         << "\n  seed: " << opt.seed << "\n  val_seed: " << opt.val_seed << "\n  lr: " << opt.lr
         << "\n  clearance_penalty: " << opt.data.clearance_penalty << "\n  image_side: " << opt.data.image_side
         << "\n  narrow_share: " << opt.data.narrow_share << "\n  shapes: " << opt.data.shapes
-        << "\n  seconds: " << report.seconds << "\n  final_train_loss: " << report.final_loss
-        << "\n  final_val_loss: " << report.val_loss << "\n";
+        << "\n  arm_joints: " << opt.arm_joints << "\n  arms: " << (opt.arm_joints > 0 ? opt.arms : 0)
+        << "\n  init: " << (opt.init_dir.empty() ? "none" : opt.init_dir) << "\n  seconds: " << report.seconds
+        << "\n  final_train_loss: " << report.final_loss << "\n  final_val_loss: " << report.val_loss << "\n";
   save_hof(net, opt.out_dir, extra.str());
   write_curves(opt.out_dir, report);
   return report;

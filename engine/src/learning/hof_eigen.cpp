@@ -297,7 +297,8 @@ std::shared_ptr<LearnedModel> LearnedModel::load(const std::string& dir, const R
         (old ? " (it has a LibTorch weights.pt of an older c2g: convert it with c2g-train --convert-pt)" : ""));
   }
   const MappedTensors t(file);
-  const std::string description = dir + " (" + spec.robot_kind + ", hidden " + std::to_string(spec.arch.hidden) + "x" +
+  const std::string kind = spec.any_arm() ? "any " + std::to_string(spec.dims()) + "-joint arm" : spec.robot_kind;
+  const std::string description = dir + " (" + kind + ", hidden " + std::to_string(spec.arch.hidden) + "x" +
                                   std::to_string(spec.arch.layers) + ", " + spec.arch.goal_head + " goal head, Eigen " +
                                   kernel_build() + ")";
   return std::make_shared<EigenLearnedModel>(std::move(spec), t, file, description);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -15,16 +16,19 @@ long HofSpec::mlp_params() const {
   return (in * h + h) + (arch.layers - 1) * (h * h + h) + (h + 1);
 }
 
-HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch) {
+float hof_value_scale(const std::vector<JointLimit>& limits) {
+  double span = 0;
+  for (const auto& l : limits) span += (l.max - l.min) / 2;
+  return static_cast<float>(span / static_cast<double>(std::max<std::size_t>(1, limits.size())));
+}
+
+HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch, bool any_arm) {
   HofSpec s;
-  s.robot_kind = robot.kind();
+  s.robot_kind = any_arm ? kAnyArm : robot.kind();
   s.cells = robot.cmap_cells();
   s.limits = robot.limits();
   s.arch = arch;
-  // One normalised unit is half a joint range: for +-pi joints, pi radians.
-  double span = 0;
-  for (const auto& l : s.limits) span += (l.max - l.min) / 2;
-  s.value_scale = static_cast<float>(span / s.dims());
+  s.value_scale = hof_value_scale(s.limits);
   return s;
 }
 
@@ -34,10 +38,12 @@ std::string hof_spec_yaml(const HofSpec& s) {
   e << YAML::Key << "format" << YAML::Value << "c2g-hof-1";
   e << YAML::Key << "robot_kind" << YAML::Value << s.robot_kind;
   e << YAML::Key << "cells" << YAML::Value << YAML::Flow << s.cells;
-  e << YAML::Key << "limits" << YAML::Value << YAML::BeginSeq;
-  for (const auto& l : s.limits) e << YAML::Flow << std::vector<double>{l.min, l.max};
-  e << YAML::EndSeq;
-  e << YAML::Key << "value_scale" << YAML::Value << s.value_scale;
+  if (!s.any_arm()) {  // an any-arm model takes both from the robot it serves
+    e << YAML::Key << "limits" << YAML::Value << YAML::BeginSeq;
+    for (const auto& l : s.limits) e << YAML::Flow << std::vector<double>{l.min, l.max};
+    e << YAML::EndSeq;
+    e << YAML::Key << "value_scale" << YAML::Value << s.value_scale;
+  }
   e << YAML::Key << "hidden" << YAML::Value << s.arch.hidden;
   e << YAML::Key << "layers" << YAML::Value << s.arch.layers;
   e << YAML::Key << "trunk" << YAML::Value << s.arch.trunk;
@@ -49,7 +55,18 @@ std::string hof_spec_yaml(const HofSpec& s) {
   return e.c_str();
 }
 
-HofSpec read_hof_spec(const std::string& dir, const RobotModel& robot) {
+namespace {
+
+// model.yaml's keys, each checked for its type and range.
+struct ModelYaml {
+  HofArchitecture arch;
+  std::string kind;
+  std::vector<int> cells;
+  std::vector<std::vector<double>> limits;
+  YAML::Node root;
+};
+
+ModelYaml parse_model_yaml(const std::string& dir) {
   const std::string yaml_path = dir + "/model.yaml";
   if (!std::filesystem::exists(yaml_path)) throw InputError("model directory " + dir + " has no model.yaml");
   YAML::Node y;
@@ -95,23 +112,48 @@ HofSpec read_hof_spec(const std::string& dir, const RobotModel& robot) {
   } catch (const YAML::Exception& e) {
     throw InputError(yaml_path + ": key goal_head, robot_kind, cells or limits has the wrong type: " + e.what());
   }
-  HofSpec spec = make_hof_spec(robot, arch);
   if (arch.goal_head != "full" && arch.goal_head != "first_layer")
     throw InputError(yaml_path + ": unknown goal_head '" + arch.goal_head + "' (known: full, first_layer)");
-  if (kind != robot.kind())
+  return {arch, kind, cells, limits, y};
+}
+
+}  // namespace
+
+HofArchitecture read_hof_architecture(const std::string& dir) { return parse_model_yaml(dir).arch; }
+
+HofSpec read_hof_spec(const std::string& dir, const RobotModel& robot) {
+  const std::string yaml_path = dir + "/model.yaml";
+  const ModelYaml m = parse_model_yaml(dir);
+  const HofArchitecture& arch = m.arch;
+  const std::string& kind = m.kind;
+  const std::vector<int>& cells = m.cells;
+  const auto& limits = m.limits;
+  const YAML::Node& y = m.root;
+  const bool any_arm = kind == kAnyArm;
+  HofSpec spec = make_hof_spec(robot, arch, any_arm);
+  if (!any_arm && kind != robot.kind())
     throw InputError(dir + ": the model is for a '" + kind + "' robot, not '" + robot.kind() + "'");
+  auto list = [](const std::vector<int>& v) {
+    std::string s;
+    for (int c : v) s += (s.empty() ? "" : ", ") + std::to_string(c);
+    return "[" + s + "]";
+  };
+  if (any_arm && cells.size() != robot.cmap_cells().size())
+    throw InputError(dir + ": the model serves arms of " + std::to_string(cells.size()) +
+                     " planned joints; the robot has " + std::to_string(robot.dof()));
   if (cells != robot.cmap_cells())
-    throw InputError(dir + ": the model was trained on a C-map of other cell counts than the robot file's cmap.cells");
+    throw InputError(dir + ": the model was trained on C-maps of " + list(cells) +
+                     " cells; the robot file's cmap.cells is " + list(robot.cmap_cells()));
   for (int c : cells)
     if (c % 16 != 0) throw InputError(yaml_path + ": the HOF encoder needs C-map cell counts divisible by 16");
-  for (std::size_t j = 0; j < spec.limits.size(); ++j) {
+  for (std::size_t j = 0; j < spec.limits.size() && !any_arm; ++j) {
     const auto l = limits.size() == spec.limits.size() ? limits[j] : std::vector<double>{};
     if (l.size() != 2 || std::abs(l[0] - spec.limits[j].min) > 1e-6 || std::abs(l[1] - spec.limits[j].max) > 1e-6)
       throw InputError(dir + ": the model's joint limits differ from the robot file's (joint " + std::to_string(j) +
                        ")");
   }
   try {
-    spec.value_scale = y["value_scale"].as<float>(spec.value_scale);
+    if (!any_arm) spec.value_scale = y["value_scale"].as<float>(spec.value_scale);
   } catch (const YAML::Exception&) {
     throw InputError(yaml_path + ": key 'value_scale': not a number");
   }

@@ -94,7 +94,22 @@ std::string default_model_dir(const std::string& robot_file) {
   }
   const fs::path guess = file.parent_path() / ".." / file.stem();
   if (fs::is_regular_file(guess / "model.yaml", ec)) return guess.lexically_normal().string();
+  // Both robot file forms list one `joints` entry per planned joint.
+  if (root.IsMap() && root["joints"] && root["joints"].IsSequence()) {
+    const int dof = static_cast<int>(root["joints"].size());
+    // The robot file's own models folder first (a copied models tree keeps its models), then the search path.
+    std::string own = joint_count_model_dir((file.parent_path() / "..").lexically_normal().string(), dof);
+    if (!own.empty()) return own;
+    for (const auto& dir : models_search_path())
+      if (std::string m = joint_count_model_dir(dir, dof); !m.empty()) return m;
+  }
   return "";
+}
+
+std::string joint_count_model_dir(const std::string& models_dir, int dof) {
+  const fs::path dir = fs::path(models_dir) / ("joints-" + std::to_string(dof));
+  std::error_code ec;
+  return fs::is_regular_file(dir / "model.yaml", ec) ? dir.lexically_normal().string() : "";
 }
 
 }  // namespace c2g

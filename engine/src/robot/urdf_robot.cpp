@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -254,12 +255,28 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     if (!in_chain.count(name))
       r.fail("joints", "'" + name + "' is not a joint of the chain " + base_link + " -> " + tip_link);
 
+  // Links that branch off the chain (a camera on the upper arm, fingers beside the tool frame) move with the chain
+  // link they hang from: their joints are held at fixed values too, and their shapes are checked like the chain's.
+  std::set<std::string> chain_links{base_link};
+  for (const auto& j : chain) chain_links.insert(j->child_link_name);
+  std::map<std::string, urdf::JointConstSharedPtr> in_branch;
+  std::vector<std::string> todo(chain_links.begin(), chain_links.end());
+  while (!todo.empty()) {
+    const auto link = model->getLink(todo.back());
+    todo.pop_back();
+    for (const auto& cj : link->child_joints) {
+      if (in_chain.count(cj->name) || chain_links.count(cj->child_link_name)) continue;
+      in_branch[cj->name] = cj;
+      todo.push_back(cj->child_link_name);
+    }
+  }
   std::map<std::string, double> fixed;
   if (root["fixed"]) {
     if (!root["fixed"].IsMap()) r.fail("fixed", "must map joint names to values (radians or metres)");
     for (const auto& kv : root["fixed"]) {
       const std::string name = kv.first.as<std::string>("");
-      if (!in_chain.count(name)) r.fail("fixed." + name, "not a joint of the chain " + base_link + " -> " + tip_link);
+      if (!in_chain.count(name) && !in_branch.count(name))
+        r.fail("fixed." + name, "not a joint of the chain " + base_link + " -> " + tip_link + " or of a link on it");
       if (planned.count(name)) r.fail("fixed." + name, "is a planned joint");
       fixed[name] = r.number(kv.second, "fixed." + name);
     }
@@ -298,7 +315,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   int frame = -1;
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   std::vector<std::string> body_links;
-  auto add_link_bodies = [&](const std::string& link_name) {
+  auto add_link_bodies = [&](const std::string& link_name, const Eigen::Isometry3d& at) {
     const auto link = model->getLink(link_name);
     std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
     if (shapes.empty() && link->collision) shapes.push_back(link->collision);
@@ -311,7 +328,39 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
       }
     }
   };
-  add_link_bodies(base_link);
+  // A joint off the chain or a non-planned one on it: its transform at its fixed value.
+  auto held = [&](const urdf::JointConstSharedPtr& j) {
+    const std::string what = u + ": joint '" + j->name + "'";
+    Eigen::Isometry3d t = to_isometry(j->parent_to_joint_origin_transform);
+    if (j->type == urdf::Joint::FIXED) return t;
+    if (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR || j->type == urdf::Joint::UNKNOWN)
+      throw InputError(what + ": floating, planar or unknown joints cannot be part of the robot's checked links");
+    Eigen::Vector3d axis = to_vector(j->axis);
+    if (!(axis.norm() > 1e-9)) throw InputError(what + ": axis has zero length");
+    axis.normalize();
+    double v = fixed.count(j->name) ? fixed[j->name] : 0.0;
+    if (j->mimic && !fixed.count(j->name)) {
+      // A mimic joint follows its joint: the planned ones would move it, so it cannot be held.
+      if (planned.count(j->mimic->joint_name))
+        throw InputError(what + ": mimics planned joint '" + j->mimic->joint_name + "', which would move it");
+      const double of = fixed.count(j->mimic->joint_name) ? fixed[j->mimic->joint_name] : 0.0;
+      v = j->mimic->multiplier * of + j->mimic->offset;
+    }
+    d.fixed.push_back({j->name, v});
+    if (j->type == urdf::Joint::PRISMATIC) return Eigen::Isometry3d(t * Eigen::Translation3d(v * axis));
+    return Eigen::Isometry3d(t * Eigen::AngleAxisd(v, axis));
+  };
+  std::function<void(const std::string&, const Eigen::Isometry3d&)> add_branches = [&](const std::string& link_name,
+                                                                                       const Eigen::Isometry3d& at) {
+    for (const auto& cj : model->getLink(link_name)->child_joints) {
+      if (!in_branch.count(cj->name)) continue;
+      const Eigen::Isometry3d t = at * held(cj);
+      add_link_bodies(cj->child_link_name, t);
+      add_branches(cj->child_link_name, t);
+    }
+  };
+  add_link_bodies(base_link, at);
+  add_branches(base_link, at);
   for (const auto& j : chain) {
     const std::string what = u + ": joint '" + j->name + "'";
     if (j->mimic) throw InputError(what + ": mimic joints are not supported in the planned chain");
@@ -354,13 +403,10 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
       frame = static_cast<int>(d.joints.size()) - 1;
       at = Eigen::Isometry3d::Identity();
     } else {
-      at = at * origin;
-      const double v = fixed.count(j->name) ? fixed[j->name] : 0.0;
-      if (movable) d.fixed.push_back({j->name, v});
-      if (j->type == urdf::Joint::PRISMATIC) at = at * Eigen::Translation3d(v * axis);
-      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) at = at * Eigen::AngleAxisd(v, axis);
+      at = at * held(j);
     }
-    add_link_bodies(j->child_link_name);
+    add_link_bodies(j->child_link_name, at);
+    add_branches(j->child_link_name, at);
   }
   if (d.bodies.empty()) throw InputError(u + ": no collision geometry on the chain " + base_link + " -> " + tip_link);
   auto in_range = [](const Eigen::Vector3d& v) { return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate; };
@@ -397,7 +443,8 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   // Self-collision: bodies of different frames whose links are not joined by a joint, less the listed pairs and
   // those that touch at every one of 64 random configurations (fixed seed).
   std::set<std::pair<std::string, std::string>> skip, listed;
-  for (const auto& j : chain) {
+  for (const auto& [name, j] : in_branch) in_chain[name] = j;  // every joint of a checked link
+  for (const auto& [name, j] : in_chain) {
     skip.insert({j->parent_link_name, j->child_link_name});
     skip.insert({j->child_link_name, j->parent_link_name});
   }

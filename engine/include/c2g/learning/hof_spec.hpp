@@ -28,8 +28,12 @@ struct HofArchitecture {
 // fc1:    flattened branch output (+ normalised goal, full head) -> latent, ReLU
 // fc2:    latent -> the c2g MLP's parameters, added to the shared `base`
 // first_layer head: goal1 ([code, goal] -> goal_hidden, ReLU), fc2_goal (-> first-layer offset)
+// robot_kind of a model that serves every arm of its joint count (models/joints-N, trained on arm_family.hpp's arms):
+// its joint limits and value scale are the robot's own, not the model's.
+inline constexpr const char* kAnyArm = "any";
+
 struct HofSpec {
-  std::string robot_kind;
+  std::string robot_kind;  // a RobotModel::kind(), or kAnyArm
   std::vector<int> cells;
   std::vector<JointLimit> limits;
   HofArchitecture arch;
@@ -39,15 +43,24 @@ struct HofSpec {
   long mlp_params() const;
   long first_layer_params() const { return (mlp_inputs() + 1) * arch.hidden; }
   bool first_layer_head() const { return arch.goal_head == "first_layer"; }
+  bool any_arm() const { return robot_kind == kAnyArm; }
 };
+
+// The unit of the learned cost-to-go for joints with these limits (radians): their mean half-range, so that one
+// normalised unit is pi for +-pi joints.
+float hof_value_scale(const std::vector<JointLimit>& limits);
 
 inline constexpr const char* kHofWeightsFile = "weights.safetensors";
 
-HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch);
+// The spec of a model for this robot; with any_arm, for every arm of its joint count and C-map cells.
+HofSpec make_hof_spec(const RobotModel& robot, const HofArchitecture& arch, bool any_arm = false);
 // model.yaml's network part (format, robot, cells, limits, architecture).
 std::string hof_spec_yaml(const HofSpec& spec);
-// Reads and validates dir/model.yaml against the robot; throws InputError naming the key or the mismatch. Every size
-// is bounded before anyone allocates a network of it: a model file is outside input too.
+// Reads and validates dir/model.yaml against the robot (for an any-arm model: its joint count and C-map cells); throws
+// InputError naming the key or the mismatch. Every size is bounded before anyone allocates a network of it: a model
+// file is outside input too.
 HofSpec read_hof_spec(const std::string& dir, const RobotModel& robot);
+// The architecture alone (to train a model of another robot from these weights).
+HofArchitecture read_hof_architecture(const std::string& dir);
 
 }  // namespace c2g

@@ -20,8 +20,12 @@ std::string resolve_robot_file(const std::string& name_or_path);
 
 // The trained model that belongs to a robot file, "" when there is none: the file's `model:` key (a folder,
 // relative to the robot file's folder unless absolute), else <robot folder>/../<file stem>/ when that holds
-// model.yaml (models/robots/planar2.yaml -> models/planar2). Throws InputError when `model:` names a folder
-// without model.yaml.
+// model.yaml (models/robots/planar2.yaml -> models/planar2), else the model of its joint count,
+// joints-<N>/ beside the robot file's folder or in a folder of models_search_path() (models/joints-2 serves every
+// 2-joint arm). Throws InputError when `model:` names a folder without model.yaml.
 std::string default_model_dir(const std::string& robot_file);
+
+// <models_dir>/joints-<dof> when it holds a model, else "".
+std::string joint_count_model_dir(const std::string& models_dir, int dof);
 
 }  // namespace c2g

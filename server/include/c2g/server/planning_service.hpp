@@ -30,7 +30,7 @@ struct ServiceOptions {
   // "" = the shipped folders, found by the rule every command uses (robot_files.hpp: $C2G_MODELS_DIR, else beside
   // the binary), so that a server started from any folder has the shipped robots and models.
   std::string robots_dir;    // robots a load may name: <robots_dir>/<name>.yaml ("" = <shipped>/robots)
-  std::string models_dir;    // learned models: <models_dir>/<robot name>/, attached when present ("" = <shipped>)
+  std::string models_dir;    // learned models: <models_dir>/<robot name>/, else <models_dir>/joints-<N> ("" = <shipped>)
   bool allow_paths = false;  // loads may name a server file under path_roots (path_policy.hpp)
   std::vector<std::string> path_roots;            // the folders such loads may read from
   std::string default_planner = kDefaultPlanner;
@@ -147,7 +147,7 @@ class PlanningService {
 
   std::mutex robots_mu_;
   std::map<std::string, std::string> robot_texts_;
-  std::map<std::string, std::shared_ptr<const LearnedModel>> models_;  // null = none or failed to load
+  std::map<std::string, std::shared_ptr<const LearnedModel>> models_;  // by folder and robot; null = none or failed
 };
 
 }  // namespace c2g::server
