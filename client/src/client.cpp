@@ -59,6 +59,7 @@ Clock::duration seconds(double s) {
 
 std::size_t request_bytes(const Request& req) {
   std::size_t n = req.source().data().size() + req.robot_yaml().size();
+  for (const auto& f : req.robot_files()) n += f.name().size() + f.data().size();
   for (const auto& g : req.goals()) n += g.v().size() * sizeof(double);
   return n;
 }

@@ -134,8 +134,18 @@ std::string workspace_id(const std::string& robot_text, const WorkspaceParams& c
   return "ws-" + content_hash("c2g-ws-v2", robot_text, canon, bytes.data(), bytes.size(), "");
 }
 
+std::string robot_identity(const WorkspaceUpload& up, const std::string& robot_text) {
+  if (up.robot_files.empty()) return robot_text;
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& f : up.robot_files) files.push_back({f.name, sha256_hex(f.data.data(), f.data.size())});
+  std::sort(files.begin(), files.end());
+  std::string out = robot_text;
+  for (const auto& [name, sha] : files) out += std::string("\0file ", 6) + name + " " + sha;
+  return out;
+}
+
 std::string upload_key(const WorkspaceUpload& up) {
-  const std::string& robot = up.robot_yaml.empty() ? up.robot : up.robot_yaml;
+  const std::string robot = robot_identity(up, up.robot_yaml.empty() ? up.robot : up.robot_yaml);
   return "up-" + content_hash("c2g-up-v2", robot, canonical_params(up, up.name), up.data.data(), up.data.size(),
                               up.data.empty() ? up.path : "");
 }

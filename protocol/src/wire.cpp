@@ -25,6 +25,13 @@ msg::Vector to_wire(const std::vector<double>& v) {
 void put_upload(const WorkspaceUpload& up, msg::Request* req) {
   req->robot(up.robot);
   req->robot_yaml(up.robot_yaml);
+  req->robot_files().clear();
+  for (const auto& f : up.robot_files) {
+    msg::RobotFile w;
+    w.name(f.name);
+    w.data(f.data);
+    req->robot_files().push_back(std::move(w));
+  }
   msg::WorkspaceSource& s = req->source();
   s.kind(up.kind);
   s.name(up.name);
@@ -49,6 +56,7 @@ WorkspaceUpload upload_of(msg::Request&& req) {
   WorkspaceUpload up;
   up.robot = req.robot();
   up.robot_yaml = req.robot_yaml();
+  for (auto& f : req.robot_files()) up.robot_files.push_back({f.name(), std::move(f.data())});
   msg::WorkspaceSource& s = req.source();
   up.kind = s.kind();
   up.name = s.name();

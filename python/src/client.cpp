@@ -10,6 +10,8 @@
 #include "bindings.hpp"
 #include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
+#include "c2g/robot/robot_model.hpp"
+#include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g::python {
 
@@ -96,6 +98,7 @@ class PyClient {
       std::stringstream ss;
       ss << f.rdbuf();
       up.robot_yaml = ss.str();  // a server recognises its own robot files by their text
+      for (const auto& [file, path] : robot_file_assets(robot)) up.robot_files.push_back({file, read_file_bytes(path)});
     } else {
       up.robot = robot;  // a robot the server has (c2g serve --robots-dir)
     }

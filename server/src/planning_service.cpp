@@ -6,6 +6,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -59,6 +60,46 @@ void check_no_nul(const WorkspaceUpload& up) {
       throw InputError("the " + std::string(field) + " contains a NUL character (at byte " + std::to_string(at) + ")");
   }
 }
+
+// The files of an inline robot become files on this machine: only plain relative names, a bounded number of them.
+void check_robot_files(const WorkspaceUpload& up) {
+  constexpr std::size_t kMaxFiles = 64;
+  if (up.robot_files.empty()) return;
+  if (up.robot_yaml.empty()) throw InputError("robot files were sent without the robot file's text (robot_yaml)");
+  if (up.robot_files.size() > kMaxFiles)
+    throw InputError("robot files: " + std::to_string(up.robot_files.size()) + " files, at most 64");
+  static const std::regex name_rule("[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*");
+  for (const auto& f : up.robot_files) {
+    bool ok = f.name.size() <= 255 && std::regex_match(f.name, name_rule);
+    for (const auto& part : fs::path(f.name)) ok = ok && part != "." && part != "..";
+    if (!ok)
+      throw InputError("robot file name '" + f.name.substr(0, 80) +
+                       "': a relative path of letters, digits, '.', '_', '-' and '/' with no '.' or '..' part");
+    for (const auto& g : up.robot_files)
+      if (&g != &f && g.name == f.name) throw InputError("robot file name '" + f.name + "' is sent twice");
+    if (*fs::path(f.name).begin() != *fs::path(up.robot_files[0].name).begin())
+      throw InputError("robot file names must all start with the robot file's folder ('" + f.name + "' and '" +
+                       up.robot_files[0].name + "' do not)");
+  }
+}
+
+// A private folder removed with everything in it when it goes out of scope.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string tmpl = (fs::temp_directory_path() / "c2g-robot-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw std::runtime_error("cannot make a folder for the robot's files");
+    path_ = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 }  // namespace
 
@@ -176,7 +217,9 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
   WorkspaceParams canon;
   try {
     check_no_nul(up);
-    robot_name = up.robot_yaml.empty() ? up.robot : own_robot_name(up.robot_yaml);
+    check_robot_files(up);
+    // A robot file of ours sent with files of its own is the sender's robot, not ours.
+    robot_name = up.robot_yaml.empty() ? up.robot : up.robot_files.empty() ? own_robot_name(up.robot_yaml) : "inline";
     text = up.robot_yaml.empty() ? robot_text(up.robot) : up.robot_yaml;
     if (up.data.empty()) {
       if (up.path.empty()) throw InputError("no workspace: give data bytes or a path");
@@ -191,7 +234,7 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
     out.message = e.what();
     return out;
   }
-  out.workspace_id = workspace_id(text, canon, *bytes);
+  out.workspace_id = workspace_id(robot_identity(up, text), canon, *bytes);
   if (cache_.get(out.workspace_id)) {
     out.status = Status::kOk;
     out.cache_hit = true;
@@ -219,7 +262,7 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
     return out;
   }
   auto loaded = std::make_shared<Loaded>();
-  loaded->outcome = build(out.workspace_id, robot_name, text, *bytes, canon, name, &loaded->entry);
+  loaded->outcome = build(out.workspace_id, robot_name, text, up.robot_files, *bytes, canon, name, &loaded->entry);
   promise.set_value(loaded);
   {
     std::lock_guard<std::mutex> lk(loading_mu_);
@@ -232,24 +275,39 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
 }
 
 LoadOutcome PlanningService::build(const std::string& id, const std::string& robot_name, const std::string& text,
-                                   const std::vector<uint8_t>& bytes, const WorkspaceParams& canon,
-                                   const std::string& name, std::shared_ptr<CachedWorkspace>* entry) {
+                                   const std::vector<RobotFile>& files, const std::vector<uint8_t>& bytes,
+                                   const WorkspaceParams& canon, const std::string& name,
+                                   std::shared_ptr<CachedWorkspace>* entry) {
   const auto t0 = Clock::now();
   LoadOutcome out;
   try {
     const WorkspaceSpec spec = to_spec(canon, name);
     // A robot file of ours is read as that file, so that a URDF it points at is found beside it. A robot sent inline
     // may not point at a file: that would let any client make the server read paths of its choosing.
-    std::string source = robot_name;
-    if (robot_name == "inline") {
+    // A robot sent inline with files reads them, and nothing else, from a private folder it is written into.
+    std::string source = robot_name, files_root;
+    std::unique_ptr<ScratchDir> scratch;
+    if (robot_name == "inline" && !files.empty()) {
+      scratch = std::make_unique<ScratchDir>();
+      files_root = scratch->path();
+      for (const auto& f : files) {
+        const fs::path p = fs::path(files_root) / f.name;
+        fs::create_directories(p.parent_path());
+        std::ofstream(p, std::ios::binary)
+            .write(reinterpret_cast<const char*>(f.data.data()), static_cast<std::streamsize>(f.data.size()));
+      }
+      // The names start with the robot file's folder (robot_file_assets()): the robot file sits in it.
+      source = (fs::path(files_root) / *fs::path(files[0].name).begin() / "robot file sent").string();
+    } else if (robot_name == "inline") {
       if (std::regex_search(text, std::regex("(^|\n)[ \t]*urdf[ \t]*:")))
         throw InputError(
-            "a robot sent inline cannot point at a URDF file on the server; use a robot file of the "
-            "server's robots folder by name");
+            "a robot sent inline cannot point at a URDF file on the server: send the URDF and its meshes with it "
+            "(robot_files; c2g and the clients do so for a robot file), or use a robot file of the server's robots "
+            "folder by name");
     } else {
       source = (fs::path(opt_.robots_dir) / (robot_name + ".yaml")).string();
     }
-    std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, source);
+    std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, source, files_root);
     auto scene = std::make_shared<const PlanningScene>(load_workspace(bytes, robot, spec), tables_);
     scene->cmap();  // the first plan should not pay for it
     auto e = std::make_shared<CachedWorkspace>();

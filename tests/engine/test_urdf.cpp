@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "c2g/cmap/cmap_builder.hpp"
@@ -189,6 +190,41 @@ TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
     FAIL() << "a mimic of a planned joint was held fixed";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("mimics planned joint 'elbow'"), std::string::npos) << e.what();
+  }
+}
+
+// What a client sends a server with a robot file: the URDF and its meshes by their paths from the robot file's folder;
+// a mesh outside the robot file's folder is refused (a server gets that folder's files only), and a robot read with a
+// files root reads nothing outside it.
+TEST(UrdfRobot, RobotFileAssetsAndTheFilesRoot) {
+  const std::string desk6 = test::source_path("models/robots/desk6.yaml");
+  const auto assets = robot_file_assets(desk6);
+  ASSERT_EQ(assets.size(), 2u);
+  EXPECT_EQ(assets[0].first, "robots/desk6.urdf");
+  EXPECT_EQ(assets[1].first, "robots/meshes/forearm.stl");
+  EXPECT_TRUE(robot_file_assets(test::source_path("models/robots/planar2.yaml")).empty());
+  const std::string dir = test::temp_dir();
+  std::filesystem::create_directories(dir + "/inner");
+  test::write_file(dir + "/inner/arm.urdf", arm3_urdf());
+  test::write_file(dir + "/inner/arm.yaml",
+                   "urdf: arm.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [8, 8, 8]}\n");
+  EXPECT_NO_THROW(parse_robot_yaml("urdf: arm.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [8, 8, 8]}\n",
+                                   dir + "/inner/arm.yaml", dir + "/inner"));
+  try {
+    parse_robot_yaml("urdf: ../x/arm.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [8, 8, 8]}\n",
+                     dir + "/inner/arm.yaml", dir + "/inner/x");
+    FAIL() << "a URDF outside the files root was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the files sent"), std::string::npos) << e.what();
+  }
+  std::string mesh = arm3_urdf();
+  mesh.replace(mesh.find("<cylinder radius=\"0.02\" length=\"0.2\"/>"), 38, "<mesh filename=\"../forearm.stl\"/>");
+  test::write_file(dir + "/inner/arm.urdf", mesh);
+  try {
+    robot_file_assets(dir + "/inner/arm.yaml");
+    FAIL() << "a mesh outside the robot file's folder was listed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the robot file's folder"), std::string::npos) << e.what();
   }
 }
 

@@ -387,5 +387,53 @@ TEST(PlanningService, RobotsWithoutTheirOwnModelUseTheJointCountModel) {
   }
 }
 
+// A URDF robot sent inline with its URDF and mesh (robot_file_assets() lists them) loads and plans; the files are read
+// from a private folder only: a name that climbs out of it, or a URDF that names a file outside the files sent, is
+// refused by name, and the server keeps serving.
+TEST(PlanningService, InlineUrdfRobotsTravelWithTheirFiles) {
+  server::PlanningService svc(options(), "unit");
+  const std::string robot_file = C2G_SOURCE_DIR "/models/robots/desk6.yaml";
+  WorkspaceUpload up = box_upload();
+  up.robot = "";
+  up.robot_yaml = file_text(robot_file);
+  up.extrude = 0.1;
+  const auto assets = robot_file_assets(robot_file);
+  ASSERT_EQ(assets.size(), 2u);  // robots/desk6.urdf and robots/meshes/forearm.stl
+  for (const auto& [name, path] : assets) up.robot_files.push_back({name, read_file_bytes(path)});
+  const auto ws = svc.load(up);
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+  const Config a = (Eigen::VectorXd(3) << 0.0, 0.8, 0.3).finished(),
+               b = (Eigen::VectorXd(3) << 2.0, 0.8, 0.3).finished();
+  const auto p = svc.plan(query(ws.workspace_id, a, {b}));
+  ASSERT_EQ(p.status, Status::kOk) << p.message;
+  EXPECT_TRUE(p.results[0].verified);
+  // Another mesh is another robot: another id.
+  WorkspaceUpload other = up;
+  other.robot_files[1].data.push_back('\n');
+  EXPECT_NE(svc.load(other).workspace_id, ws.workspace_id);
+
+  WorkspaceUpload climbing = up;
+  climbing.robot_files[0].name = "robots/../desk6.urdf";
+  auto r = svc.load(climbing);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("no '.' or '..' part"), std::string::npos) << r.message;
+  WorkspaceUpload outside = up;
+  std::string urdf(outside.robot_files[0].data.begin(), outside.robot_files[0].data.end());
+  const auto at = urdf.find("package://robots/meshes/forearm.stl");
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, 35, "/etc/hostname");
+  outside.robot_files[0].data.assign(urdf.begin(), urdf.end());
+  r = svc.load(outside);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("outside the files sent with the robot"), std::string::npos) << r.message;
+  WorkspaceUpload none = up;  // not the server's own desk6 (whose text it would be)
+  none.robot_files.clear();
+  none.robot_yaml += "# my copy\n";
+  r = svc.load(none);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("send the URDF and its meshes with it"), std::string::npos) << r.message;
+  EXPECT_EQ(svc.load(box_upload()).status, Status::kOk);  // and it keeps serving
+}
+
 }  // namespace
 }  // namespace c2g::test

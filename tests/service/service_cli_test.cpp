@@ -99,6 +99,31 @@ TEST_F(ServiceCli, PlanFailureStatusesComeBackFromTheServer) {
   EXPECT_FALSE(j["message"].get<std::string>().empty());
 }
 
+// A URDF robot the server has never seen, in a folder of the user's: `c2g plan` sends the robot file with its URDF and
+// mesh, and the server plans for it with the model of its joint count (models/joints-3).
+TEST_F(ServiceCli, AUrdfRobotOfTheUsersTravelsWithItsFilesAndGetsALearnedPlanner) {
+  const std::string robots = dir_ + "/robots";  // desk6's URDF finds its mesh as package://robots/...
+  std::system(("mkdir -p " + robots + "/meshes && cp " C2G_SOURCE_DIR "/models/robots/desk6.urdf " + robots +
+               " && cp " C2G_SOURCE_DIR "/models/robots/meshes/forearm.stl " + robots + "/meshes/")
+                  .c_str());
+  std::ifstream in(C2G_SOURCE_DIR "/models/robots/desk6.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(robots + "/my_arm.yaml") << yaml << "# my copy\n";
+  std::string out;
+  ASSERT_EQ(run(base_ + "plan --robot " + robots + "/my_arm.yaml --workspace " + dir_ +
+                    "/ws.pgm --extrude 0.1 --start 0,0.8,0.3 --goal 2,0.8,0.3 --planner c2g --json --remote "
+                    "--connect-timeout 20",
+                &out),
+            0)
+      << out << "\n"
+      << server_.log();
+  const auto plan = nlohmann::json::parse(out);
+  EXPECT_EQ(plan["status"], "ok");
+  EXPECT_EQ(plan["planner"], "c2g");
+  EXPECT_TRUE(plan["verified"].get<bool>());
+  EXPECT_TRUE(plan["time_ms"].contains("round_trip"));  // it went through the server
+}
+
 // `--send-path`: the path travels and the server reads the file itself, under its path policy. The same bytes make
 // the same workspace as an upload; a server that reads no paths, or a file outside its roots, is refused.
 TEST(ServiceCliPaths, SendPathLoadsTheServersOwnFile) {

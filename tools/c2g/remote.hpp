@@ -90,7 +90,8 @@ struct RemoteOptions {
 };
 
 // The upload for SceneOptions' robot file and workspace: the robot file's text travels with it (a server
-// recognises its own robot files by their text and attaches their learned models).
+// recognises its own robot files by their text and attaches their learned models), and so do the URDF and meshes
+// it names.
 inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   WorkspaceUpload up;
   std::ifstream f(so.robot);
@@ -98,6 +99,7 @@ inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   std::stringstream ss;
   ss << f.rdbuf();
   up.robot_yaml = ss.str();
+  for (const auto& [name, path] : robot_file_assets(so.robot)) up.robot_files.push_back({name, read_file_bytes(path)});
   static_cast<WorkspaceParams&>(up) = server::to_params(so.resolved_spec());
   up.name = so.workspace;
   if (send_path) {

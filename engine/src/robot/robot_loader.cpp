@@ -41,7 +41,8 @@ std::vector<LinkSize> read_links(const Reader& r, const YAML::Node& root, std::s
 
 }  // namespace
 
-std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std::string& source) {
+std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std::string& source,
+                                             const std::string& files_root) {
   Reader r(source);
   YAML::Node root;
   try {
@@ -50,7 +51,7 @@ std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& text, const std:
     throw InputError(source + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw InputError(source + ": not a robot description (expected a mapping)");
-  if (root["urdf"]) return load_urdf_robot(root, r, source);
+  if (root["urdf"]) return load_urdf_robot(root, r, source, files_root);
   const std::string kind = r.need(root, "kind", "kind").as<std::string>("");
   if (kind != "planar" && kind != "arm3")
     r.fail("kind", "must be 'planar' or 'arm3' (or give 'urdf:'), got '" + kind + "'");

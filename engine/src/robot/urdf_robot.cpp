@@ -59,6 +59,14 @@ std::string read_text(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+// With a files root (a robot sent to a server with its files), every file read must lie inside it.
+void check_inside(const std::string& path, const std::string& root, const std::string& what) {
+  if (root.empty()) return;
+  const fs::path rel = fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(root));
+  if (rel.empty() || *rel.begin() == "..")
+    throw InputError(what + ": names a file outside the files sent with the robot (" + path + ")");
+}
+
 // package://PKG/rest, file://abs, or a path relative to the URDF's folder. PKG is looked for as the URDF's folder or
 // one above it named PKG, then as PKG/ inside each folder of $C2G_PACKAGE_PATH (colon-separated).
 std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const std::string& what) {
@@ -162,7 +170,8 @@ struct Shape {
 };
 
 // The capsules of one URDF collision element, in its link's frame.
-Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& what) {
+Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const std::string& what,
+                     const std::string& files_root) {
   const Eigen::Isometry3d at = to_isometry(c.origin);
   if (!c.geometry) throw InputError(what + ": a collision element without geometry");
   switch (c.geometry->type) {
@@ -188,6 +197,7 @@ Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const s
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
       const std::string path = resolve_mesh(m.filename, urdf_dir, what);
+      check_inside(path, files_root, what);
       std::vector<unsigned> tri;
       std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what, &tri);
       for (auto& p : pts) p = at * p;
@@ -199,11 +209,13 @@ Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const s
 
 }  // namespace
 
-std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader& r, const std::string& source) {
+std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader& r, const std::string& source,
+                                            const std::string& files_root) {
   const fs::path robot_dir = fs::path(source).parent_path();
   const std::string urdf_key = r.need(root, "urdf", "urdf").as<std::string>("");
   if (urdf_key.empty()) r.fail("urdf", "must name a URDF file");
   const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : robot_dir / urdf_key;
+  check_inside(urdf_path.string(), files_root, source + ": key 'urdf'");
   const std::string xml = read_text(urdf_path.string(), source + ": key 'urdf'");
   urdf::ModelInterfaceSharedPtr model;
   try {
@@ -320,7 +332,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
     if (shapes.empty() && link->collision) shapes.push_back(link->collision);
     for (const auto& c : shapes) {
-      const Shape shape = shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'");
+      const Shape shape = shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'", files_root);
       for (const Capsule& cap : shape.capsules) {
         if (!(cap.radius >= 0) || !std::isfinite(cap.radius) || cap.radius > kMaxCoordinate)
           throw InputError(u + ": link '" + link_name + "': a collision shape with a size that is not finite");
@@ -502,6 +514,51 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     }
   }
   return std::make_shared<SerialArm>(std::move(d));
+}
+
+std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::string& robot_file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(robot_file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(robot_file + ": not valid YAML: " + e.what());
+  }
+  if (!root.IsMap() || !root["urdf"]) return {};
+  const fs::path dir = fs::path(robot_file).parent_path();
+  const std::string urdf_key = root["urdf"].as<std::string>("");
+  const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : dir / urdf_key;
+  const std::string xml = read_text(urdf_path.string(), robot_file + ": key 'urdf'");
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception&) {
+    model.reset();
+  }
+  if (!model) throw InputError(urdf_path.string() + ": not a URDF (urdfdom could not read it)");
+  std::vector<std::string> paths{urdf_path.string()};
+  for (const auto& [name, link] : model->links_) {
+    std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
+    if (shapes.empty() && link->collision) shapes.push_back(link->collision);
+    for (const auto& c : shapes)
+      if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH)
+        paths.push_back(resolve_mesh(static_cast<const urdf::Mesh&>(*c->geometry).filename, urdf_path.parent_path(),
+                                     urdf_path.string() + ": link '" + name + "'"));
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  const fs::path base = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir);
+  // Named from the robot file's folder on, so that package://<that folder>/... resolves on the server too.
+  const fs::path folder = base.filename().empty() ? fs::path("robot") : base.filename();
+  for (const auto& p : paths) {
+    const fs::path rel = fs::weakly_canonical(p).lexically_relative(base);
+    if (rel.empty() || *rel.begin() == "..")
+      throw InputError(p + " lies outside the robot file's folder " + base.string() +
+                       ": a server is sent the files under that folder only (put the robot file at the package root)");
+    const std::string name = (folder / rel).string();
+    bool seen = false;
+    for (const auto& o : out) seen = seen || o.first == name;
+    if (!seen) out.push_back({name, p});
+  }
+  return out;
 }
 
 }  // namespace c2g

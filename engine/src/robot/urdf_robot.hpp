@@ -16,6 +16,8 @@ namespace c2g {
 // The capsule that load_urdf_robot() puts around a mesh's vertices: on their principal axis, containing every one.
 Capsule capsule_around(const std::vector<Eigen::Vector3d>& points);
 
-std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader& r, const std::string& source);
+// With `files_root`, every file read (the URDF, each mesh) must lie inside that folder.
+std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader& r, const std::string& source,
+                                            const std::string& files_root = "");
 
 }  // namespace c2g

@@ -80,6 +80,14 @@ class RobotModel {
 
 // Loads models/robots/*.yaml; throws InputError naming the offending key.
 std::shared_ptr<RobotModel> load_robot(const std::string& path);
-std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& yaml_text, const std::string& source_name);
+// `source_name` is the file's path (a URDF it names is found beside it); with `files_root`, every file the robot file
+// makes us read must lie inside that folder (a robot sent to a server with its files).
+std::shared_ptr<RobotModel> parse_robot_yaml(const std::string& yaml_text, const std::string& source_name,
+                                             const std::string& files_root = "");
+// The files a robot file names (its URDF and the URDF's meshes), as (name, path to read): what a server needs beside
+// the robot file's text. A name is the path from the robot file's folder's parent ("robots/meshes/forearm.stl" for
+// models/robots/desk6.yaml), so that package://<that folder>/ resolves there too. Empty for a robot file without a
+// URDF. Throws InputError for a file outside the robot file's folder.
+std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::string& robot_file);
 
 }  // namespace c2g

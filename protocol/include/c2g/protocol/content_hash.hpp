@@ -30,6 +30,10 @@ WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& na
 std::string workspace_id(const std::string& robot_text, const WorkspaceParams& canon,
                          const std::vector<uint8_t>& bytes);
 
+// What identifies an upload's robot in ids and keys: `robot_text` (the robot file's text, or the robot's name), then,
+// for an inline robot with files, each file's name and SHA-256 in name order (a new mesh is a new robot).
+std::string robot_identity(const WorkspaceUpload& up, const std::string& robot_text);
+
 // "up-" + 32 hex digits: the routing key of an upload (robot_yaml, or the robot name when there is no text;
 // canonical parameters; data bytes and path). The same upload gives the same key in every client.
 std::string upload_key(const WorkspaceUpload& up);

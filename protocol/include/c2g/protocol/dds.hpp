@@ -16,12 +16,12 @@ namespace dds {
 
 // The service's topics carry the protocol version (idl/c2g.idl's PROTOCOL_VERSION), so that peers of two versions
 // never match; the hello topic has none (its type never changes, idl/c2g_hello.idl).
-constexpr const char* kRequestTopic = "c2g/v2/request";  // c2g::msg::Request, clients -> servers
-constexpr const char* kReplyTopic = "c2g/v2/reply";      // c2g::msg::Reply, servers -> clients
-constexpr const char* kStatusTopic = "c2g/v2/status";    // c2g::msg::ServerStatus, keyed by server_id
+constexpr const char* kRequestTopic = "c2g/v3/request";  // c2g::msg::Request, clients -> servers
+constexpr const char* kReplyTopic = "c2g/v3/reply";      // c2g::msg::Reply, servers -> clients
+constexpr const char* kStatusTopic = "c2g/v3/status";    // c2g::msg::ServerStatus, keyed by server_id
 constexpr const char* kHelloTopic = "c2g/hello";         // c2g::hello::Hello, keyed by server_id
 // The protocol version spoken here: the IDL's constant (checked against the topic names in dds.cpp).
-constexpr unsigned kProtocolVersion = 2;
+constexpr unsigned kProtocolVersion = 3;
 
 // Requests routed to one server travel in that server's partition, so that only it receives them (a 10 MB upload
 // is not delivered to every server). Partition names may hold wildcards: server ids must not contain * ? [ ].

@@ -51,10 +51,18 @@ struct WorkspaceParams {
 
 // What to load: a robot (by name on the server, or its file's text) and a workspace (inline bytes, or a path the
 // server reads), with the parameters above.
+// A file an inline robot file names (its URDF, a mesh), by its path from the robot file's folder's parent
+// ("robots/meshes/forearm.stl"; idl/c2g.idl's RobotFile).
+struct RobotFile {
+  std::string name;
+  std::vector<uint8_t> data;
+};
+
 struct WorkspaceUpload : WorkspaceParams {
-  std::string robot;       // robot file name on the server (e.g. "planar2"), or
-  std::string robot_yaml;  // the robot file's text (wins over `robot`)
-  std::string name;        // file name (kind guessing and messages)
+  std::string robot;                   // robot file name on the server (e.g. "planar2"), or
+  std::string robot_yaml;              // the robot file's text (wins over `robot`), with
+  std::vector<RobotFile> robot_files;  // the URDF and meshes it names (robot_file_assets() lists them)
+  std::string name;                    // file name (kind guessing and messages)
   std::vector<uint8_t> data;
   std::string path;
 };

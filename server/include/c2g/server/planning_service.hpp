@@ -29,15 +29,15 @@ struct ServiceOptions {
   std::size_t cache_bytes = 512u << 20;  // bound of everything workspaces cost (workspace_cache.hpp)
   // "" = the shipped folders, found by the rule every command uses (robot_files.hpp: $C2G_MODELS_DIR, else beside
   // the binary), so that a server started from any folder has the shipped robots and models.
-  std::string robots_dir;    // robots a load may name: <robots_dir>/<name>.yaml ("" = <shipped>/robots)
-  std::string models_dir;    // learned models: <models_dir>/<robot name>/, else <models_dir>/joints-<N> ("" = <shipped>)
-  bool allow_paths = false;  // loads may name a server file under path_roots (path_policy.hpp)
-  std::vector<std::string> path_roots;            // the folders such loads may read from
+  std::string robots_dir;  // robots a load may name: <robots_dir>/<name>.yaml ("" = <shipped>/robots)
+  std::string models_dir;  // learned models: <models_dir>/<robot name>/, else <models_dir>/joints-<N> ("" = <shipped>)
+  bool allow_paths = false;             // loads may name a server file under path_roots (path_policy.hpp)
+  std::vector<std::string> path_roots;  // the folders such loads may read from
   std::string default_planner = kDefaultPlanner;
   // Per planner, settings over its defaults for every request (a request's own win): YAML planner_settings.
   std::map<std::string, PlannerSettings> planner_settings;  // for requests that name none
-  double default_timeout_s = kDefaultTimeoutS;    // planner budget when the request gives none
-  double max_timeout_s = 60.0;                    // bound of a request's time from arrival, all its goals together
+  double default_timeout_s = kDefaultTimeoutS;              // planner budget when the request gives none
+  double max_timeout_s = 60.0;  // bound of a request's time from arrival, all its goals together
 };
 
 struct LoadOutcome {
@@ -129,8 +129,8 @@ class PlanningService {
   std::string own_robot_name(const std::string& text);
   std::shared_ptr<const LearnedModel> model_for(const std::string& robot_name, const RobotModel& robot);
   LoadOutcome build(const std::string& id, const std::string& robot_name, const std::string& text,
-                    const std::vector<uint8_t>& bytes, const WorkspaceParams& canon, const std::string& name,
-                    std::shared_ptr<CachedWorkspace>* entry);
+                    const std::vector<RobotFile>& files, const std::vector<uint8_t>& bytes,
+                    const WorkspaceParams& canon, const std::string& name, std::shared_ptr<CachedWorkspace>* entry);
   std::shared_ptr<CachedWorkspace> lookup(const std::string& id, Status* status, std::string* message);
 
   const ServiceOptions opt_;
