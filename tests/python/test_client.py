@@ -24,7 +24,7 @@ def test_the_server_announces_itself(client):
     servers = client.servers()
     assert [s["server_id"] for s in servers] == ["pytest-server"]
     assert "planar2" in servers[0]["robots"] and "c2g" in servers[0]["planners"]
-    assert servers[0]["protocol"] == 2
+    assert servers[0]["protocol"] == 3
 
 
 def test_plan_through_the_server_equals_the_in_process_plan(client, workspace, image_file):
@@ -67,6 +67,19 @@ def test_numpy_upload_and_robot_file_upload(client, image_file):
     from conftest import SOURCE_DIR, block_image
     by_array = client.load_workspace(str(SOURCE_DIR / "models" / "robots" / "planar2.yaml"), block_image())
     np.testing.assert_array_equal(client.cmap(by_array), c2g.Scene("planar2", str(image_file)).cmap())
+
+
+def test_a_urdf_robot_file_travels_with_its_urdf_and_mesh(client, image_file, tmp_path):
+    import shutil
+    from conftest import SOURCE_DIR
+    src, robots = SOURCE_DIR / "models" / "robots", tmp_path / "robots"  # package://robots/... finds the mesh
+    (robots / "meshes").mkdir(parents=True)
+    shutil.copy(src / "desk6.urdf", robots)
+    shutil.copy(src / "meshes" / "forearm.stl", robots / "meshes")
+    (robots / "my_arm.yaml").write_text((src / "desk6.yaml").read_text() + "# my copy\n")
+    ws = client.load_workspace(str(robots / "my_arm.yaml"), str(image_file), extrude=0.1)
+    r = client.plan(ws, [0, 0.8, 0.3], [2, 0.8, 0.3], planner="astar")
+    assert r.status == "ok" and r.verified, r
 
 
 def test_error_statuses_raise_with_the_servers_message(client):
