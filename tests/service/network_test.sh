@@ -3,7 +3,8 @@
 # namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
 # calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables), plain and
 # with DDS Security (and 30% secured in the long form, CALLS >= 20, or with C2G_NET_HEAVY_LOSS=1), a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py), and
-# two secured servers (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
+# a lone secured server SIGKILLed and restarted under that client (restart_client.py), and two secured servers
+# (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
 # Every call is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
 # namespaces cannot be made; the fault parts are skipped without nftables.
 #   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
@@ -160,6 +161,34 @@ if ((have_nft)) && [[ -d $BIN/../python/c2g ]]; then
   "${NETNS[@]}" partition "$NAME" 2 off
   echo "network_test: secured, 5 s partition of the client's host, then healed: $summary"
   /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["answers"] == r["calls"] and r["crossed"] == 0 else 1)' \
+    "$summary" 2> /dev/null || failed=1
+fi
+# A lone secured server SIGKILLed under a long-lived client on host 2 planning at 4 Hz, and started again 1 s later
+# (a new participant, an empty cache): the client finds it, reloads its workspace, and every one of the last ten calls
+# is answered.
+if [[ -d $BIN/../python/c2g ]]; then
+  rm -f "$WORK/kill"
+  ip netns exec "$NAME-h2" env PYTHONPATH="$BIN/../python" timeout 300 /usr/bin/python3 \
+    "$SRC/tests/service/restart_client.py" 7 "$B" "$A" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/kill" 60 \
+    > "$WORK/restart.out" 2>&1 &
+  client_pid=$!
+  for _ in $(seq 1 600); do  # at most 60 s for the client to name its server
+    [[ -s $WORK/kill ]] && break
+    kill -0 "$client_pid" 2> /dev/null || break
+    sleep 0.1
+  done
+  if [[ -s $WORK/kill ]]; then
+    { kill -9 "$SERVER_PID" && wait "$SERVER_PID"; } 2> /dev/null || true
+    SERVER_PID=""
+    sleep 1
+    start_server "$WORK/keys/net-a"
+  else
+    echo "network_test: the restart client named no server: $(tail -c 300 "$WORK/restart.out")"
+  fi
+  wait "$client_pid" || true
+  summary=$(tail -n 1 "$WORK/restart.out")
+  echo "network_test: secured, the lone server SIGKILLed and restarted 1 s later under a 4 Hz client: $summary"
+  /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["last_ok"] == 10 and r["crossed"] == 0 and r["recovery_s"] is not None else 1)' \
     "$summary" 2> /dev/null || failed=1
 fi
 # Two secured servers (hosts 1 and 3); a long-lived client on host 2 plans at 4 Hz, and the server that answers
