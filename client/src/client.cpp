@@ -442,10 +442,17 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
     s.value(v);
     req.settings().push_back(std::move(s));
   }
-  // Without an explicit budget, leave room for every goal's planner budget (the server default is 5 s).
-  double per_goal = params.timeout_s > 0 ? params.timeout_s : 5.0;
-  double budget = params.call_timeout_s > 0 ? params.call_timeout_s
-                                            : std::max(opt_.request_timeout_s, goals.size() * per_goal + 10.0);
+  // Without an explicit budget, leave room for every goal's planner budget: the servers announce their default and
+  // the bound of a whole request from its arrival (5 s and no bound where none has announced them yet).
+  double announced_default = 0, announced_max = 0;
+  for (const auto& s : servers()) {
+    announced_default = std::max(announced_default, s.status.default_timeout_s);
+    announced_max = std::max(announced_max, s.status.max_timeout_s);
+  }
+  const double per_goal = params.timeout_s > 0 ? params.timeout_s : announced_default > 0 ? announced_default : 5.0;
+  double wanted = goals.size() * per_goal + 10.0;
+  if (announced_max > 0) wanted = std::min(wanted, announced_max + 10.0);
+  const double budget = params.call_timeout_s > 0 ? params.call_timeout_s : std::max(opt_.request_timeout_s, wanted);
   Reply r = impl_->call(req, budget, workspace_id);
   bool reloaded = false;
   if (r.status() == msg::Status::STATUS_UNKNOWN_WORKSPACE) {

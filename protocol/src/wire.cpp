@@ -188,6 +188,8 @@ msg::ServerStatus to_wire(const ServerStatus& s) {
   }
   st.robots(s.robots);
   st.planners(s.planners);
+  st.default_timeout_s(s.default_timeout_s);
+  st.max_timeout_s(s.max_timeout_s);
   return st;
 }
 
@@ -215,6 +217,8 @@ ServerStatus from_wire(const msg::ServerStatus& st) {
     s.cache.push_back({ce.workspace_id(), ce.robot(), ce.description(), ce.bytes(), ce.hits()});
   s.robots = st.robots();
   s.planners = st.planners();
+  s.default_timeout_s = st.default_timeout_s();
+  s.max_timeout_s = st.max_timeout_s();
   return s;
 }
 

@@ -224,6 +224,8 @@ class PyClient {
       d["robots"] = s.status.robots;
       d["planners"] = s.status.planners;
       d["cache_bytes"] = s.status.cache_bytes;
+      d["default_timeout_s"] = s.status.default_timeout_s;
+      d["max_timeout_s"] = s.status.max_timeout_s;
       out.append(d);
     }
     return out;

@@ -233,6 +233,8 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     for (const auto& e : cs.entries) st.cache.push_back({e.id, e.robot, e.description, e.bytes, e.hits});
     st.robots = service.robot_names();
     st.planners = planner_names();
+    st.default_timeout_s = service.options().default_timeout_s;
+    st.max_timeout_s = service.options().max_timeout_s;
     return wire::to_wire(st);
   }
 

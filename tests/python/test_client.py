@@ -25,6 +25,7 @@ def test_the_server_announces_itself(client):
     assert [s["server_id"] for s in servers] == ["pytest-server"]
     assert "planar2" in servers[0]["robots"] and "c2g" in servers[0]["planners"]
     assert servers[0]["protocol"] == 3
+    assert servers[0]["default_timeout_s"] > 0 and servers[0]["max_timeout_s"] >= servers[0]["default_timeout_s"]
 
 
 def test_plan_through_the_server_equals_the_in_process_plan(client, workspace, image_file):

@@ -448,6 +448,18 @@ TEST_F(Service, StatusCarriesTheProtocolVersion) {
   EXPECT_EQ(servers[0].status.protocol, dds::kProtocolVersion);
 }
 
+// A server announces its time budgets, from which a client without an explicit call timeout sizes its wait.
+TEST(ServiceStatus, AServerAnnouncesItsTimeBudgets) {
+  ServerProcess server({"--default-timeout", "0.75", "--max-timeout", "4"});
+  server.start();
+  Client client(client_options());
+  ASSERT_TRUE(client.connect(20.0)) << client.last_error();
+  const auto servers = client.servers();
+  ASSERT_EQ(servers.size(), 1u);
+  EXPECT_EQ(servers[0].status.default_timeout_s, 0.75);
+  EXPECT_EQ(servers[0].status.max_timeout_s, 4.0);
+}
+
 TEST(ServiceVersions, AClientThatFindsOnlyAnotherVersionNamesIt) {
   ClientOptions o = client_options();
   dds::ParticipantOptions po = o.dds;

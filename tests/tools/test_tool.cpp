@@ -149,10 +149,23 @@ TEST_F(Tool, HelpListsTheSubcommands) {
       in_list = false;
     }
   }
-  std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench", "robot"};
+  std::set<std::string> expected{"cmap", "plan", "render", "dataset", "train", "bench", "robot", "arms"};
   // A build without the DDS service (C2G_BUILD_SERVICE=OFF) has no service sub-commands, a default build all four.
   if (listed.count("serve")) expected.insert({"serve", "load", "status", "bench-service"});
   EXPECT_EQ(listed, expected) << r.out;
+}
+
+// `c2g arms` writes each drawn arm as a URDF and a robot file that `c2g robot show` reads; a bad joint count is
+// refused.
+TEST_F(Tool, ArmsWritesRobotFilesThatLoad) {
+  const std::string dir = test::temp_dir() + "/arms";
+  const ToolRun r = run("arms --joints 3 --held-out --count 2 --seed 9 --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find(dir + "/arm-001.yaml"), std::string::npos) << r.out;
+  const ToolRun show = run("robot show " + dir + "/arm-001.yaml");
+  EXPECT_EQ(show.status, 0) << show.out;
+  EXPECT_NE(show.out.find("3 planned joints"), std::string::npos) << show.out;
+  EXPECT_NE(run("arms --joints 4 --out " + dir).status, 0);
 }
 
 // `c2g train ...` is c2g-train's command line (the trainer is its own binary, the one that loads LibTorch): its help

@@ -39,7 +39,9 @@ nlohmann::json to_json(const ServerStatus& s) {
           {"cache_entries", s.cache.size()},
           {"cache_bytes", s.cache_bytes},
           {"robots", s.robots},
-          {"planners", s.planners}};
+          {"planners", s.planners},
+          {"default_timeout_s", s.default_timeout_s},
+          {"max_timeout_s", s.max_timeout_s}};
 }
 
 int run_status(const StatusOptions& o) {

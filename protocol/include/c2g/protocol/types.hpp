@@ -112,6 +112,8 @@ struct ServerStatus {
   uint64_t cache_hits = 0, cache_misses = 0, cache_evictions = 0, cache_bytes = 0, cache_capacity_bytes = 0;
   std::vector<CacheEntry> cache;  // most recently used first
   std::vector<std::string> robots, planners;
+  double default_timeout_s = 0;  // planner budget per goal of a request that gives none (0: not announced)
+  double max_timeout_s = 0;      // a request's time from its arrival, all goals together (0: not announced)
 };
 
 }  // namespace c2g
