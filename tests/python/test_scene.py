@@ -161,3 +161,16 @@ def test_planner_settings_by_name(scene):
     assert short.ok and long.ok and long.length > short.length
     bad = scene.plan(START, GOAL, planner="astar", settings={"max_lazy_rounds": 0})
     assert bad.status == "bad_request" and "max_lazy_rounds" in bad.message
+
+
+def test_an_arm_without_a_model_of_its_own_gets_the_model_of_its_joint_count(image_file, tmp_path):
+    """A URDF robot (desk2, no models/desk2) and a drawn arm both plan with models/joints-2."""
+    subprocess.run([C2G_BIN, "arms", "--joints", "2", "--held-out", "--count", "1", "--seed", "5", "--out",
+                    str(tmp_path)], check=True, capture_output=True)
+    for robot in ("desk2", str(tmp_path / "arm-000.yaml")):
+        s = c2g.Scene(robot, str(image_file))
+        assert s.model_dir.endswith("models/joints-2"), s.model_dir
+        r = s.plan(START, GOAL, planner="c2g")
+        assert r.planner == "c2g" and r.status != "bad_request", r  # the learned planner ran
+        if robot == "desk2":  # planar2's geometry: START and GOAL are free and joined
+            assert r.status == "ok" and r.verified, r
