@@ -2,11 +2,16 @@
 
 namespace c2g::wire {
 
-static_assert(static_cast<int>(msg::Status::STATUS_OK) == static_cast<int>(WireStatus::STATUS_OK) &&
-                  static_cast<int>(msg::Status::STATUS_INTERNAL_ERROR) ==
-                      static_cast<int>(WireStatus::STATUS_INTERNAL_ERROR) &&
-                  static_cast<int>(msg::Status::STATUS_BUSY) == static_cast<int>(WireStatus::STATUS_BUSY),
-              "WireStatus follows the order of idl/c2g.idl's Status");
+// Every value, so that an enumerator added to one of the two enums and not the other fails to compile.
+#define C2G_SAME_STATUS(name) static_cast<int>(msg::Status::name) == static_cast<int>(WireStatus::name)
+static_assert(C2G_SAME_STATUS(STATUS_OK) && C2G_SAME_STATUS(STATUS_START_IN_COLLISION) &&
+                  C2G_SAME_STATUS(STATUS_GOAL_IN_COLLISION) && C2G_SAME_STATUS(STATUS_OUT_OF_LIMITS) &&
+                  C2G_SAME_STATUS(STATUS_UNREACHABLE) && C2G_SAME_STATUS(STATUS_NO_SOLUTION) &&
+                  C2G_SAME_STATUS(STATUS_BAD_REQUEST) && C2G_SAME_STATUS(STATUS_UNKNOWN_WORKSPACE) &&
+                  C2G_SAME_STATUS(STATUS_TIMEOUT) && C2G_SAME_STATUS(STATUS_INTERNAL_ERROR) &&
+                  C2G_SAME_STATUS(STATUS_BUSY),
+              "WireStatus follows the order of idl/c2g.idl's Status, value for value");
+#undef C2G_SAME_STATUS
 
 msg::Status to_wire(WireStatus s) { return static_cast<msg::Status>(static_cast<int>(s)); }
 
