@@ -1,5 +1,6 @@
 // c2g bench: the paper's protocol. Random held-out workspaces x random feasible queries, every planner in the same
 // run, cold (new workspace) and warm (cached workspace) regimes; results.csv, summary.md and plots.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -86,7 +87,8 @@ void register_bench(CLI::App& app, Registry& reg) {
            planners.push_back(p);
          }
          std::shared_ptr<const LearnedModel> model;
-         if (a->model.empty()) a->model = default_model_dir(resolve_robot_file(a->robot));
+         const bool learned = std::any_of(planners.begin(), planners.end(), planner_needs_model);
+         if (a->model.empty() && learned) a->model = default_model_dir(resolve_robot_file(a->robot));
          if (!a->model.empty()) model = LearnedModel::load(a->model, *robot);
          for (const auto& p : planners)
            if (planner_needs_model(p) && !model)
