@@ -252,11 +252,17 @@ TrainReport train_hof(const TrainOptions& opt) {
       since = 0;
     }
     if ((step + 1) % opt.eval_every == 0 || last) report.val_curve.push_back({step + 1, report.val_loss = validate()});
-    char extra[200];
+    char extra[240];
     const int done = step + 1 - start;
-    std::snprintf(extra, sizeof extra, "loss %.4f val %.4f lr %.1e %.1f samples/s (data %.0f ms, net %.0f ms per step)",
-                  l, report.val_loss, lr, done * opt.batch / std::max(1e-3, timer.ms() / 1000), wait_ms / done,
-                  compute_ms / done);
+    // With a time limit the run ends at it, whatever the step count's ETA says.
+    char limit[48] = "";
+    if (opt.time_limit_min > 0)
+      std::snprintf(limit, sizeof limit, ", time limit in %.0f s",
+                    std::max(0.0, opt.time_limit_min * 60 - timer.ms() / 1000));
+    std::snprintf(extra, sizeof extra,
+                  "loss %.4f val %.4f lr %.1e %.1f samples/s (data %.0f ms, net %.0f ms per step)%s", l,
+                  report.val_loss, lr, done * opt.batch / std::max(1e-3, timer.ms() / 1000), wait_ms / done,
+                  compute_ms / done, limit);
     bar.update(static_cast<std::size_t>(step + 1), extra);
     if ((step + 1) % opt.checkpoint_every == 0 || last) {
       save_checkpoint(step + 1);
