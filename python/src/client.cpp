@@ -98,7 +98,12 @@ class PyClient {
       std::stringstream ss;
       ss << f.rdbuf();
       up.robot_yaml = ss.str();  // a server recognises its own robot files by their text
-      for (const auto& [file, path] : robot_file_assets(robot)) up.robot_files.push_back({file, read_file_bytes(path)});
+      try {
+        for (const auto& [file, path] : robot_file_assets(robot))
+          up.robot_files.push_back({file, read_file_bytes(path)});
+      } catch (const InputError&) {
+        up.robot_files.clear();  // a server that has this robot file recognises it by its text; others say why not
+      }
     } else {
       up.robot = robot;  // a robot the server has (c2g serve --robots-dir)
     }

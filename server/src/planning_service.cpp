@@ -69,18 +69,25 @@ void check_robot_files(const WorkspaceUpload& up) {
   if (up.robot_files.size() > kMaxFiles)
     throw InputError("robot files: " + std::to_string(up.robot_files.size()) + " files, at most 64");
   static const std::regex name_rule("[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*");
+  std::size_t total = 0;
   for (const auto& f : up.robot_files) {
     bool ok = f.name.size() <= 255 && std::regex_match(f.name, name_rule);
     for (const auto& part : fs::path(f.name)) ok = ok && part != "." && part != "..";
     if (!ok)
       throw InputError("robot file name '" + f.name.substr(0, 80) +
                        "': a relative path of letters, digits, '.', '_', '-' and '/' with no '.' or '..' part");
-    for (const auto& g : up.robot_files)
+    for (const auto& g : up.robot_files) {
       if (&g != &f && g.name == f.name) throw InputError("robot file name '" + f.name + "' is sent twice");
+      if (g.name.size() > f.name.size() && g.name.compare(0, f.name.size() + 1, f.name + "/") == 0)
+        throw InputError("robot file name '" + f.name + "' is also a folder of '" + g.name + "'");
+    }
+    total += f.data.size();
     if (*fs::path(f.name).begin() != *fs::path(up.robot_files[0].name).begin())
       throw InputError("robot file names must all start with the robot file's folder ('" + f.name + "' and '" +
                        up.robot_files[0].name + "' do not)");
   }
+  constexpr std::size_t kMaxBytes = std::size_t(256) << 20;
+  if (total > kMaxBytes) throw InputError("robot files: " + std::to_string(total) + " bytes, at most 256 MiB");
 }
 
 // A private folder removed with everything in it when it goes out of scope.
@@ -177,6 +184,22 @@ std::string PlanningService::own_robot_name(const std::string& text) {
 // A robot of ours has its own model (models/<name>) where one is shipped; any other robot, an uploaded one too, the
 // model of its joint count (models/joints-<N>). A joint-count model takes the robot's limits, so it is loaded once
 // per robot definition.
+std::string PlanningService::own_robot_name(const std::string& text, const std::vector<RobotFile>& files) {
+  const std::string name = own_robot_name(text);
+  if (files.empty() || name == "inline") return name;
+  try {
+    const auto ours = robot_file_assets((fs::path(opt_.robots_dir) / (name + ".yaml")).string());
+    if (ours.size() != files.size()) return "inline";
+    for (const auto& [file, path] : ours) {
+      const auto sent = std::find_if(files.begin(), files.end(), [&](const RobotFile& f) { return f.name == file; });
+      if (sent == files.end() || sent->data != read_file_bytes(path)) return "inline";
+    }
+    return name;
+  } catch (const InputError&) {
+    return "inline";
+  }
+}
+
 std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string& robot_name, const RobotModel& robot) {
   std::string dir;
   const fs::path own = fs::path(opt_.models_dir) / robot_name;
@@ -187,7 +210,7 @@ std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string
     dir = joint_count_model_dir(opt_.models_dir, robot.dof());
   }
   const std::string key = dir + "\n" + robot.definition();
-  std::lock_guard<std::mutex> lk(robots_mu_);
+  std::lock_guard<std::mutex> lk(models_mu_);
   auto it = models_.find(key);
   if (it != models_.end()) return it->second;
   std::shared_ptr<const LearnedModel> m;
@@ -218,8 +241,8 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
   try {
     check_no_nul(up);
     check_robot_files(up);
-    // A robot file of ours sent with files of its own is the sender's robot, not ours.
-    robot_name = up.robot_yaml.empty() ? up.robot : up.robot_files.empty() ? own_robot_name(up.robot_yaml) : "inline";
+    // A robot file of ours is ours only with our copies of its files (a changed mesh is the sender's robot).
+    robot_name = up.robot_yaml.empty() ? up.robot : own_robot_name(up.robot_yaml, up.robot_files);
     text = up.robot_yaml.empty() ? robot_text(up.robot) : up.robot_yaml;
     if (up.data.empty()) {
       if (up.path.empty()) throw InputError("no workspace: give data bytes or a path");
@@ -234,7 +257,8 @@ LoadOutcome PlanningService::load(const WorkspaceUpload& up) {
     out.message = e.what();
     return out;
   }
-  out.workspace_id = workspace_id(robot_identity(up, text), canon, *bytes);
+  // Our robot (by name, or its text with our copies of its files) is its text; the sender's robot includes its files.
+  out.workspace_id = workspace_id(robot_name == "inline" ? robot_identity(up, text) : text, canon, *bytes);
   if (cache_.get(out.workspace_id)) {
     out.status = Status::kOk;
     out.cache_hit = true;
@@ -284,17 +308,21 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
     const WorkspaceSpec spec = to_spec(canon, name);
     // A robot file of ours is read as that file, so that a URDF it points at is found beside it. A robot sent inline
     // may not point at a file: that would let any client make the server read paths of its choosing.
-    // A robot sent inline with files reads them, and nothing else, from a private folder it is written into.
+    // Every inline robot is read under a files root, files or not, so that no key can make us read a path of ours.
     std::string source = robot_name, files_root;
     std::unique_ptr<ScratchDir> scratch;
-    if (robot_name == "inline" && !files.empty()) {
+    if (robot_name == "inline") {
       scratch = std::make_unique<ScratchDir>();
       files_root = scratch->path();
+      source = (fs::path(files_root) / "robot file sent").string();
+    }
+    if (robot_name == "inline" && !files.empty()) {
       for (const auto& f : files) {
         const fs::path p = fs::path(files_root) / f.name;
         fs::create_directories(p.parent_path());
-        std::ofstream(p, std::ios::binary)
-            .write(reinterpret_cast<const char*>(f.data.data()), static_cast<std::streamsize>(f.data.size()));
+        std::ofstream out(p, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(f.data.data()), static_cast<std::streamsize>(f.data.size()));
+        if (!out.flush()) throw std::runtime_error("cannot write the robot's file " + f.name + " here");
       }
       // The names start with the robot file's folder (robot_file_assets()): the robot file sits in it.
       source = (fs::path(files_root) / *fs::path(files[0].name).begin() / "robot file sent").string();

@@ -153,8 +153,13 @@ TEST(ArmFamily, ARobotFileWithoutAModelGetsTheModelOfItsJointCount) {
   const std::string root = test::temp_dir() + "/models";
   const auto files = write_arms(arm_family(2, true), 3, 1, root + "/robots");
   std::filesystem::create_directories(root + "/joints-2");
-  test::write_file(root + "/joints-2/model.yaml", "format: c2g-hof-1\n");
+  test::write_file(root + "/joints-2/model.yaml", "format: c2g-hof-1\ncells: [64, 64]\n");
   EXPECT_EQ(default_model_dir(files[0]), std::filesystem::path(root + "/joints-2").lexically_normal().string());
+  // Other C-map cells than the model's: no default model (astar and the others still plan).
+  std::string text = read(files[0]);
+  text.replace(text.find("[64, 64]"), 8, "[32, 32]");
+  test::write_file(root + "/robots/coarse.yaml", text);
+  EXPECT_EQ(default_model_dir(root + "/robots/coarse.yaml"), "");
   std::filesystem::create_directories(root + "/arm-000");
   test::write_file(root + "/arm-000/model.yaml", "format: c2g-hof-1\n");
   EXPECT_EQ(default_model_dir(files[0]), std::filesystem::path(root + "/arm-000").lexically_normal().string());

@@ -337,7 +337,8 @@ TEST(ShippedModels, GradientFollowingReachesMostGoalsOnUnseenWorkspaces) {
   }
 }
 
-// The joint-count models (models/joints-2, models/joints-3) on arms of the held-out ranges, which training never saw,
+// The joint-count models (models/joints-2, models/joints-3) on arms that training never saw (another stream, drawn
+// from the held-out ranges, which are wider than training's in every parameter),
 // found as a user's robot file finds them (no `model:` key, no model of its own): every c2g answer ok and verified,
 // most of them from the network alone.
 TEST(ShippedModels, JointCountModelsPlanForHeldOutArms) {

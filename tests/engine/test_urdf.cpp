@@ -179,7 +179,17 @@ TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
                    "urdf: plain.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n"
                    "base: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
   EXPECT_FALSE(CollisionChecker(load_robot(dir + "/plain.yaml"), ws).in_collision(q));
-  // A finger that mimics a planned joint would move with it: refused by name.
+  // A finger that mimics a planned joint would move with it: refused by name, with a `fixed:` value for it or not.
+  {
+    std::string m = urdf;
+    m.replace(m.find("<axis xyz=\"0 0 1\"/><limit lower=\"-1\""), 0, "<mimic joint=\"elbow\"/>");
+    test::write_file(dir + "/fixed_mimic.urdf", m);
+    test::write_file(
+        dir + "/fixed_mimic.yaml",
+        "urdf: fixed_mimic.urdf\ntip_link: tool\njoints: [yaw, shoulder, elbow]\nfixed: {finger_joint: 0.2}\n"
+        "cmap: {cells: [32, 32, 32]}\n");
+    EXPECT_THROW(load_robot(dir + "/fixed_mimic.yaml"), InputError);
+  }
   std::string mimic = urdf;
   mimic.replace(mimic.find("<axis xyz=\"0 0 1\"/><limit lower=\"-1\""), 0, "<mimic joint=\"elbow\"/>");
   test::write_file(dir + "/arm.urdf", mimic);
@@ -217,8 +227,23 @@ TEST(UrdfRobot, RobotFileAssetsAndTheFilesRoot) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("outside the files sent"), std::string::npos) << e.what();
   }
+  // A mesh that leads out of the files root, by a relative path or file://, is refused before it is read.
+  test::write_file(dir + "/forearm.stl", "solid x\nendsolid x\n");
   std::string mesh = arm3_urdf();
   mesh.replace(mesh.find("<cylinder radius=\"0.02\" length=\"0.2\"/>"), 38, "<mesh filename=\"../forearm.stl\"/>");
+  test::write_file(dir + "/inner/arm.urdf", mesh);
+  for (const std::string& uri : {std::string("../forearm.stl"), "file://" + dir + "/forearm.stl"}) {
+    std::string m = mesh;
+    m.replace(m.find("../forearm.stl"), 14, uri);
+    test::write_file(dir + "/inner/arm.urdf", m);
+    try {
+      parse_robot_yaml("urdf: arm.urdf\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [8, 8, 8]}\n",
+                       dir + "/inner/arm.yaml", dir + "/inner");
+      FAIL() << "a mesh outside the files root was read: " << uri;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("outside the files sent"), std::string::npos) << e.what();
+    }
+  }
   test::write_file(dir + "/inner/arm.urdf", mesh);
   try {
     robot_file_assets(dir + "/inner/arm.yaml");

@@ -432,6 +432,21 @@ TEST(PlanningService, InlineUrdfRobotsTravelWithTheirFiles) {
   r = svc.load(none);
   EXPECT_EQ(r.status, Status::kBadRequest);
   EXPECT_NE(r.message.find("send the URDF and its meshes with it"), std::string::npos) << r.message;
+  // However the key is spelled, an inline robot reads no file of the server's.
+  WorkspaceUpload quoted = none;
+  quoted.robot_yaml = "\"urdf\": " C2G_SOURCE_DIR
+                      "/models/robots/desk6.urdf\njoints: [shoulder_pan, shoulder_lift, elbow]\n"
+                      "cmap: {cells: [32, 32, 32]}\n";
+  r = svc.load(quoted);
+  EXPECT_EQ(r.status, Status::kBadRequest);
+  EXPECT_NE(r.message.find("outside the files sent with the robot"), std::string::npos) << r.message;
+  // Our desk6 with our copies of its files is our robot (one cache entry with loading it by name).
+  WorkspaceUpload by_name = box_upload();
+  by_name.robot = "desk6";
+  by_name.extrude = 0.1;
+  const auto named = svc.load(by_name);
+  EXPECT_EQ(named.workspace_id, ws.workspace_id);
+  EXPECT_TRUE(named.cache_hit);
   EXPECT_EQ(svc.load(box_upload()).status, Status::kOk);  // and it keeps serving
 }
 

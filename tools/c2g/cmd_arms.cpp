@@ -20,7 +20,8 @@ void register_arms(CLI::App& app, Registry& reg) {
       ->check(CLI::IsMember({2, 3}))
       ->capture_default_str();
   cmd->add_option("--count", a->count, "arms to draw")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "stream of arms (training used 1 and 2, validation 900001 and 900002)")
+  cmd->add_option("--seed", a->seed,
+                  "stream of arms (models/joints-2 and -3 trained on 11 and 12, validated on 900011 and 900012)")
       ->capture_default_str();
   cmd->add_flag("--held-out", a->held_out, "the held-out ranges, wider than training in every parameter");
   cmd->add_option("--out", a->out, "folder for <name>.urdf, <name>.yaml and arms.csv")->required();

@@ -90,8 +90,8 @@ struct RemoteOptions {
 };
 
 // The upload for SceneOptions' robot file and workspace: the robot file's text travels with it (a server
-// recognises its own robot files by their text and attaches their learned models), and so do the URDF and meshes
-// it names.
+// recognises its own robot files, and the files they name, and attaches their learned models), and so do the URDF
+// and meshes it names.
 inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   WorkspaceUpload up;
   std::ifstream f(so.robot);
@@ -99,7 +99,14 @@ inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   std::stringstream ss;
   ss << f.rdbuf();
   up.robot_yaml = ss.str();
-  for (const auto& [name, path] : robot_file_assets(so.robot)) up.robot_files.push_back({name, read_file_bytes(path)});
+  try {
+    for (const auto& [name, path] : robot_file_assets(so.robot))
+      up.robot_files.push_back({name, read_file_bytes(path)});
+  } catch (const InputError& e) {
+    // A server that has this robot file recognises it by its text; any other says why it cannot take it.
+    std::cerr << "c2g: sending " << so.robot << " without its files: " << e.what() << "\n";
+    up.robot_files.clear();
+  }
   static_cast<WorkspaceParams&>(up) = server::to_params(so.resolved_spec());
   up.name = so.workspace;
   if (send_path) {

@@ -94,14 +94,25 @@ std::string default_model_dir(const std::string& robot_file) {
   }
   const fs::path guess = file.parent_path() / ".." / file.stem();
   if (fs::is_regular_file(guess / "model.yaml", ec)) return guess.lexically_normal().string();
-  // Both robot file forms list one `joints` entry per planned joint.
+  // Both robot file forms list one `joints` entry per planned joint. A joint-count model serves the robot only on
+  // C-maps of its cells: for other cells there is no default model (the planners that need none still run).
   if (root.IsMap() && root["joints"] && root["joints"].IsSequence()) {
     const int dof = static_cast<int>(root["joints"].size());
-    // The robot file's own models folder first (a copied models tree keeps its models), then the search path.
-    std::string own = joint_count_model_dir((file.parent_path() / "..").lexically_normal().string(), dof);
-    if (!own.empty()) return own;
-    for (const auto& dir : models_search_path())
-      if (std::string m = joint_count_model_dir(dir, dof); !m.empty()) return m;
+    std::vector<std::string> dirs{(file.parent_path() / "..").lexically_normal().string()};  // a copied models tree
+    for (const auto& dir : models_search_path()) dirs.push_back(dir);
+    for (const auto& dir : dirs) {
+      const std::string m = joint_count_model_dir(dir, dof);
+      if (m.empty()) continue;
+      try {
+        const YAML::Node spec = YAML::LoadFile(m + "/model.yaml");
+        if (root["cmap"] && spec["cells"] &&
+            root["cmap"]["cells"].as<std::vector<int>>() == spec["cells"].as<std::vector<int>>())
+          return m;
+      } catch (const YAML::Exception&) {
+        return m;  // LearnedModel::load names what is wrong with it
+      }
+      return "";
+    }
   }
   return "";
 }

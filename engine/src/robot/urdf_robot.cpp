@@ -6,6 +6,7 @@
 //         distance of a vertex from that axis (every vertex projects inside the segment, so it lies inside).
 #include "urdf_robot.hpp"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <urdf_parser/urdf_parser.h>
@@ -101,10 +102,32 @@ std::string resolve_mesh(const std::string& uri, const fs::path& urdf_dir, const
                                   : "; looked in" + where));
 }
 
+// Assimp opens more files than the mesh (an OBJ's material library, a glTF's buffers): with a files root, each of them
+// must be a regular file inside it too.
+class ConfinedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit ConfinedIOSystem(std::string root) : root_(std::move(root)) {}
+  bool Exists(const char* file) const override { return allowed(file) && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    return allowed(file) ? DefaultIOSystem::Open(file, mode) : nullptr;
+  }
+
+ private:
+  bool allowed(const char* file) const {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return false;
+    const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(root_, ec));
+    return !ec && !rel.empty() && *rel.begin() != "..";
+  }
+  std::string root_;
+};
+
 std::vector<Eigen::Vector3d> mesh_vertices(const std::string& path, const Eigen::Vector3d& scale,
-                                           const std::string& what, std::vector<unsigned>* triangles) {
+                                           const std::string& what, std::vector<unsigned>* triangles,
+                                           const std::string& files_root) {
   check_regular(path, what);
   Assimp::Importer importer;
+  if (!files_root.empty()) importer.SetIOHandler(new ConfinedIOSystem(files_root));  // the importer owns it
   const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices);
   if (!scene) throw InputError(what + ": cannot read mesh " + path + ": " + importer.GetErrorString());
   std::vector<Eigen::Vector3d> out;
@@ -199,7 +222,7 @@ Shape shape_capsules(const urdf::Collision& c, const fs::path& urdf_dir, const s
       const std::string path = resolve_mesh(m.filename, urdf_dir, what);
       check_inside(path, files_root, what);
       std::vector<unsigned> tri;
-      std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what, &tri);
+      std::vector<Eigen::Vector3d> pts = mesh_vertices(path, to_vector(m.scale), what, &tri, files_root);
       for (auto& p : pts) p = at * p;
       return {{capsule_around(pts)}, "mesh " + fs::path(path).filename().string(), mesh_volume(pts, tri)};
     }
@@ -340,6 +363,21 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
       }
     }
   };
+  // The value a held joint has: its `fixed` value (default 0), or for a mimic joint its formula over the joint it
+  // follows, down the mimic chain. A joint that follows a planned joint moves with it and cannot be held.
+  std::function<double(const std::string&, int)> held_value = [&](const std::string& name, int depth) -> double {
+    const auto j = model->getJoint(name);
+    const std::string what = u + ": joint '" + name + "'";
+    if (!j) throw InputError(what + ": mimicked, but not in the URDF");
+    if (planned.count(name)) throw InputError(what + ": is planned, so a joint that mimics it would move with it");
+    if (!j->mimic) return fixed.count(name) ? fixed[name] : 0.0;
+    if (depth > 16) throw InputError(what + ": a mimic chain of more than 16 joints (a cycle?)");
+    if (fixed.count(name))
+      r.fail("fixed." + name, "is a mimic joint: its value follows '" + j->mimic->joint_name + "'");
+    if (planned.count(j->mimic->joint_name))
+      throw InputError(what + ": mimics planned joint '" + j->mimic->joint_name + "', which would move it");
+    return j->mimic->multiplier * held_value(j->mimic->joint_name, depth + 1) + j->mimic->offset;
+  };
   // A joint off the chain or a non-planned one on it: its transform at its fixed value.
   auto held = [&](const urdf::JointConstSharedPtr& j) {
     const std::string what = u + ": joint '" + j->name + "'";
@@ -350,14 +388,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     Eigen::Vector3d axis = to_vector(j->axis);
     if (!(axis.norm() > 1e-9)) throw InputError(what + ": axis has zero length");
     axis.normalize();
-    double v = fixed.count(j->name) ? fixed[j->name] : 0.0;
-    if (j->mimic && !fixed.count(j->name)) {
-      // A mimic joint follows its joint: the planned ones would move it, so it cannot be held.
-      if (planned.count(j->mimic->joint_name))
-        throw InputError(what + ": mimics planned joint '" + j->mimic->joint_name + "', which would move it");
-      const double of = fixed.count(j->mimic->joint_name) ? fixed[j->mimic->joint_name] : 0.0;
-      v = j->mimic->multiplier * of + j->mimic->offset;
-    }
+    const double v = held_value(j->name, 0);
     d.fixed.push_back({j->name, v});
     if (j->type == urdf::Joint::PRISMATIC) return Eigen::Isometry3d(t * Eigen::Translation3d(v * axis));
     return Eigen::Isometry3d(t * Eigen::AngleAxisd(v, axis));
@@ -546,11 +577,14 @@ std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::st
   }
   std::vector<std::pair<std::string, std::string>> out;
   const fs::path base = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir);
+  const fs::path plain_base = fs::absolute(dir.empty() ? fs::path(".") : dir).lexically_normal();
   // Named from the robot file's folder on, so that package://<that folder>/... resolves on the server too.
-  const fs::path folder = base.filename().empty() ? fs::path("robot") : base.filename();
+  const fs::path folder = plain_base.filename().empty() ? fs::path("robot") : plain_base.filename();
   for (const auto& p : paths) {
-    const fs::path rel = fs::weakly_canonical(p).lexically_relative(base);
-    if (rel.empty() || *rel.begin() == "..")
+    // Inside the folder after links are followed; named as the robot file and the URDF spell it (a link's name).
+    const fs::path real = fs::weakly_canonical(p).lexically_relative(base);
+    const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(plain_base);
+    if (real.empty() || *real.begin() == ".." || rel.empty() || *rel.begin() == "..")
       throw InputError(p + " lies outside the robot file's folder " + base.string() +
                        ": a server is sent the files under that folder only (put the robot file at the package root)");
     const std::string name = (folder / rel).string();

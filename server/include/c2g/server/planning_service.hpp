@@ -127,6 +127,8 @@ class PlanningService {
   struct Loaded;
   std::string robot_text(const std::string& name);
   std::string own_robot_name(const std::string& text);
+  // own_robot_name(), for an upload with files: ours only when the files are our copies of that robot's files.
+  std::string own_robot_name(const std::string& text, const std::vector<RobotFile>& files);
   std::shared_ptr<const LearnedModel> model_for(const std::string& robot_name, const RobotModel& robot);
   LoadOutcome build(const std::string& id, const std::string& robot_name, const std::string& text,
                     const std::vector<RobotFile>& files, const std::vector<uint8_t>& bytes,
@@ -145,7 +147,8 @@ class PlanningService {
   std::mutex loading_mu_;
   std::map<std::string, std::shared_future<std::shared_ptr<Loaded>>> loading_;
 
-  std::mutex robots_mu_;
+  std::mutex robots_mu_;  // robot_texts_
+  std::mutex models_mu_;  // models_ (a model load takes 0.1 s: robot lookups do not wait for it)
   std::map<std::string, std::string> robot_texts_;
   std::map<std::string, std::shared_ptr<const LearnedModel>> models_;  // by folder and robot; null = none or failed
 };
