@@ -190,9 +190,10 @@ std::string PlanningService::own_robot_name(const std::string& text, const std::
   try {
     const auto ours = robot_file_assets((fs::path(opt_.robots_dir) / (name + ".yaml")).string());
     if (ours.size() != files.size()) return "inline";
-    for (const auto& [file, path] : ours) {
-      const auto sent = std::find_if(files.begin(), files.end(), [&](const RobotFile& f) { return f.name == file; });
-      if (sent == files.end() || sent->data != read_file_bytes(path)) return "inline";
+    for (const auto& own : ours) {  // (name, path)
+      const auto sent =
+          std::find_if(files.begin(), files.end(), [&](const RobotFile& f) { return f.name == own.first; });
+      if (sent == files.end() || sent->data != read_file_bytes(own.second)) return "inline";
     }
     return name;
   } catch (const InputError&) {
