@@ -87,7 +87,7 @@ def main():
                        [v for pl in planners for v in stats[pl]])
 
     md = [f"# Learned planners on {'held-out' if not a.training_ranges else 'training-range'} {a.joints}-joint arms",
-          "", f"Arms: `{' '.join(arms_cmd)}`", f"Each arm: `c2g bench` with {a.workspaces} workspaces x {a.queries}"
+          "", f"Arms: `c2g {' '.join(arms_cmd[1:])}`", f"Each arm: `c2g bench` with {a.workspaces} workspaces x {a.queries}"
           f" queries, workspace seed {a.bench_seed}, planners {a.planners}; every success is a verified path.", "",
           "| arms | count | " + " | ".join(f"{p} success" for p in planners) + " | c2g-raw on bent queries |",
           "|---|---|" + "---|" * len(planners) + "---|"]
