@@ -148,7 +148,8 @@ TEST(ArmFamily, FastCMapOfDrawnArmsAgreesWithTheReference) {
   }
 }
 
-// models/robots/x.yaml without `model:` and without models/x/ gets models/joints-<N>/; its own folder wins.
+// A robot file without `model:` and without a model folder of its name gets joints-N of its models folder; its own
+// folder wins.
 TEST(ArmFamily, ARobotFileWithoutAModelGetsTheModelOfItsJointCount) {
   const std::string root = test::temp_dir() + "/models";
   const auto files = write_arms(arm_family(2, true), 3, 1, root + "/robots");

@@ -350,7 +350,7 @@ TEST(ShippedModels, JointCountModelsPlanForHeldOutArms) {
     for (const auto& f : files) {
       const std::string dir = default_model_dir(f);
       if (dir.empty()) {
-        ADD_FAILURE() << "no models/joints-" << joints << " for " << f;
+        ADD_FAILURE() << "no joint-count model (joints-" << joints << ") for " << f;
         continue;
       }
       auto robot = load_robot(f);

@@ -164,7 +164,7 @@ def test_planner_settings_by_name(scene):
 
 
 def test_an_arm_without_a_model_of_its_own_gets_the_model_of_its_joint_count(image_file, tmp_path):
-    """A URDF robot (desk2, no models/desk2) and a drawn arm both plan with models/joints-2."""
+    """A URDF robot (desk2, which has no model of its own) and a drawn arm both plan with models/joints-2."""
     subprocess.run([C2G_BIN, "arms", "--joints", "2", "--held-out", "--count", "1", "--seed", "5", "--out",
                     str(tmp_path)], check=True, capture_output=True)
     for robot in ("desk2", str(tmp_path / "arm-000.yaml")):

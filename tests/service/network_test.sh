@@ -188,7 +188,7 @@ if [[ -d $BIN/../python/c2g ]]; then
   wait "$client_pid" || true
   summary=$(tail -n 1 "$WORK/restart.out")
   echo "network_test: secured, the lone server SIGKILLed and restarted 1 s later under a 4 Hz client: $summary"
-  /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["last_ok"] == 10 and r["crossed"] == 0 and r["recovery_s"] is not None else 1)' \
+  /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["last_ok"] == 10 and r["crossed"] == 0 and r["killed"] and r["after_kill"] >= 10 else 1)' \
     "$summary" 2> /dev/null || failed=1
 fi
 # Two secured servers (hosts 1 and 3); a long-lived client on host 2 plans at 4 Hz, and the server that answers

@@ -4,8 +4,8 @@ it is down fail within their bound; the client must find the restarted server (a
 reload the workspace itself, and plan again.
 
 Prints one line of JSON: calls, answers, failures (first three), crossed (answers for another goal), killed,
-recovery_s (from the kill request to the first answer after it), last_ok (answers among the last ten calls), p50/max
-latency of answers (ms).
+outage_s (the longest time without an answer after the kill request, as the client saw it), after_kill (answers after
+it), last_ok (answers among the last ten calls), p50/max latency of answers (ms).
 usage: restart_client.py DOMAIN LISTEN PEER SECURITY WORKSPACE KILL_FILE CALLS
 """
 
@@ -21,7 +21,7 @@ with c2g.Client(domain=int(domain), listen=listen, peers=[peer], security=securi
                 call_timeout=5) as client:
     ws = client.load_workspace("planar2", workspace)
     lat, failures, ok_flags, crossed = [], [], [], 0
-    killed, kill_t, recovery = None, None, None
+    killed, kill_t, answered_at = None, None, []
     for i in range(calls):
         goal = [-2.0 + 0.01 * i, 1.0]
         t0 = time.monotonic()
@@ -33,8 +33,8 @@ with c2g.Client(domain=int(domain), listen=listen, peers=[peer], security=securi
                 lat.append((time.monotonic() - t0) * 1000)
                 if [round(x, 9) for x in r.trajectory[-1].tolist()] != [round(x, 9) for x in goal]:
                     crossed += 1
-                if kill_t is not None and recovery is None and failures:
-                    recovery = round(time.monotonic() - kill_t, 2)
+                if kill_t is not None:
+                    answered_at.append(time.monotonic())
             else:
                 failures.append(r.status)
             if i == calls // 4 and killed is None and ok:
@@ -46,7 +46,9 @@ with c2g.Client(domain=int(domain), listen=listen, peers=[peer], security=securi
         ok_flags.append(ok)
         time.sleep(max(0.0, 0.25 - (time.monotonic() - t0)))
     lat.sort()
+    marks = [kill_t] + answered_at if kill_t is not None else []
+    outage = round(max((b - a for a, b in zip(marks, marks[1:])), default=0.0), 2) if answered_at else None
     print(json.dumps({"calls": calls, "answers": len(lat), "failures": failures[:3], "failed": len(failures),
-                      "crossed": crossed, "killed": killed, "recovery_s": recovery, "last_ok": sum(ok_flags[-10:]),
+                      "crossed": crossed, "killed": killed, "outage_s": outage, "after_kill": len(answered_at), "last_ok": sum(ok_flags[-10:]),
                       "p50_ms": round(lat[len(lat) // 2], 1) if lat else None,
                       "max_ms": round(lat[-1], 1) if lat else None}))

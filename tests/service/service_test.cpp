@@ -601,9 +601,11 @@ TEST_F(Service, InlineRobotYaml) {
   learned.planner = "c2g";
   EXPECT_EQ(client_->plan(named.workspace_id, start, goal, learned).status, S::STATUS_OK);
   EXPECT_EQ(client_->plan(own.workspace_id, start, goal).status, S::STATUS_OK);  // astar
-  auto no_model = client_->plan(own.workspace_id, start, goal, learned);
-  EXPECT_EQ(no_model.status, S::STATUS_BAD_REQUEST) << no_model.message;
-  EXPECT_NE(no_model.message.find("model"), std::string::npos) << no_model.message;
+  // Not a robot of the server's: the model of its joint count (models/joints-2) serves it.
+  auto by_joint_count = client_->plan(own.workspace_id, start, goal, learned);
+  ASSERT_EQ(by_joint_count.status, S::STATUS_OK) << by_joint_count.message;
+  EXPECT_EQ(by_joint_count.results.at(0).planner, "c2g");
+  EXPECT_TRUE(by_joint_count.results.at(0).verified);
 
   WorkspaceUpload broken = same;
   broken.robot_yaml = "kind: planar\nlinks: [{length: 0.25";

@@ -326,12 +326,19 @@ TEST_F(Tool, RobotFileModelKeyPicksTheModelAndARobotWithoutOneNeedsModel) {
   const ToolRun keyed = run("plan --local --robot " + dir_ + "/with_key.yaml" + query + "c2g");
   ASSERT_EQ(keyed.status, 0) << keyed.out;
   EXPECT_EQ(nlohmann::json::parse(keyed.out)["status"], "ok");
-  // A copy with no key and no models folder beside it: the learned planner asks for --model, a grid planner runs.
+  // A copy with no key and no models folder beside it gets the model of its joint count (models/joints-2).
   test::write_file(dir_ + "/bare.yaml", yaml);
   const ToolRun bare = run("plan --local --robot " + dir_ + "/bare.yaml" + query + "c2g");
-  EXPECT_NE(bare.status, 0);
-  EXPECT_TRUE(contains(nlohmann::json::parse(bare.out)["message"].get<std::string>(), "--model")) << bare.out;
-  EXPECT_EQ(run("plan --local --robot " + dir_ + "/bare.yaml" + query + "astar").status, 0);
+  ASSERT_EQ(bare.status, 0) << bare.out;
+  EXPECT_EQ(nlohmann::json::parse(bare.out)["planner"], "c2g");
+  // One whose C-map no shipped model fits (32 x 32 cells): the learned planner asks for --model, a grid planner runs.
+  std::string coarse = yaml;
+  coarse.replace(coarse.find("[64, 64]"), 8, "[32, 32]");
+  test::write_file(dir_ + "/coarse.yaml", coarse);
+  const ToolRun none = run("plan --local --robot " + dir_ + "/coarse.yaml" + query + "c2g");
+  EXPECT_NE(none.status, 0);
+  EXPECT_TRUE(contains(nlohmann::json::parse(none.out)["message"].get<std::string>(), "--model")) << none.out;
+  EXPECT_EQ(run("plan --local --robot " + dir_ + "/coarse.yaml" + query + "astar").status, 0);
   // `model:` naming a folder without a model is an error that names the key.
   test::write_file(dir_ + "/bad_key.yaml", yaml + "model: ../nowhere\n");
   const ToolRun bad = run("plan --local --robot " + dir_ + "/bad_key.yaml" + query + "c2g");
