@@ -91,6 +91,15 @@ run_calls() {  # label
   ((ok == CALLS))
 }
 
+# At most 60 s for a fault client (pid $1) to name the server to kill in $WORK/kill.
+await_kill_file() {
+  for _ in $(seq 1 600); do
+    [[ -s $WORK/kill ]] && break
+    kill -0 "$1" 2> /dev/null || break
+    sleep 0.1
+  done
+}
+
 failed=0
 loss() {  # PERCENT on both hosts; 77 without nftables
   local rc=0
@@ -172,11 +181,7 @@ if [[ -d $BIN/../python/c2g ]]; then
     "$SRC/tests/service/restart_client.py" 7 "$B" "$A" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/kill" 60 \
     > "$WORK/restart.out" 2>&1 &
   client_pid=$!
-  for _ in $(seq 1 600); do  # at most 60 s for the client to name its server
-    [[ -s $WORK/kill ]] && break
-    kill -0 "$client_pid" 2> /dev/null || break
-    sleep 0.1
-  done
+  await_kill_file "$client_pid"
   if [[ -s $WORK/kill ]]; then
     { kill -9 "$SERVER_PID" && wait "$SERVER_PID"; } 2> /dev/null || true
     SERVER_PID=""
@@ -202,11 +207,7 @@ if [[ -d $BIN/../python/c2g ]]; then
     "$SRC/tests/service/failover_client.py" 7 "$B" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/kill" 40 "$A" "$C" \
     > "$WORK/failover.out" 2>&1 &
   client_pid=$!
-  for _ in $(seq 1 600); do  # at most 60 s for the client to name its server
-    [[ -s $WORK/kill ]] && break
-    kill -0 "$client_pid" 2> /dev/null || break
-    sleep 0.1
-  done
+  await_kill_file "$client_pid"
   victim=$(cat "$WORK/kill" 2> /dev/null || true)
   case $victim in
     net-a) { kill -9 "$SERVER_PID" && wait "$SERVER_PID"; } 2> /dev/null || true; SERVER_PID="" ;;
