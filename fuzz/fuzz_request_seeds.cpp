@@ -9,6 +9,7 @@
 
 #include "c2g/msg/c2gPubSubTypes.h"
 #include "c2g/protocol/wire.hpp"
+#include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 
 using namespace c2g;
@@ -82,6 +83,15 @@ int main(int argc, char** argv) {
   std::ifstream robot(src("models/robots/planar2.yaml"));
   inline_robot.robot_yaml = std::string(std::istreambuf_iterator<char>(robot), {});
   write(out + "/load_inline_robot", load(inline_robot));
+  // A URDF robot sent with its files (protocol 3): desk6 with its URDF and STL mesh.
+  auto urdf_robot = upload("", "image", "fuzz/corpus/image/block_32.pgm");
+  urdf_robot.mpp = 1.0 / 32;
+  urdf_robot.extrude = 0.1;
+  std::ifstream desk6(src("models/robots/desk6.yaml"));
+  urdf_robot.robot_yaml = std::string(std::istreambuf_iterator<char>(desk6), {});
+  for (const auto& [name, path] : robot_file_assets(src("models/robots/desk6.yaml")))
+    urdf_robot.robot_files.push_back({name, read_file_bytes(path)});
+  write(out + "/load_urdf_robot_with_files", load(urdf_robot));
   write(out + "/plan_astar", plan({{-2.0, 1.0}}, "astar"));
   write(out + "/plan_c2g_3goals", plan({{-2.0, 1.0}, {2.0, -1.0}, {1.0, 1.0}}, "c2g"));
   write(out + "/plan_rrtconnect", plan({{-2.0, 1.0}}, "rrtconnect"));

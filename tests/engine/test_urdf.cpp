@@ -253,6 +253,18 @@ TEST(UrdfRobot, RobotFileAssetsAndTheFilesRoot) {
   }
 }
 
+// A joint whose parent is its own child (urdfdom accepts it) makes a loop: refused by name, not walked forever.
+TEST(UrdfRobot, ALoopOfParentsIsRefused) {
+  const std::string dir = test::temp_dir();
+  std::string urdf = arm3_urdf();
+  urdf.replace(urdf.find("<parent link=\"upper\"/>"), 22, "<parent link=\"fore\"/>");
+  test::write_file(dir + "/loop.urdf", urdf);
+  test::write_file(dir + "/loop.yaml",
+                   "urdf: loop.urdf\ntip_link: fore\njoints: [yaw, shoulder, elbow]\n"
+                   "cmap: {cells: [8, 8, 8]}\n");
+  EXPECT_THROW(load_robot(dir + "/loop.yaml"), InputError);
+}
+
 TEST(UrdfRobot, CapsulesContainTheirShapes) {
   std::mt19937_64 rng(6);
   std::normal_distribution<double> g(0, 1);

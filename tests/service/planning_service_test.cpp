@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "c2g/planning/planner.hpp"
 #include "c2g/protocol/content_hash.hpp"
 #include "c2g/protocol/wire.hpp"
 #include "c2g/server/engine_protocol.hpp"
@@ -387,11 +388,14 @@ TEST(PlanningService, RobotsWithoutTheirOwnModelUseTheJointCountModel) {
   }
 }
 
-// A URDF robot sent inline with its URDF and mesh (robot_file_assets() lists them) loads and plans; the files are read
+// A URDF robot sent inline with its URDF and mesh (robot_file_assets() lists them) loads and plans with every planner
+// (the learned ones with the model of its joint count); the files are read
 // from a private folder only: a name that climbs out of it, or a URDF that names a file outside the files sent, is
 // refused by name, and the server keeps serving.
 TEST(PlanningService, InlineUrdfRobotsTravelWithTheirFiles) {
-  server::PlanningService svc(options(), "unit");
+  ServiceOptions o = options();
+  o.models_dir = C2G_SOURCE_DIR "/models";
+  server::PlanningService svc(o, "unit");
   const std::string robot_file = C2G_SOURCE_DIR "/models/robots/desk6.yaml";
   WorkspaceUpload up = box_upload();
   up.robot = "";
@@ -404,9 +408,13 @@ TEST(PlanningService, InlineUrdfRobotsTravelWithTheirFiles) {
   ASSERT_EQ(ws.status, Status::kOk) << ws.message;
   const Config a = (Eigen::VectorXd(3) << 0.0, 0.8, 0.3).finished(),
                b = (Eigen::VectorXd(3) << 2.0, 0.8, 0.3).finished();
-  const auto p = svc.plan(query(ws.workspace_id, a, {b}));
-  ASSERT_EQ(p.status, Status::kOk) << p.message;
-  EXPECT_TRUE(p.results[0].verified);
+  for (const auto& info : planner_table()) {  // every planner, the learned ones with models/joints-3
+    GoalsQuery q = query(ws.workspace_id, a, {b});
+    q.planner = info.name;
+    const auto p = svc.plan(q);
+    ASSERT_EQ(p.status, Status::kOk) << info.name << ": " << p.message;
+    EXPECT_TRUE(p.results[0].verified) << info.name;
+  }
   // Another mesh is another robot: another id.
   WorkspaceUpload other = up;
   other.robot_files[1].data.push_back('\n');

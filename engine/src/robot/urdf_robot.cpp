@@ -60,6 +60,21 @@ std::string read_text(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+// urdfdom links a link to its children and their joints by shared_ptr: a URDF whose links form a loop (urdfdom lets
+// a joint name its own child as parent) leaks the whole model. Cutting the child pointers when done frees it.
+struct CutLinksAtExit {
+  urdf::ModelInterfaceSharedPtr* model;
+  ~CutLinksAtExit() {
+    if (!*model) return;
+    for (auto& [name, link] : (*model)->links_)
+      if (link) {
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+  }
+};
+
 // With a files root (a robot sent to a server with its files), every file read must lie inside it.
 void check_inside(const std::string& path, const std::string& root, const std::string& what) {
   if (root.empty()) return;
@@ -241,6 +256,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   check_inside(urdf_path.string(), files_root, source + ": key 'urdf'");
   const std::string xml = read_text(urdf_path.string(), source + ": key 'urdf'");
   urdf::ModelInterfaceSharedPtr model;
+  const CutLinksAtExit cut{&model};
   try {
     model = urdf::parseURDF(xml);
   } catch (const std::exception& e) {
@@ -271,7 +287,11 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     if (!link->parent_joint)
       throw InputError(u + ": no chain from link '" + base_link + "' to link '" + tip_link + "'");
     chain.push_back(link->parent_joint);
+    // urdfdom lets a joint name its own child as parent: a walk longer than the links is such a loop.
+    if (chain.size() > model->links_.size())
+      throw InputError(u + ": the links' parents form a loop above link '" + tip_link + "'");
     link = model->getLink(link->parent_joint->parent_link_name);
+    if (!link) throw InputError(u + ": no chain from link '" + base_link + "' to link '" + tip_link + "'");
   }
   std::reverse(chain.begin(), chain.end());
 
@@ -393,10 +413,14 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     if (j->type == urdf::Joint::PRISMATIC) return Eigen::Isometry3d(t * Eigen::Translation3d(v * axis));
     return Eigen::Isometry3d(t * Eigen::AngleAxisd(v, axis));
   };
+  // Each branch joint is taken once (in_branch holds each once): a loop in a malformed URDF cannot recurse forever.
+  std::set<std::string> branched;
   std::function<void(const std::string&, const Eigen::Isometry3d&)> add_branches = [&](const std::string& link_name,
                                                                                        const Eigen::Isometry3d& at) {
-    for (const auto& cj : model->getLink(link_name)->child_joints) {
-      if (!in_branch.count(cj->name)) continue;
+    const auto link = model->getLink(link_name);
+    if (!link) return;
+    for (const auto& cj : link->child_joints) {
+      if (!in_branch.count(cj->name) || !branched.insert(cj->name).second) continue;
       const Eigen::Isometry3d t = at * held(cj);
       add_link_bodies(cj->child_link_name, t);
       add_branches(cj->child_link_name, t);
@@ -560,6 +584,7 @@ std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::st
   const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : dir / urdf_key;
   const std::string xml = read_text(urdf_path.string(), robot_file + ": key 'urdf'");
   urdf::ModelInterfaceSharedPtr model;
+  const CutLinksAtExit cut{&model};
   try {
     model = urdf::parseURDF(xml);
   } catch (const std::exception&) {

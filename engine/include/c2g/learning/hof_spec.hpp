@@ -28,7 +28,7 @@ struct HofArchitecture {
 // fc1:    flattened branch output (+ normalised goal, full head) -> latent, ReLU
 // fc2:    latent -> the c2g MLP's parameters, added to the shared `base`
 // first_layer head: goal1 ([code, goal] -> goal_hidden, ReLU), fc2_goal (-> first-layer offset)
-// robot_kind of a model that serves every arm of its joint count (models/joints-N, trained on arm_family.hpp's arms):
+// robot_kind of a model that serves every arm of its joint count (models/joints-2, models/joints-3, trained on arm_family.hpp's arms):
 // its joint limits and value scale are the robot's own, not the model's.
 inline constexpr const char* kAnyArm = "any";
 
