@@ -55,7 +55,7 @@ def main():
     ap.add_argument("--bench-seed", type=int, default=5000001, help="workspace seed of c2g bench")
     ap.add_argument("--planners", default="c2g-raw,c2g,astar")
     ap.add_argument("--timeout", type=float, default=2.0)
-    ap.add_argument("--model", default="", help="model folder (default: each robot file's, i.e. models/joints-N)")
+    ap.add_argument("--model", default="", help="model folder (default: each robot file's, i.e. the joint-count model)")
     ap.add_argument("--robot", action="append", default=[], help="also bench this robot file")
     ap.add_argument("--c2g", default=os.path.join(os.path.dirname(__file__), "..", "build", "bin", "c2g"))
     ap.add_argument("--out", required=True)

@@ -181,9 +181,6 @@ std::string PlanningService::own_robot_name(const std::string& text) {
   return "inline";
 }
 
-// A robot of ours has its own model (models/<name>) where one is shipped; any other robot, an uploaded one too, the
-// model of its joint count (models/joints-<N>). A joint-count model takes the robot's limits, so it is loaded once
-// per robot definition.
 std::string PlanningService::own_robot_name(const std::string& text, const std::vector<RobotFile>& files) {
   const std::string name = own_robot_name(text);
   if (files.empty() || name == "inline") return name;
@@ -201,6 +198,9 @@ std::string PlanningService::own_robot_name(const std::string& text, const std::
   }
 }
 
+// A robot of ours has its own model (models/<name>) where one is shipped; any other robot, an uploaded one too, the
+// model of its joint count (joints-N in the models folder). A joint-count model takes the robot's limits, so it is
+// loaded once per robot definition.
 std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string& robot_name, const RobotModel& robot) {
   std::string dir;
   const fs::path own = fs::path(opt_.models_dir) / robot_name;

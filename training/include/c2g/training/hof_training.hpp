@@ -13,8 +13,8 @@ namespace c2g {
 
 struct TrainOptions {
   std::string robot_path;  // the robot to train for, or, with arm_joints, only where no arm is drawn (unused)
-  // > 0: a model for every arm of this joint count (models/joints-N): each sample is drawn on one of `arms` arms of
-  // arm_family.hpp's training ranges (stream `seed`), validation on 16 arms of the stream `val_seed`.
+  // > 0: a model for every arm of this joint count (models/joints-2, models/joints-3): each sample is drawn on one of
+  // `arms` arms of arm_family.hpp's training ranges (stream `seed`), validation on 16 arms of the stream `val_seed`.
   int arm_joints = 0;
   int arms = 256;
   std::string init_dir;  // start from this model's weights (its architecture replaces `arch`)
