@@ -308,16 +308,19 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
   try {
     const WorkspaceSpec spec = to_spec(canon, name);
     // A robot file of ours is read as that file, so that a URDF it points at is found beside it. A robot sent inline
-    // may not point at a file: that would let any client make the server read paths of its choosing.
-    // Every inline robot is read under a files root, files or not, so that no key can make us read a path of ours.
-    std::string source = robot_name, files_root;
+    // is read under a files root, files or not, so that no key, however spelled, makes us read a path of ours: its
+    // files, and only those, are written into a private folder first.
+    std::string source = (fs::path(opt_.robots_dir) / (robot_name + ".yaml")).string(), files_root;
     std::unique_ptr<ScratchDir> scratch;
     if (robot_name == "inline") {
       scratch = std::make_unique<ScratchDir>();
       files_root = scratch->path();
       source = (fs::path(files_root) / "robot file sent").string();
-    }
-    if (robot_name == "inline" && !files.empty()) {
+      if (files.empty() && std::regex_search(text, std::regex("(^|\n)[ \t]*urdf[ \t]*:")))
+        throw InputError(
+            "a robot sent inline cannot point at a URDF file on the server: send the URDF and its meshes with it "
+            "(robot_files; c2g and the clients do so for a robot file), or use a robot file of the server's robots "
+            "folder by name");
       for (const auto& f : files) {
         const fs::path p = fs::path(files_root) / f.name;
         fs::create_directories(p.parent_path());
@@ -326,15 +329,8 @@ LoadOutcome PlanningService::build(const std::string& id, const std::string& rob
         if (!out.flush()) throw std::runtime_error("cannot write the robot's file " + f.name + " here");
       }
       // The names start with the robot file's folder (robot_file_assets()): the robot file sits in it.
-      source = (fs::path(files_root) / *fs::path(files[0].name).begin() / "robot file sent").string();
-    } else if (robot_name == "inline") {
-      if (std::regex_search(text, std::regex("(^|\n)[ \t]*urdf[ \t]*:")))
-        throw InputError(
-            "a robot sent inline cannot point at a URDF file on the server: send the URDF and its meshes with it "
-            "(robot_files; c2g and the clients do so for a robot file), or use a robot file of the server's robots "
-            "folder by name");
-    } else {
-      source = (fs::path(opt_.robots_dir) / (robot_name + ".yaml")).string();
+      if (!files.empty())
+        source = (fs::path(files_root) / *fs::path(files[0].name).begin() / "robot file sent").string();
     }
     std::shared_ptr<const RobotModel> robot = parse_robot_yaml(text, source, files_root);
     auto scene = std::make_shared<const PlanningScene>(load_workspace(bytes, robot, spec), tables_);

@@ -60,26 +60,59 @@ std::string read_text(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
-// urdfdom links a link to its children and their joints by shared_ptr: a URDF whose links form a loop (urdfdom lets
-// a joint name its own child as parent) leaks the whole model. Cutting the child pointers when done frees it.
-struct CutLinksAtExit {
-  urdf::ModelInterfaceSharedPtr* model;
-  ~CutLinksAtExit() {
-    if (!*model) return;
-    for (auto& [name, link] : (*model)->links_)
-      if (link) {
-        link->child_links.clear();
-        link->child_joints.clear();
-        link->parent_joint.reset();
-      }
+// The URDF a robot file's `urdf:` key names, relative to the robot file's folder unless absolute.
+fs::path urdf_path_of(const fs::path& robot_dir, const std::string& urdf_key) {
+  return fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : robot_dir / urdf_key;
+}
+
+// urdfdom links each link to its children and their joints by shared_ptr, and lets a joint name its own child as
+// parent: the model of such a URDF is a cycle that is never freed. The model handed out cuts those pointers when it
+// is dropped.
+void cut_links(urdf::ModelInterface& m) {
+  for (auto& [name, link] : m.links_)
+    if (link) {
+      link->child_links.clear();
+      link->child_joints.clear();
+      link->parent_joint.reset();
+    }
+}
+
+urdf::ModelInterfaceSharedPtr read_urdf(const fs::path& path, const std::string& what) {
+  const std::string xml = read_text(path.string(), what);
+  urdf::ModelInterfaceSharedPtr parsed;
+  try {
+    parsed = urdf::parseURDF(xml);
+  } catch (const std::exception&) {
+    parsed.reset();
   }
-};
+  if (!parsed || !parsed->getRoot()) {
+    if (parsed) cut_links(*parsed);
+    throw InputError(path.string() + ": not a URDF (urdfdom could not read it)");
+  }
+  urdf::ModelInterface* raw = parsed.get();
+  return urdf::ModelInterfaceSharedPtr(raw, [parsed](urdf::ModelInterface* m) mutable {
+    cut_links(*m);
+    parsed.reset();
+  });
+}
+
+// A link's collision shapes (urdfdom keeps the first one apart as well).
+std::vector<urdf::CollisionSharedPtr> collision_shapes(const urdf::Link& link) {
+  std::vector<urdf::CollisionSharedPtr> shapes = link.collision_array;
+  if (shapes.empty() && link.collision) shapes.push_back(link.collision);
+  return shapes;
+}
+
+// True when `path`, with symbolic links followed, lies inside the folder `root`.
+bool inside(const std::string& path, const std::string& root) {
+  std::error_code ec;
+  const fs::path rel = fs::weakly_canonical(path, ec).lexically_relative(fs::weakly_canonical(root, ec));
+  return !ec && !rel.empty() && *rel.begin() != "..";
+}
 
 // With a files root (a robot sent to a server with its files), every file read must lie inside it.
 void check_inside(const std::string& path, const std::string& root, const std::string& what) {
-  if (root.empty()) return;
-  const fs::path rel = fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(root));
-  if (rel.empty() || *rel.begin() == "..")
+  if (!root.empty() && !inside(path, root))
     throw InputError(what + ": names a file outside the files sent with the robot (" + path + ")");
 }
 
@@ -130,9 +163,7 @@ class ConfinedIOSystem : public Assimp::DefaultIOSystem {
  private:
   bool allowed(const char* file) const {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return false;
-    const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(root_, ec));
-    return !ec && !rel.empty() && *rel.begin() != "..";
+    return fs::is_regular_file(file, ec) && inside(file, root_);
   }
   std::string root_;
 };
@@ -252,18 +283,10 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   const fs::path robot_dir = fs::path(source).parent_path();
   const std::string urdf_key = r.need(root, "urdf", "urdf").as<std::string>("");
   if (urdf_key.empty()) r.fail("urdf", "must name a URDF file");
-  const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : robot_dir / urdf_key;
+  const fs::path urdf_path = urdf_path_of(robot_dir, urdf_key);
   check_inside(urdf_path.string(), files_root, source + ": key 'urdf'");
-  const std::string xml = read_text(urdf_path.string(), source + ": key 'urdf'");
-  urdf::ModelInterfaceSharedPtr model;
-  const CutLinksAtExit cut{&model};
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    model.reset();
-  }
+  const urdf::ModelInterfaceSharedPtr model = read_urdf(urdf_path, source + ": key 'urdf'");
   const std::string u = urdf_path.string();
-  if (!model || !model->getRoot()) throw InputError(u + ": not a URDF (urdfdom could not read it)");
 
   auto string_key = [&](const char* key, const std::string& fallback) {
     return root[key] ? root[key].as<std::string>("") : fallback;
@@ -371,10 +394,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
   std::vector<std::string> body_links;
   auto add_link_bodies = [&](const std::string& link_name, const Eigen::Isometry3d& at) {
-    const auto link = model->getLink(link_name);
-    std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
-    if (shapes.empty() && link->collision) shapes.push_back(link->collision);
-    for (const auto& c : shapes) {
+    for (const auto& c : collision_shapes(*model->getLink(link_name))) {
       const Shape shape = shape_capsules(*c, urdf_dir, u + ": link '" + link_name + "'", files_root);
       for (const Capsule& cap : shape.capsules) {
         if (!(cap.radius >= 0) || !std::isfinite(cap.radius) || cap.radius > kMaxCoordinate)
@@ -581,21 +601,11 @@ std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::st
   if (!root.IsMap() || !root["urdf"]) return {};
   const fs::path dir = fs::path(robot_file).parent_path();
   const std::string urdf_key = root["urdf"].as<std::string>("");
-  const fs::path urdf_path = fs::path(urdf_key).is_absolute() ? fs::path(urdf_key) : dir / urdf_key;
-  const std::string xml = read_text(urdf_path.string(), robot_file + ": key 'urdf'");
-  urdf::ModelInterfaceSharedPtr model;
-  const CutLinksAtExit cut{&model};
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception&) {
-    model.reset();
-  }
-  if (!model) throw InputError(urdf_path.string() + ": not a URDF (urdfdom could not read it)");
+  const fs::path urdf_path = urdf_path_of(dir, urdf_key);
+  const urdf::ModelInterfaceSharedPtr model = read_urdf(urdf_path, robot_file + ": key 'urdf'");
   std::vector<std::string> paths{urdf_path.string()};
   for (const auto& [name, link] : model->links_) {
-    std::vector<urdf::CollisionSharedPtr> shapes = link->collision_array;
-    if (shapes.empty() && link->collision) shapes.push_back(link->collision);
-    for (const auto& c : shapes)
+    for (const auto& c : collision_shapes(*link))
       if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH)
         paths.push_back(resolve_mesh(static_cast<const urdf::Mesh&>(*c->geometry).filename, urdf_path.parent_path(),
                                      urdf_path.string() + ": link '" + name + "'"));
@@ -607,9 +617,8 @@ std::vector<std::pair<std::string, std::string>> robot_file_assets(const std::st
   const fs::path folder = plain_base.filename().empty() ? fs::path("robot") : plain_base.filename();
   for (const auto& p : paths) {
     // Inside the folder after links are followed; named as the robot file and the URDF spell it (a link's name).
-    const fs::path real = fs::weakly_canonical(p).lexically_relative(base);
     const fs::path rel = fs::absolute(p).lexically_normal().lexically_relative(plain_base);
-    if (real.empty() || *real.begin() == ".." || rel.empty() || *rel.begin() == "..")
+    if (!inside(p, base.string()) || rel.empty() || *rel.begin() == "..")
       throw InputError(p + " lies outside the robot file's folder " + base.string() +
                        ": a server is sent the files under that folder only (put the robot file at the package root)");
     const std::string name = (folder / rel).string();
