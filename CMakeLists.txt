@@ -37,6 +37,7 @@ if(C2G_SANITIZE)
 endif()
 find_package(Threads REQUIRED)
 
+add_subdirectory(params)  # the field lists, header-only: read by the engine, the protocol and all above them
 # The client alone (-DC2G_BUILD_ENGINE=OFF) needs Fast DDS, fastddsgen and OpenSSL's libcrypto, nothing else.
 if(NOT C2G_BUILD_ENGINE)
   add_subdirectory(protocol)

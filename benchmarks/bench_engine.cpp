@@ -26,7 +26,7 @@ std::shared_ptr<RobotModel> robot(const std::string& name) {
 Workspace planar_image(const RobotModel& r) {
   std::mt19937_64 rng(42);
   const auto img = random_workspace_image(r, 256, 0.5, rng);
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 1.0 / 256;
   return workspace_from_gray(img, 256, 256, r, opt, "bench");
 }

@@ -20,19 +20,19 @@ constexpr std::size_t kTrailer = 4 + 12 * sizeof(double);
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const auto planar = fuzz::shipped_robot("planar2");
   static const auto arm3 = fuzz::shipped_robot("arm3");
-  DepthOptions opt;
+  SourceParams opt;
   opt.fx = opt.fy = 64;
   opt.cx = opt.cy = 32;
-  opt.cam_pos = Eigen::Vector3d(0.5, 0.5, 1.0);
-  opt.resolution = 0.02;
+  opt.cam_pos = {0.5, 0.5, 1.0};
+  opt.depth_resolution = 0.02;
   std::size_t image_size = size;
   if (size >= kTrailer && std::memcmp(data + size - kTrailer, "OPTS", 4) == 0) {
     double v[12];
     std::memcpy(v, data + size - kTrailer + 4, sizeof(v));
     opt.fx = v[0], opt.fy = v[1], opt.cx = v[2], opt.cy = v[3];
-    opt.cam_pos = Eigen::Vector3d(v[4], v[5], v[6]);
-    opt.cam_rpy = Eigen::Vector3d(v[7], v[8], v[9]);
-    opt.resolution = v[10], opt.max_range = v[11];
+    opt.cam_pos = {v[4], v[5], v[6]};
+    opt.cam_rpy = {v[7], v[8], v[9]};
+    opt.depth_resolution = v[10], opt.max_range = v[11];
     image_size = size - kTrailer;
   }
   const std::vector<uint8_t> bytes(data, data + image_size);

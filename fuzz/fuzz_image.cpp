@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const auto planar = fuzz::shipped_robot("planar2");
   static const auto arm3 = fuzz::shipped_robot("arm3");
   const std::vector<uint8_t> bytes(data, data + size);
-  ImageOptions opt;
+  SourceParams opt;
   fuzz::expect_clean([&] {
     const Workspace ws = workspace_from_image(bytes, *planar, opt, "fuzz.png");
     if (ws.occupied.size() != static_cast<std::size_t>(ws.size.prod())) std::abort();

@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     Eigen::Vector3d lo, hi;
     robot->reach_box(&lo, &hi);
     robot->self_or_table_collision(q);
-    ImageOptions opt;
+    SourceParams opt;
     opt.extrude = 0.1;
     const std::vector<uint8_t> gray(16 * 16, 255);
     workspace_from_gray(gray, 16, 16, *robot, opt, "fuzz");

@@ -69,17 +69,22 @@ bool ends_with(const std::string& name, const char* suffix) {
   return true;
 }
 
-// tag, robot, kind, the 19 numbers in IDL order, data, path: docs/service.md writes this out.
+// tag, robot, kind, the numbers of the source fields in IDL order (c2g/params/workspace_params.hpp), has_base, base,
+// data, path: docs/service.md writes this out.
 std::string content_hash(const char* tag, const std::string& robot, const WorkspaceParams& c, const uint8_t* data,
                          std::size_t n, const std::string& path) {
   Digest d;
   d.bytes(tag, std::strlen(tag));
   d.str(robot);
   d.str(c.kind);
-  for (double v : {c.mpp, double(c.threshold), c.extrude, c.fx, c.fy, c.cx, c.cy}) d.f64(v);
-  for (double v : c.cam_pos) d.f64(v);
-  for (double v : c.cam_rpy) d.f64(v);
-  for (double v : {c.depth_resolution, c.max_range, c.has_base ? 1.0 : 0.0}) d.f64(v);
+  for_each_field(static_cast<const SourceParams&>(c), [&d](const FieldInfo&, const auto& value, const auto&) {
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      d.f64(static_cast<double>(value));
+    } else {
+      for (double v : value) d.f64(v);
+    }
+  });
+  d.f64(c.has_base ? 1.0 : 0.0);
   for (double v : c.base) d.f64(v);
   d.str(data, n);
   d.str(path);
@@ -100,32 +105,18 @@ std::string resolve_workspace_kind(const std::string& kind, const std::string& n
 }
 
 WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& name) {
-  WorkspaceParams c;  // every number zero, then what the kind uses
-  c.cam_pos = {0, 0, 0};
-  c.cam_rpy = {0, 0, 0};
+  WorkspaceParams c = p;
   c.kind = resolve_workspace_kind(p.kind, name);
-  auto or_default = [](double v, double d) { return v == 0 ? d : v; };
-  if (c.kind == "image") {
-    c.mpp = or_default(p.mpp, kDefaultMpp);
-    c.threshold = p.threshold == 0 ? kDefaultThreshold : p.threshold;
-    c.extrude = p.extrude;
-  } else if (c.kind == "depth") {
-    c.fx = p.fx;
-    c.fy = p.fy;
-    c.cx = p.cx;
-    c.cy = p.cy;
-    c.cam_pos = p.cam_pos;
-    c.cam_rpy = p.cam_rpy;
-    c.depth_resolution = or_default(p.depth_resolution, kDefaultDepthResolution);
-    c.max_range = or_default(p.max_range, kDefaultMaxRange);
-  }
-  c.has_base = p.has_base;
-  if (p.has_base) c.base = p.base;
-  // -0.0 and 0.0 are one value (their bits differ).
-  for (double* v : {&c.mpp, &c.extrude, &c.fx, &c.fy, &c.cx, &c.cy, &c.depth_resolution, &c.max_range}) *v += 0.0;
-  for (auto* a : {&c.cam_pos, &c.cam_rpy, &c.base}) {
-    for (double& v : *a) v += 0.0;
-  }
+  zeros_to_defaults(static_cast<SourceParams*>(&c));
+  // Every field the kind does not use is zero; -0.0 and 0.0 are one value (their bits differ).
+  for_each_field(static_cast<SourceParams&>(c), [&c](const FieldInfo& f, auto& value, const auto&) {
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      value = used_by_kind(f, c.kind) ? value + 0 : 0;
+    } else {
+      for (double& v : value) v = used_by_kind(f, c.kind) ? v + 0.0 : 0.0;
+    }
+  });
+  for (double& v : c.base) v = c.has_base ? v + 0.0 : 0.0;
   return c;
 }
 

@@ -42,17 +42,9 @@ void put_upload(const WorkspaceUpload& up, msg::Request* req) {
   s.name(up.name);
   s.data(up.data);
   s.path(up.path);
-  s.mpp(up.mpp);
-  s.threshold(up.threshold);
-  s.extrude(up.extrude);
-  s.fx(up.fx);
-  s.fy(up.fy);
-  s.cx(up.cx);
-  s.cy(up.cy);
-  s.cam_pos(up.cam_pos);
-  s.cam_rpy(up.cam_rpy);
-  s.depth_resolution(up.depth_resolution);
-  s.max_range(up.max_range);
+#define C2G_PUT(type, name, ...) s.name(up.name);
+  C2G_WORKSPACE_SOURCE_FIELDS(C2G_PUT)
+#undef C2G_PUT
   s.has_base(up.has_base);
   s.base(up.base);
 }
@@ -67,17 +59,10 @@ WorkspaceUpload upload_of(msg::Request&& req) {
   up.name = s.name();
   up.data = std::move(s.data());
   up.path = s.path();
-  up.mpp = s.mpp();
-  up.threshold = s.threshold();
-  up.extrude = s.extrude();
-  up.fx = s.fx();
-  up.fy = s.fy();
-  up.cx = s.cx();
-  up.cy = s.cy();
-  up.cam_pos = s.cam_pos();
-  up.cam_rpy = s.cam_rpy();
-  up.depth_resolution = s.depth_resolution();
-  up.max_range = s.max_range();
+#define C2G_GET(type, name, ...) up.name = s.name();
+  C2G_WORKSPACE_SOURCE_FIELDS(C2G_GET)
+#undef C2G_GET
+  zeros_to_defaults(static_cast<SourceParams*>(&up));
   up.has_base = s.has_base();
   up.base = s.base();
   return up;
@@ -86,20 +71,19 @@ WorkspaceUpload upload_of(msg::Request&& req) {
 msg::TimingRequest to_wire(const TimingParams& t) {
   msg::TimingRequest w;
   w.enabled(t.enabled);
-  w.velocity_scaling(t.velocity_scaling);
-  w.acceleration_scaling(t.acceleration_scaling);
-  w.sample_period(t.sample_period);
-  w.path_tolerance(t.path_tolerance);
+#define C2G_PUT(type, name, ...) w.name(t.name);
+  C2G_TIMING_FIELDS(C2G_PUT)
+#undef C2G_PUT
   return w;
 }
 
 TimingParams from_wire(const msg::TimingRequest& w) {
   TimingParams t;
   t.enabled = w.enabled();
-  if (w.velocity_scaling() != 0) t.velocity_scaling = w.velocity_scaling();
-  if (w.acceleration_scaling() != 0) t.acceleration_scaling = w.acceleration_scaling();
-  if (w.sample_period() != 0) t.sample_period = w.sample_period();
-  t.path_tolerance = w.path_tolerance();
+#define C2G_GET(type, name, ...) t.name = w.name();
+  C2G_TIMING_FIELDS(C2G_GET)
+#undef C2G_GET
+  zeros_to_defaults(&t);
   return t;
 }
 

@@ -12,16 +12,11 @@
 #include "c2g/common/status.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace_source.hpp"
+#include "field_kwargs.hpp"
 
 namespace c2g::python {
 
 namespace {
-
-std::array<double, 3> arr3(const py::object& o, const char* what) {
-  const auto v = config_from(o, what);
-  if (v.size() != 3) throw InputError(std::string(what) + ": expected 3 numbers");
-  return {v[0], v[1], v[2]};
-}
 
 // Reply-level failures raise, with the server's message; "timeout" raises c2g.TimeoutError.
 void check(WireStatus s, const std::string& message, const char* call) {
@@ -87,10 +82,9 @@ class PyClient {
       throw ConnectFailure(client_->last_error() + " (start one with `c2g serve`, or plan in-process with c2g.Scene)");
   }
 
-  std::string load_workspace(const std::string& robot, const py::object& workspace, const std::string& kind, double mpp,
-                             int threshold, double extrude, const py::object& base, double fx, double fy, double cx,
-                             double cy, const py::object& cam_pos, const py::object& cam_rpy, double depth_resolution,
-                             double max_range, const std::string& name, bool send_path) {
+  std::string load_workspace(const std::string& robot, const py::object& workspace, const std::string& kind,
+                             const py::object& base, const std::string& name, bool send_path,
+                             const py::kwargs& params) {
     WorkspaceUpload up;
     std::error_code ec;
     if (std::filesystem::is_regular_file(robot, ec)) {
@@ -108,17 +102,7 @@ class PyClient {
       up.robot = robot;  // a robot the server has (c2g serve --robots-dir)
     }
     up.kind = kind;
-    up.mpp = mpp;
-    up.threshold = threshold;
-    up.extrude = extrude;
-    up.fx = fx;
-    up.fy = fy;
-    up.cx = cx;
-    up.cy = cy;
-    if (!cam_pos.is_none()) up.cam_pos = arr3(cam_pos, "cam_pos");
-    if (!cam_rpy.is_none()) up.cam_rpy = arr3(cam_rpy, "cam_rpy");
-    up.depth_resolution = depth_resolution;
-    up.max_range = max_range;
+    set_fields(static_cast<SourceParams*>(&up), params, "load_workspace");
     if (!base.is_none()) {
       auto b = config_from(base, "base");
       if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
@@ -252,6 +236,12 @@ class PyClient {
 }  // namespace
 
 void bind_client(py::module_& m) {
+  static const std::string load_doc =
+      "Loads a workspace on a server and returns its id. robot: a server robot's name or a robot file (sent with the "
+      "files it names); workspace: a path, the file's bytes or a 2-D numpy array (as c2g.Scene); send_path: let the "
+      "server read the path itself. The workspace source's parameters, by keyword (the server applies the same "
+      "defaults):\n" +
+      fields_doc<SourceParams>();
   py::class_<PyClient>(m, "Client", R"(The c2g planning service over DDS (a running `c2g serve`).
 
 Connects on construction (raises c2g.ConnectError when no server answers within connect_timeout). domain: the DDS
@@ -266,36 +256,27 @@ c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c
            py::arg("peers") = std::vector<std::string>{})
       .def(
           "load_workspace",
-          [](PyClient& c, const std::string& robot, const py::object& ws, const std::string& kind, double mpp,
-             int threshold, double extrude, const py::object& base, double fx, double fy, double cx, double cy,
-             const py::object& cam_pos, const py::object& cam_rpy, double depth_resolution, double max_range,
-             const std::string& name, bool send_path) {
+          [](PyClient& c, const std::string& robot, const py::object& ws, const std::string& kind,
+             const py::object& base, const std::string& name, bool send_path, const py::kwargs& params) {
             c.get();
-            return c.load_workspace(robot, ws, kind, mpp, threshold, extrude, base, fx, fy, cx, cy, cam_pos, cam_rpy,
-                                    depth_resolution, max_range, name, send_path);
+            return c.load_workspace(robot, ws, kind, base, name, send_path, params);
           },
-          py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("mpp") = 0.0,
-          py::arg("threshold") = 0, py::arg("extrude") = 0.0, py::arg("base") = py::none(), py::arg("fx") = 0.0,
-          py::arg("fy") = 0.0, py::arg("cx") = 0.0, py::arg("cy") = 0.0, py::arg("cam_pos") = py::none(),
-          py::arg("cam_rpy") = py::none(), py::arg("depth_resolution") = 0.0, py::arg("max_range") = 0.0,
-          py::arg("name") = "", py::arg("send_path") = false,
-          "Loads a workspace on a server and returns its id. robot: a server robot's name or a robot file; "
-          "workspace: a path, the file's bytes or a 2-D numpy array (as c2g.Scene). 0 = the server's default.")
+          py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("base") = py::none(),
+          py::arg("name") = "", py::arg("send_path") = false, load_doc.c_str())
       .def(
           "plan",
           [](PyClient& c, const std::string& ws, const py::object& start, const py::object& goals,
              const std::string& planner, double timeout, bool smooth, unsigned seed, bool timing,
-             double velocity_scaling, double acceleration_scaling, double sample_period, double path_tolerance,
-             const std::map<std::string, double>& settings, double call_timeout) {
+             const std::map<std::string, double>& settings, double call_timeout, const py::kwargs& timing_options) {
             c.get();
-            const TimingParams t{timing, velocity_scaling, acceleration_scaling, sample_period, path_tolerance};
+            TimingParams t;
+            t.enabled = timing;
+            set_fields(static_cast<TimingOptions*>(&t), timing_options, "plan");
             return c.plan(ws, start, goals, planner, timeout, smooth, seed, t, settings, call_timeout);
           },
           py::arg("workspace_id"), py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("planner") = "",
           py::arg("timeout") = 0.0, py::arg("smooth") = true, py::arg("seed") = 1u, py::arg("timing") = false,
-          py::arg("velocity_scaling") = 1.0, py::arg("acceleration_scaling") = 1.0, py::arg("sample_period") = 0.01,
-          py::arg("path_tolerance") = 0.01, py::arg("settings") = std::map<std::string, double>{},
-          py::arg("call_timeout") = 0.0,
+          py::arg("settings") = std::map<std::string, double>{}, py::arg("call_timeout") = 0.0,
           "Plans from start to one goal (returns a Result) or to several (a list of Results, one per goal). "
           "timing=True also times each path under the robot's joint limits (Result.timed), as Scene.plan.")
       .def(

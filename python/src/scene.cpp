@@ -15,16 +15,11 @@
 #include "c2g/robot/robot_files.hpp"
 #include "c2g/trajectory/rows.hpp"
 #include "c2g/workspace/workspace_source.hpp"
+#include "field_kwargs.hpp"
 
 namespace c2g::python {
 
 namespace {
-
-Eigen::Vector3d vec3(const py::object& o, const char* what) {
-  const auto v = config_from(o, what);
-  if (v.size() != 3) throw InputError(std::string(what) + ": expected 3 numbers");
-  return Eigen::Vector3d(v[0], v[1], v[2]);
-}
 
 Config to_config(const std::vector<double>& v) {
   return Eigen::Map<const Config>(v.data(), static_cast<long>(v.size()));
@@ -55,25 +50,13 @@ std::shared_ptr<CMapTables> module_tables() {
 
 class Scene {
  public:
-  Scene(const std::string& robot, const py::object& workspace, const std::string& kind, double mpp, int threshold,
-        double extrude, const py::object& base, double fx, double fy, double cx, double cy, const py::object& cam_pos,
-        const py::object& cam_rpy, double depth_resolution, double max_range, const py::object& model,
-        const std::string& name) {
+  Scene(const std::string& robot, const py::object& workspace, const std::string& kind, const py::object& base,
+        const py::object& model, const std::string& name, const py::kwargs& params) {
     robot_file_ = resolve_robot_file(robot);
     auto robot_model = load_robot(robot_file_);
     WorkspaceSpec spec;
     spec.kind = kind;
-    spec.image.mpp = mpp;
-    spec.image.threshold = threshold;
-    spec.image.extrude = extrude;
-    spec.depth.fx = fx;
-    spec.depth.fy = fy;
-    spec.depth.cx = cx;
-    spec.depth.cy = cy;
-    if (!cam_pos.is_none()) spec.depth.cam_pos = vec3(cam_pos, "cam_pos");
-    if (!cam_rpy.is_none()) spec.depth.cam_rpy = vec3(cam_rpy, "cam_rpy");
-    spec.depth.resolution = depth_resolution;
-    spec.depth.max_range = max_range;
+    set_fields(&spec.params, params, "Scene");
     if (!base.is_none()) {
       auto b = config_from(base, "base");
       if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
@@ -93,8 +76,8 @@ class Scene {
   }
 
   Result plan(const py::object& start, const py::object& goal, const std::string& planner, double timeout, bool smooth,
-              unsigned seed, bool timing, double velocity_scaling, double acceleration_scaling, double sample_period,
-              double path_tolerance, const std::map<std::string, double>& settings) {
+              unsigned seed, bool timing, const std::map<std::string, double>& settings,
+              const py::kwargs& timing_options) {
     PlanRequest req;
     req.settings = settings;
     req.start = to_config(config_from(start, "start"));
@@ -104,7 +87,7 @@ class Scene {
     req.options.smooth = smooth;
     req.options.seed = seed;
     req.options.timing = timing;
-    req.options.timing_options = {velocity_scaling, acceleration_scaling, sample_period, path_tolerance};
+    set_fields(&req.options.timing_options, timing_options, "plan");
     PlanResult r;
     std::shared_ptr<const LearnedContext> learned;
     {
@@ -194,7 +177,7 @@ class Scene {
         if (!spec->kind.empty() && spec->kind != "image")
           throw InputError("workspace array: a uint8 or bool array is an image");
         auto placed = place_robot(robot, *spec);
-        return {placed, workspace_from_gray(gray, rows, cols, *placed, spec->image, spec->name)};
+        return {placed, workspace_from_gray(gray, rows, cols, *placed, spec->params, spec->name)};
       }
       if (a.dtype().is(py::dtype::of<uint16_t>())) {  // a depth image in millimetres
         auto c = py::array_t<uint16_t, py::array::c_style | py::array::forcecast>::ensure(a);
@@ -234,30 +217,29 @@ class Scene {
 }  // namespace
 
 void bind_scene(py::module_& m) {
-  py::class_<Scene>(m, "Scene", R"(A robot in one workspace, planned in this process (no server needed).
+  // Kept for the module's life: pybind11 keeps the pointers.
+  static const std::string scene_doc = R"(A robot in one workspace, planned in this process (no server needed).
 
 robot: a robot file or a shipped robot's name ('planar2', 'arm3').
 workspace: a file path (overhead image, 16-bit depth PNG, OctoMap .bt/.ot), the file's bytes (with kind= or
 name=), or a 2-D numpy array: uint8 grey image (below threshold = obstacle), bool (True = obstacle) or uint16
-depth in millimetres. The other arguments are the c2g tool's workspace options. model: None = the robot's shipped
-model (loaded on the first learned plan), a folder, or False for none.)")
-      .def(py::init<const std::string&, const py::object&, const std::string&, double, int, double, const py::object&,
-                    double, double, double, double, const py::object&, const py::object&, double, double,
-                    const py::object&, const std::string&>(),
-           py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("mpp") = 1.0 / 256,
-           py::arg("threshold") = 128, py::arg("extrude") = 0.0, py::arg("base") = py::none(), py::arg("fx") = 0.0,
-           py::arg("fy") = 0.0, py::arg("cx") = 0.0, py::arg("cy") = 0.0, py::arg("cam_pos") = py::none(),
-           py::arg("cam_rpy") = py::none(), py::arg("depth_resolution") = 0.02, py::arg("max_range") = 5.0,
+depth in millimetres. kind: 'image' | 'depth' | 'octomap' (default: from the file name). base: the robot's base
+(x, y[, z], metres; default: the robot file). model: None = the robot's shipped model (loaded on the first learned
+plan), a folder, or False for none. The workspace source's parameters, by keyword (the c2g tool's flags):
+)" + fields_doc<SourceParams>();
+  static const std::string plan_doc =
+      "Plans from start to goal (radians); never raises for planning outcomes: see Result.status. settings: the "
+      "planner's settings by name over its defaults (docs/contract.md), e.g. {'max_lazy_rounds': 50}. timing=True "
+      "also times the path under the robot's joint limits (Result.timed), with these options by keyword:\n" +
+      fields_doc<TimingOptions>();
+  py::class_<Scene>(m, "Scene", scene_doc.c_str())
+      .def(py::init<const std::string&, const py::object&, const std::string&, const py::object&, const py::object&,
+                    const std::string&, const py::kwargs&>(),
+           py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("base") = py::none(),
            py::arg("model") = py::none(), py::arg("name") = "")
       .def("plan", &Scene::plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = kDefaultPlanner,
            py::arg("timeout") = kDefaultTimeoutS, py::arg("smooth") = true, py::arg("seed") = 1u,
-           py::arg("timing") = false, py::arg("velocity_scaling") = TimingOptions().velocity_scaling,
-           py::arg("acceleration_scaling") = TimingOptions().acceleration_scaling,
-           py::arg("sample_period") = TimingOptions().sample_period,
-           py::arg("path_tolerance") = TimingOptions().path_tolerance,
-           py::arg("settings") = std::map<std::string, double>{},
-           "Plans from start to goal (radians); never raises for planning outcomes: see Result.status. settings: the "
-           "planner's settings by name over its defaults (docs/contract.md), e.g. {'max_lazy_rounds': 50}.")
+           py::arg("timing") = false, py::arg("settings") = std::map<std::string, double>{}, plan_doc.c_str())
       .def("cmap", &Scene::cmap, "The C-map: uint8 array of shape (n0, n1[, n2]), 1 = in collision, axis j = joint j.")
       .def("cost_to_go", &Scene::cost_to_go, py::arg("goal"),
            "Dijkstra's cost-to-go to the goal's cell (radians), the C-map's shape, inf where blocked or unreachable.")

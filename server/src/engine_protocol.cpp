@@ -17,11 +17,14 @@ Status to_engine_status(WireStatus s) {
 }
 
 TimingOptions to_timing_options(const TimingParams& t) {
-  return {t.velocity_scaling, t.acceleration_scaling, t.sample_period, t.path_tolerance};
+  return t;  // TimingParams is TimingOptions and `enabled`
 }
 
 TimingParams to_timing_params(const TimingOptions& t, bool enabled) {
-  return {enabled, t.velocity_scaling, t.acceleration_scaling, t.sample_period, t.path_tolerance};
+  TimingParams p;
+  static_cast<TimingOptions&>(p) = t;
+  p.enabled = enabled;
+  return p;
 }
 
 namespace {
@@ -72,47 +75,23 @@ PlanResult to_plan_result(const GoalResult& g) {
   return r;
 }
 
-namespace {
-Eigen::Vector3d vec3(const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); }
-std::array<double, 3> arr3(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
-}  // namespace
-
 WorkspaceSpec to_spec(const WorkspaceParams& p, const std::string& name) {
   WorkspaceSpec s;
   s.kind = p.kind;
   s.name = name;
-  if (p.mpp != 0) s.image.mpp = p.mpp;
-  if (p.threshold != 0) s.image.threshold = p.threshold;
-  s.image.extrude = p.extrude;
-  s.depth.fx = p.fx;
-  s.depth.fy = p.fy;
-  s.depth.cx = p.cx;
-  s.depth.cy = p.cy;
-  s.depth.cam_pos = vec3(p.cam_pos);
-  s.depth.cam_rpy = vec3(p.cam_rpy);
-  if (p.depth_resolution != 0) s.depth.resolution = p.depth_resolution;
-  if (p.max_range != 0) s.depth.max_range = p.max_range;
+  s.params = p;
+  zeros_to_defaults(&s.params);
   s.has_base = p.has_base;
-  s.base = vec3(p.base);
+  s.base = Eigen::Vector3d(p.base[0], p.base[1], p.base[2]);
   return s;
 }
 
 WorkspaceParams to_params(const WorkspaceSpec& s) {
   WorkspaceParams p;
+  static_cast<SourceParams&>(p) = s.params;
   p.kind = s.kind;
-  p.mpp = s.image.mpp;
-  p.threshold = s.image.threshold;
-  p.extrude = s.image.extrude;
-  p.fx = s.depth.fx;
-  p.fy = s.depth.fy;
-  p.cx = s.depth.cx;
-  p.cy = s.depth.cy;
-  p.cam_pos = arr3(s.depth.cam_pos);
-  p.cam_rpy = arr3(s.depth.cam_rpy);
-  p.depth_resolution = s.depth.resolution;
-  p.max_range = s.depth.max_range;
   p.has_base = s.has_base;
-  p.base = arr3(s.base);
+  p.base = {s.base[0], s.base[1], s.base[2]};
   return p;
 }
 

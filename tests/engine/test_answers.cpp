@@ -26,7 +26,7 @@ std::shared_ptr<PlanningScene> planar_scene(const std::vector<std::array<int, 4>
     for (int r = b[1]; r < std::min(side, b[1] + b[3]); ++r)
       for (int c = b[0]; c < std::min(side, b[0] + b[2]); ++c) img[static_cast<std::size_t>(r) * side + c] = 0;
   auto robot = test::shipped_robot("planar2");
-  return std::make_shared<PlanningScene>(robot, workspace_from_gray(img, side, side, *robot, ImageOptions{}, "boxes"));
+  return std::make_shared<PlanningScene>(robot, workspace_from_gray(img, side, side, *robot, SourceParams{}, "boxes"));
 }
 
 PlanRequest request(const Config& s, const Config& g, const std::string& planner, double timeout = 5) {

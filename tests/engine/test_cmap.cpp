@@ -63,7 +63,7 @@ TEST(CMapTables, KeyedByRobotDefinitionAndGridWithinTheirBounds) {
   std::vector<uint8_t> gray(64 * 64, 255);
   for (int r = 10; r < 20; ++r)
     for (int c = 40; c < 50; ++c) gray[static_cast<std::size_t>(r) * 64 + c] = 0;
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 1.0 / 64;
   const Workspace ws = workspace_from_gray(gray, 64, 64, *robot, opt);
   const Workspace wider = workspace_from_gray(std::vector<uint8_t>(64 * 80, 255), 64, 80, *robot, opt);
@@ -93,7 +93,7 @@ TEST(CMapTables, KeyedByRobotDefinitionAndGridWithinTheirBounds) {
 TEST(CMapBuilders, EmptyWorkspaceIsFreeForThePlanarArm) {
   auto robot = test::shipped_robot("planar2");
   std::vector<uint8_t> white(64 * 64, 255);
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 1.0 / 64;
   const Workspace ws = workspace_from_gray(white, 64, 64, *robot, opt);
   EXPECT_DOUBLE_EQ(build_cmap_fast(*robot, ws).free_fraction(), 1.0);

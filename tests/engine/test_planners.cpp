@@ -287,7 +287,7 @@ TEST(PlannerSettings, CheckedByNameAndRangeAndReachTheirPlanner) {
   std::vector<uint8_t> gray(256 * 256, 255);
   for (int r = 100; r < 140; ++r)
     for (int c = 200; c < 230; ++c) gray[static_cast<std::size_t>(r) * 256 + static_cast<std::size_t>(c)] = 0;
-  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, ImageOptions()),
+  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, SourceParams()),
                                                std::make_shared<CMapTables>());
   PlanRequest req;
   req.start = Eigen::Vector2d(0.5, 0.3);
@@ -349,7 +349,7 @@ TEST(Reproducible, TheSameSeedGivesTheSamePathInOneProcessAndAcrossProcesses) {
   block(30, 60, 60, 200);
   block(160, 250, 40, 70);
   auto robot = test::shipped_robot("planar2");
-  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, ImageOptions()),
+  auto scene = std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, SourceParams()),
                                                std::make_shared<CMapTables>());
   for (const char* planner : {"rrt", "rrtconnect"}) {
     PlanRequest req;

@@ -150,7 +150,7 @@ TEST(DistanceField, IsALowerBoundAtEveryVoxelCentre) {
 // The case of a field rounded up: the tip penetrates the obstacle by about 2 mm at (0, 0.1).
 TEST(DistanceField, FarFromTheOriginTheTipIsNotCertifiedThroughAnObstacle) {
   auto robot = planar(0.25, 0.20, 0.015, 199999.54484, 100000.00392);
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 200000.00784;
   const Workspace ws = workspace_from_gray({255, 0}, 1, 2, *robot, opt);
   const CollisionChecker checker(robot, ws);
@@ -191,7 +191,7 @@ TEST(SegmentBox, MatchesDenseSampling) {
 Workspace dotted_image(const RobotModel& robot, const std::vector<std::pair<int, int>>& dots) {
   std::vector<uint8_t> gray(1000 * 1000, 255);
   for (auto [c, r] : dots) gray[static_cast<std::size_t>(r) * 1000 + static_cast<std::size_t>(c)] = 0;
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 0.001;
   return workspace_from_gray(gray, 1000, 1000, robot, opt);
 }

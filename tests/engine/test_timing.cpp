@@ -185,7 +185,7 @@ std::shared_ptr<PlanningScene> block_scene(std::shared_ptr<RobotModel> robot) {
     for (int c = 200; c < 230; ++c) gray[static_cast<std::size_t>(r) * 256 + static_cast<std::size_t>(c)] = 0;
   for (int r = 30; r < 60; ++r)
     for (int c = 60; c < 200; ++c) gray[static_cast<std::size_t>(r) * 256 + static_cast<std::size_t>(c)] = 0;
-  return std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, ImageOptions()),
+  return std::make_shared<PlanningScene>(robot, workspace_from_gray(gray, 256, 256, *robot, SourceParams()),
                                          std::make_shared<CMapTables>());
 }
 

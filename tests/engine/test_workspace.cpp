@@ -30,7 +30,7 @@ TEST(ImageSource, PixelFrameAndThreshold) {
   img.at<uint8_t>(0, 7) = 0;    // top-right pixel: dark
   img.at<uint8_t>(3, 0) = 127;  // bottom-left: just below the threshold
   img.at<uint8_t>(2, 2) = 128;  // exactly the threshold: free
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 0.1;
   Workspace ws = workspace_from_image(png_of(img), *robot, opt);
   EXPECT_EQ(ws.size, Eigen::Vector3i(8, 4, 1));
@@ -50,7 +50,7 @@ TEST(ImageSource, PixelFrameAndThreshold) {
 TEST(ImageSource, Arm3NeedsExtrusionAndUsesTheTable) {
   auto robot = test::shipped_robot("arm3");
   cv::Mat img(4, 4, CV_8UC1, cv::Scalar(0));
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 0.1;
   try {
     workspace_from_image(png_of(img), *robot, opt);
@@ -94,7 +94,7 @@ class TableRobot : public RobotModel {
 
 TEST(ImageSource, AnyRobotWithATablePutsTheBoxesOnIt) {
   const TableRobot robot;
-  ImageOptions opt;
+  SourceParams opt;
   opt.mpp = 0.1;
   opt.extrude = 0.25;
   const Workspace ws = workspace_from_image(png_of(cv::Mat(2, 2, CV_8UC1, cv::Scalar(0))), robot, opt);
@@ -108,7 +108,7 @@ TEST(ImageSource, AnyRobotWithATablePutsTheBoxesOnIt) {
 
 TEST(ImageSource, RefusesCorruptEmptyAndHugeImages) {
   auto robot = test::shipped_robot("planar2");
-  ImageOptions opt;
+  SourceParams opt;
   EXPECT_THROW(workspace_from_image({}, *robot, opt), InputError);
   std::vector<uint8_t> junk(1000, 0x42);
   EXPECT_THROW(workspace_from_image(junk, *robot, opt), InputError);
@@ -210,12 +210,12 @@ TEST(LoadWorkspace, RefusesAGridBeyondAThousandKilometres) {
   spec.kind = "image";
   spec.name = "tiles.png";
   const auto bytes = png_of(cv::Mat(332, 2, CV_8UC1, cv::Scalar(0)));
-  spec.image.mpp = kMaxCoordinate / 332 * 0.99;  // 332 rows end just inside
+  spec.params.mpp = kMaxCoordinate / 332 * 0.99;  // 332 rows end just inside
   EXPECT_NO_THROW(load_workspace(bytes, robot, spec));
   // Just past the limit along y (332 rows); at 1.4e308 the 2 columns overflow to inf along x first.
   for (auto [mpp, where] :
        {std::pair{kMaxCoordinate / 332 * 1.01, "m along y"}, {1.4187596333761833e308, "inf m along x"}}) {
-    spec.image.mpp = mpp;
+    spec.params.mpp = mpp;
     try {
       load_workspace(bytes, robot, spec);
       ADD_FAILURE() << "accepted " << mpp << " m per pixel";
@@ -260,17 +260,17 @@ TEST(OctomapSource, RealScanGeb079) {
 }
 
 // A synthetic depth camera for the tests: ray-casts the table plane and axis-aligned boxes (workspace frame) with
-// the pinhole model of DepthOptions and writes millimetres along the optical axis.
+// the pinhole model of SourceParams and writes millimetres along the optical axis.
 struct Box {
   Eigen::Vector3d lo, hi;
 };
 
-cv::Mat render_depth(const DepthOptions& cam, int rows, int cols, double table_z, const std::vector<Box>& boxes) {
-  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(cam.cam_rpy.z(), Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(cam.cam_rpy.y(), Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(cam.cam_rpy.x(), Eigen::Vector3d::UnitX()))
+cv::Mat render_depth(const SourceParams& cam, int rows, int cols, double table_z, const std::vector<Box>& boxes) {
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(cam.cam_rpy[2], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(cam.cam_rpy[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(cam.cam_rpy[0], Eigen::Vector3d::UnitX()))
                                   .toRotationMatrix();
-  const Eigen::Vector3d o = cam.cam_pos;
+  const Eigen::Vector3d o(cam.cam_pos[0], cam.cam_pos[1], cam.cam_pos[2]);
   cv::Mat depth(rows, cols, CV_16UC1, cv::Scalar(0));
   for (int v = 0; v < rows; ++v)
     for (int u = 0; u < cols; ++u) {
@@ -296,12 +296,12 @@ cv::Mat render_depth(const DepthOptions& cam, int rows, int cols, double table_z
 }
 
 // Camera 1 m above the table's centre looking straight down, 400 x 400 px, 2.5 mm per pixel at the table.
-DepthOptions overhead_camera() {
-  DepthOptions opt;
+SourceParams overhead_camera() {
+  SourceParams opt;
   opt.fx = opt.fy = 400;
   opt.cx = opt.cy = 200;
-  opt.cam_pos = Eigen::Vector3d(0.5, 0.5, 1.0);
-  opt.resolution = 0.02;
+  opt.cam_pos = {0.5, 0.5, 1.0};
+  opt.depth_resolution = 0.02;
   return opt;
 }
 
@@ -326,9 +326,9 @@ TEST(DepthSource, TableWithTwoBoxesGivesTheCMapOfTheExtrudedImage) {
     for (int y = c[2]; y < c[3]; ++y)
       for (int x = c[0]; x < c[1]; ++x) overhead.at<uint8_t>(49 - y, x) = 0;  // row 0 is the top (y = 1 m)
   }
-  const DepthOptions cam = overhead_camera();
+  const SourceParams cam = overhead_camera();
   const Workspace from_depth = workspace_from_depth(png_of(render_depth(cam, 400, 400, 0.0, boxes)), *robot, cam);
-  ImageOptions image;
+  SourceParams image;
   image.mpp = 0.02;
   image.extrude = 0.20;
   const Workspace from_image = workspace_from_image(png_of(overhead), *robot, image);
@@ -361,7 +361,7 @@ TEST(DepthSource, RowZeroIsTheTopOfThePicture) {
   // the voxel columns x [0.18, 0.26) x y [0.74, 0.82).
   cv::Mat depth(400, 400, CV_16UC1, cv::Scalar(1000));
   depth(cv::Rect(40, 40, 40, 40)).setTo(800);
-  const DepthOptions cam = overhead_camera();
+  const SourceParams cam = overhead_camera();
   const Workspace ws = workspace_from_depth(png_of(depth), *robot, cam);
   int high = 0;
   ws.for_each_occupied([&](int x, int y, int z) {
@@ -379,7 +379,7 @@ TEST(DepthSource, RowZeroIsTheTopOfThePicture) {
   // occupied columns.
   cv::Mat overhead(50, 50, CV_8UC1, cv::Scalar(255));
   overhead(cv::Rect(9, 9, 4, 4)).setTo(0);
-  ImageOptions image;
+  SourceParams image;
   image.mpp = 0.02;
   image.extrude = 0.2;
   const Workspace flat = workspace_from_image(png_of(overhead), *robot, image);
@@ -401,8 +401,8 @@ TEST(DepthSource, ZeroAndFarReadingsAddNoVoxel) {
   auto robot = test::shipped_robot("arm3");
   // The camera inside the robot's reach (0.5 m above the table), so that a zero reading taken as a point at the
   // camera would land in the grid.
-  DepthOptions cam = overhead_camera();
-  cam.cam_pos = Eigen::Vector3d(0.5, 0.5, 0.5);
+  SourceParams cam = overhead_camera();
+  cam.cam_pos = {0.5, 0.5, 0.5};
   cv::Mat depth(400, 400, CV_16UC1, cv::Scalar(0));
   EXPECT_THROW(workspace_from_depth(png_of(depth), *robot, cam), InputError);  // no reading at all
   // One box top (310 mm: z = 0.19 m) at the image centre, 20 x 20 px: pixel centres at x, y = 0.5 +- 0.0071 m,
@@ -421,10 +421,10 @@ TEST(DepthSource, ZeroAndFarReadingsAddNoVoxel) {
 TEST(DepthSource, FlatTableWithOneBoxLeavesFreeSpace) {
   auto robot = test::shipped_robot("arm3");
   // The case: camera at (0.5, 0.5, 1.0), every pixel 1000 mm (the table), then one 20 cm box.
-  DepthOptions cam;
+  SourceParams cam;
   cam.fx = cam.fy = 200;
   cam.cx = cam.cy = 100;
-  cam.cam_pos = Eigen::Vector3d(0.5, 0.5, 1.0);
+  cam.cam_pos = {0.5, 0.5, 1.0};
   cv::Mat depth(200, 200, CV_16UC1, cv::Scalar(1000));
   const Workspace table = workspace_from_depth(png_of(depth), *robot, cam);
   EXPECT_EQ(table.occupied_count(), 0u);
@@ -440,19 +440,19 @@ TEST(DepthSource, FlatTableWithOneBoxLeavesFreeSpace) {
 
 TEST(DepthSource, RefusesEightBitImagesAndMissingIntrinsics) {
   auto robot = test::shipped_robot("arm3");
-  const DepthOptions opt = overhead_camera();
+  const SourceParams opt = overhead_camera();
   cv::Mat eight(4, 4, CV_8UC1, cv::Scalar(10));
   EXPECT_THROW(workspace_from_depth(png_of(eight), *robot, opt), InputError);  // not 16-bit
   const auto png = png_of(cv::Mat(4, 4, CV_16UC1, cv::Scalar(1000)));
   try {
-    workspace_from_depth(png, *robot, DepthOptions());
+    workspace_from_depth(png, *robot, SourceParams());
     FAIL() << "no intrinsics accepted";
   } catch (const InputError& e) {
     // Field terms, not command-line flags: DDS clients receive this message too.
     EXPECT_NE(std::string(e.what()).find("focal lengths"), std::string::npos) << e.what();
     EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
   }
-  DepthOptions bad = opt;
+  SourceParams bad = opt;
   bad.max_range = 0;
   EXPECT_THROW(workspace_from_depth(png, *robot, bad), InputError);
 }

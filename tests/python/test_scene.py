@@ -90,6 +90,23 @@ def test_bad_input_raises_input_error(image_file, tmp_path):
         c2g.Scene("planar2", np.zeros((4, 4, 4), np.uint8))
 
 
+def test_workspace_keywords_are_the_field_list(image_file):
+    # The keywords are the fields of params/include/c2g/params/workspace_params.hpp, with their names and checks.
+    with pytest.raises(c2g.InputError, match="unknown keyword 'mmp'.*known: mpp, threshold"):
+        c2g.Scene("planar2", str(image_file), mmp=0.01)
+    with pytest.raises(c2g.InputError, match="cam_pos: expected 3 numbers"):
+        c2g.Scene("planar2", str(image_file), cam_pos=[1, 2])
+    with pytest.raises(c2g.InputError, match="metres per pixel"):
+        c2g.Scene("planar2", str(image_file), mpp=-1.0)
+    with pytest.raises(c2g.InputError, match="unknown keyword 'velocity_scale'"):
+        c2g.Scene("planar2", str(image_file)).plan(START, GOAL, timing=True, velocity_scale=0.5)
+    # A coarser pixel is another workspace: the obstacle moves, so the C-map changes; a camera field does not.
+    fine = c2g.Scene("planar2", str(image_file)).cmap()
+    assert (c2g.Scene("planar2", str(image_file), mpp=1 / 200).cmap() != fine).any()
+    assert (c2g.Scene("planar2", str(image_file), max_range=2.0, cam_pos=(1, 2, 3)).cmap() == fine).all()
+    assert "max_range = 5 (m): depth:" in c2g.Scene.__doc__
+
+
 def test_without_a_model_the_learned_planner_says_how_to_give_one(image_file):
     bare = c2g.Scene("planar2", str(image_file), model=False)
     assert bare.model_dir == ""

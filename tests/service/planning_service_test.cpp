@@ -299,16 +299,82 @@ TEST(PlanningService, ShutdownStopsARunningRequestBetweenGoals) {
   }
 }
 
-// The zeros of the wire stand for the engine's defaults.
-TEST(Protocol, DefaultsAreTheEngines) {
-  const WorkspaceSpec engine;
-  EXPECT_EQ(kDefaultMpp, engine.image.mpp);
-  EXPECT_EQ(kDefaultThreshold, engine.image.threshold);
-  EXPECT_EQ(kDefaultDepthResolution, engine.depth.resolution);
-  EXPECT_EQ(kDefaultMaxRange, engine.depth.max_range);
-  const WorkspaceParams client;  // the C++ client's defaults for the camera are the engine's
-  EXPECT_EQ(server::to_spec(client, "x").depth.cam_pos, engine.depth.cam_pos);
-  EXPECT_EQ(server::to_spec(client, "x").depth.cam_rpy, engine.depth.cam_rpy);
+// A source's fields as numbers, in list order (a 3-vector as 3).
+std::vector<double> numbers(const SourceParams& p) {
+  std::vector<double> out;
+  for_each_field(p, [&out](const FieldInfo&, const auto& value, const auto&) {
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+      out.push_back(static_cast<double>(value));
+    } else {
+      out.insert(out.end(), value.begin(), value.end());
+    }
+  });
+  return out;
+}
+
+// Applies `change` to the i-th field of *p.
+template <class F>
+void change_field(SourceParams* p, std::size_t i, F&& change) {
+  std::size_t k = 0;
+  for_each_field(*p, [&](const FieldInfo& f, auto& value, const auto& def) {
+    if (k++ == i) change(f, value, def);
+  });
+}
+
+// Every row of the list (c2g/params/workspace_params.hpp) travels over the wire both ways, counts in the routing
+// key and the workspace id where its kind reads it and nowhere else, and a zero on the wire is its default exactly
+// where the row says so; the engine gets the same value through the server's conversion.
+TEST(Protocol, EveryFieldTravelsAndCountsWhereItsKindReadsIt) {
+  std::size_t n = 0;
+  for_each_field(SourceParams{}, [&n](const FieldInfo&, const auto&, const auto&) { ++n; });
+  ASSERT_GE(n, 11u);
+  const WorkspaceUpload plain = box_upload();
+  for (std::size_t i = 0; i < n; ++i) {
+    WorkspaceUpload changed = plain, zeroed = plain;
+    std::string name, used_by;
+    bool zero_is_default = false;
+    change_field(&changed, i, [&](const FieldInfo& f, auto& value, const auto& def) {
+      name = f.name;
+      used_by = f.used_by;
+      zero_is_default = f.zero_is_default;
+      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+        value = def + 3;
+      } else {
+        value[0] = def[0] + 0.25;
+      }
+    });
+    change_field(&zeroed, i, [](const FieldInfo&, auto& value, const auto&) {
+      if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+        value = 0;
+      } else {
+        value = {0, 0, 0};
+      }
+    });
+    SCOPED_TRACE(name);
+    ASSERT_FALSE(used_by.empty()) << "every source field is read by one kind";
+
+    auto over_wire = [](const WorkspaceUpload& up) {
+      msg::Request req;
+      wire::put_upload(up, &req);
+      return wire::upload_of(std::move(req));
+    };
+    EXPECT_EQ(numbers(over_wire(changed)), numbers(changed));
+    EXPECT_EQ(numbers(server::to_spec(over_wire(changed), "x").params), numbers(changed));
+    EXPECT_EQ(numbers(over_wire(zeroed)), zero_is_default ? numbers(plain) : numbers(zeroed));
+
+    for (const std::string kind : {"image", "depth", "octomap"}) {
+      WorkspaceUpload a = plain, b = changed, z = zeroed;
+      a.kind = b.kind = z.kind = kind;
+      if (kind == used_by) {
+        EXPECT_NE(upload_key(a), upload_key(b)) << "a change of a field the " << kind << " reads is not in the key";
+      } else {
+        EXPECT_EQ(upload_key(a), upload_key(b)) << "a field the " << kind << " does not read changed its key";
+      }
+      if (zero_is_default) {
+        EXPECT_EQ(upload_key(a), upload_key(z)) << kind;
+      }
+    }
+  }
 }
 
 TEST(Protocol, KindGuessAgreesWithTheEngine) {
@@ -326,7 +392,7 @@ TEST(Protocol, CanonicalParamsKeepWhatTheKindUses) {
   const WorkspaceParams c = canonical_params(p, "x");
   EXPECT_EQ(c.mpp, 0.0);
   EXPECT_EQ(c.fx, 300.0);
-  EXPECT_EQ(c.depth_resolution, kDefaultDepthResolution);
+  EXPECT_EQ(c.depth_resolution, SourceParams().depth_resolution);
   EXPECT_FALSE(std::signbit(c.cam_pos[0]));
   const WorkspaceParams o = canonical_params(p, "scan.bt"), oc = canonical_params(WorkspaceParams{}, "scan.bt");
   EXPECT_EQ(o.kind, "depth");  // the kind given wins over the name

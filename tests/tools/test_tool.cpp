@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include "c2g/common/npy.hpp"
+#include "c2g/params/timing_params.hpp"
+#include "c2g/params/workspace_params.hpp"
 #include "test_support.hpp"
 
 namespace c2g {
@@ -24,8 +26,9 @@ struct ToolRun {
   std::string out;
 };
 
-ToolRun run(const std::string& args) {
-  const std::string cmd = std::string(C2G_BIN) + " " + args + " 2>/dev/null";
+// stdout, or stdout and stderr together.
+ToolRun run(const std::string& args, bool with_stderr = false) {
+  const std::string cmd = std::string(C2G_BIN) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
   FILE* p = popen(cmd.c_str(), "r");
   ToolRun r{-1, ""};
   std::array<char, 4096> buf;
@@ -442,6 +445,95 @@ TEST(ToolRobot, PackagePathFindsAUrdfsMeshPackage) {
   const ToolRun r = run("robot show " + dir + "/robot/arm.yaml --package-path " + dir + "/share");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("mesh forearm.stl"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace c2g
+
+// --- The field lists (c2g/params): the docs tables, the CLI flags and the engine's messages come from them ---
+
+namespace c2g {
+namespace {
+
+template <class P>
+std::string fields_table() {
+  std::ostringstream t;
+  t << "| name (wire, Python) | CLI flag | used by | unit | default | meaning |\n|---|---|---|---|---|---|\n";
+  P p;
+  for_each_field(p, [&t](const FieldInfo& f, const auto&, const auto& def) {
+    std::ostringstream d;
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(def)>>) {
+      d << def;
+    } else {
+      d << def[0] << "," << def[1] << "," << def[2];
+    }
+    t << "| `" << f.name << "` | `" << cli_flag(f) << "` | " << (*f.used_by ? f.used_by : "all") << " | " << f.unit
+      << " | " << d.str() << " | " << f.help << (f.zero_is_default ? "; 0 on the wire = the default" : "") << " |\n";
+  });
+  return t.str();
+}
+
+// The text between "<!-- fields: NAME -->\n" and "<!-- end fields -->" in docs/contract.md.
+std::string docs_table(const std::string& name) {
+  std::ifstream f(test::source_path("docs/contract.md"));
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string doc = ss.str();
+  const std::string open = "<!-- fields: " + name + " -->\n";
+  const auto a = doc.find(open);
+  if (a == std::string::npos) return "(no " + open + "in docs/contract.md)";
+  const auto b = doc.find("<!-- end fields -->", a);
+  return doc.substr(a + open.size(), b == std::string::npos ? std::string::npos : b - a - open.size());
+}
+
+TEST(FieldLists, TheDocsTablesAreTheLists) {
+  EXPECT_EQ(docs_table("workspace"), fields_table<SourceParams>())
+      << "docs/contract.md's workspace table is not c2g/params/workspace_params.hpp's list; it should read:\n"
+      << fields_table<SourceParams>();
+  EXPECT_EQ(docs_table("timing"), fields_table<TimingOptions>())
+      << "docs/contract.md's timing table is not c2g/params/timing_params.hpp's list; it should read:\n"
+      << fields_table<TimingOptions>();
+}
+
+TEST(FieldLists, EveryFieldIsAFlagOfPlanWithItsDefault) {
+  const ToolRun help = run("plan --help");
+  ASSERT_EQ(help.status, 0);
+  auto check = [&help](const FieldInfo& f, const auto&, const auto& def) {
+    const auto at = help.out.find(cli_flag(f) + " ");
+    ASSERT_NE(at, std::string::npos) << cli_flag(f) << " is not an option of c2g plan:\n" << help.out;
+    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(def)>>) {
+      std::ostringstream d;
+      d << def;
+      const std::string line = help.out.substr(at, help.out.find('\n', at) - at);
+      EXPECT_NE(line.find(d.str()), std::string::npos) << cli_flag(f) << " does not show its default " << d.str();
+    }
+  };
+  SourceParams s;
+  for_each_field(s, check);
+  TimingOptions t;
+  for_each_field(t, check);
+}
+
+TEST_F(Tool, AFieldOfTheListReachesTheEngineAndItsMessageNamesTheFlag) {
+  ToolRun r = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+                      " --start 0,0 --goal 0.5,0 --planner astar --json --mpp -1",
+                  true);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("metres per pixel must be a positive number (set with --mpp)"), std::string::npos) << r.out;
+  r = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+              " --start 0,0 --goal 0.5,0 --planner astar --json --cam-pos 1,2",
+          true);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("--cam-pos"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 numbers"), std::string::npos) << r.out;
+  // The image does not read the camera: a valid camera changes nothing, and the plan is the one without it.
+  const ToolRun a = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+                        " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json");
+  const ToolRun b = run("plan --local --robot " + robot_ + " --workspace " + image_ +
+                        " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json --cam-pos 1,2,3 --max-range 2");
+  ASSERT_EQ(a.status, 0);
+  ASSERT_EQ(b.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(a.out)["trajectory"], nlohmann::json::parse(b.out)["trajectory"]);
 }
 
 }  // namespace

@@ -91,8 +91,8 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
     md << "| " << p << " | " << num(100.0 * ok / std::max(1, n), 4) << "% (" << ok << "/" << n << ") | "
        << num(median(warm)) << " | " << num(percentile(warm, 0.9)) << " | " << num(percentile(warm, 0.99)) << " | "
        << num(mean(warm)) << " | " << num(stddev(warm)) << " | " << num(median(cold)) << " | "
-       << num(percentile(cold, 0.9)) << " | " << num(percentile(cold, 0.99)) << " | " << num(mean(norm_astar)) << " +- " << num(stddev(norm_astar)) << " | " << num(mean(norm_opt)) << ", "
-       << num(median(norm_opt)) << " |\n";
+       << num(percentile(cold, 0.9)) << " | " << num(percentile(cold, 0.99)) << " | " << num(mean(norm_astar)) << " +- "
+       << num(stddev(norm_astar)) << " | " << num(mean(norm_opt)) << ", " << num(median(norm_opt)) << " |\n";
     bar_time_mean.push_back(mean(warm));
     bar_time_sd.push_back(stddev(warm));
     bar_len_mean.push_back(mean(norm_astar));

@@ -81,8 +81,8 @@ Image random_image(const RobotModel& robot, int side, std::mt19937_64& rng) {
   im.bytes.insert(im.bytes.end(), px.begin(), px.end());
   im.spec.kind = "image";
   im.spec.name = "bench.pgm";
-  im.spec.image.mpp = 1.0 / side;
-  if (robot.dof() == 3) im.spec.image.extrude = 0.15;  // arm3: boxes 15 cm high
+  im.spec.params.mpp = 1.0 / side;
+  if (robot.dof() == 3) im.spec.params.extrude = 0.15;  // arm3: boxes 15 cm high
   return im;
 }
 

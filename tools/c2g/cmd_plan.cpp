@@ -6,6 +6,7 @@
 #include "c2g/render/timing_render.hpp"
 #include "c2g/trajectory/verified_timing.hpp"
 #include "commands.hpp"
+#include "field_options.hpp"
 #include "json_output.hpp"
 #include "scene_options.hpp"
 
@@ -50,13 +51,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                   "NAME=VALUE: a setting of the planner over its default (repeatable; docs/contract.md lists them)");
   cmd->add_option("--png", *png, "render the workspace, robot poses and C-map with the path to this PNG");
   cmd->add_flag("--timing", *timing, "time the path under the robot's joint velocity and acceleration limits");
-  cmd->add_option("--velocity-scaling", topt->velocity_scaling, "fraction of max_velocity, (0, 1]")
-      ->capture_default_str();
-  cmd->add_option("--acceleration-scaling", topt->acceleration_scaling, "fraction of max_acceleration, (0, 1]")
-      ->capture_default_str();
-  cmd->add_option("--sample-period", topt->sample_period, "seconds between timed samples")->capture_default_str();
-  cmd->add_option("--path-tolerance", topt->path_tolerance, "radians a corner blend may pass from the corner")
-      ->capture_default_str();
+  add_field_options(cmd, topt.get());
   cmd->add_flag("--json", *json, "print the result as JSON");
   cmd->add_flag("--local", *local, "plan in this process (default when no server is used)");
   // Without --local (and without --model, which only this process has) a running server plans; find_server

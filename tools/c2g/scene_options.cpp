@@ -11,6 +11,7 @@
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/robot/robot_files.hpp"
+#include "field_options.hpp"
 
 namespace c2g::tool {
 
@@ -18,19 +19,7 @@ namespace {
 
 // Engine messages name the fields; on the command line, also name the flag that sets each.
 std::string with_flags(const std::string& message) {
-  static const std::pair<const char*, const char*> kFlags[] = {
-      {"metres per pixel", "--mpp"},
-      {"grey threshold", "--threshold"},
-      {"extrusion height", "--extrude"},
-      {"focal lengths", "--fx, --fy"},
-      {"principal point", "--cx, --cy"},
-      {"camera position", "--cam-pos, --cam-rpy"},
-      {"depth map resolution", "--depth-resolution"},
-      {"maximum range", "--max-range"},
-  };
-  std::string flags;
-  for (const auto& [field, flag] : kFlags)
-    if (message.find(field) != std::string::npos) flags += (flags.empty() ? "" : ", ") + std::string(flag);
+  const std::string flags = flags_named_in<SourceParams>(message);
   return flags.empty() ? message : message + " (set with " + flags + ")";
 }
 
@@ -56,22 +45,9 @@ void SceneOptions::add(CLI::App* app, bool with_model) {
                   "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
       ->required();
   app->add_option("--kind", kind, "workspace kind: image | depth | octomap (default: from the file name)");
-  app->add_option("--mpp", spec.image.mpp, "image: metres per pixel")->capture_default_str();
-  app->add_option("--threshold", spec.image.threshold, "image: grey below this is an obstacle")->capture_default_str();
-  app->add_option("--extrude", spec.image.extrude, "image under arm3: obstacle height above the table (m)");
   app->add_option("--base", base, "robot base position in the workspace frame (x,y[,z]; default: robot file)")
       ->delimiter(',');
-  app->add_option("--fx", spec.depth.fx, "depth: focal length x (px)");
-  app->add_option("--fy", spec.depth.fy, "depth: focal length y (px)");
-  app->add_option("--cx", spec.depth.cx, "depth: principal point x (px)");
-  app->add_option("--cy", spec.depth.cy, "depth: principal point y (px)");
-  app->add_option("--cam-pos", cam_pos, "depth: camera position x,y,z (m)")->delimiter(',');
-  app->add_option("--cam-rpy", cam_rpy, "depth: camera roll,pitch,yaw (rad; default pi,0,0 looks down)")
-      ->delimiter(',');
-  app->add_option("--depth-resolution", spec.depth.resolution, "depth: voxel edge of the built map (m)")
-      ->capture_default_str();
-  app->add_option("--max-range", spec.depth.max_range, "depth: readings farther than this are skipped (m)")
-      ->capture_default_str();
+  add_field_options(app, &spec.params);
   if (with_model)
     model_opt_ = app->add_option("--model", model,
                                  "trained model directory (default: the robot's shipped model, e.g. models/planar2)");
@@ -93,14 +69,6 @@ WorkspaceSpec SceneOptions::resolved_spec() {
     if (base.size() != 2 && base.size() != 3) throw InputError("--base needs 2 or 3 numbers");
     s.has_base = true;
     s.base = Eigen::Vector3d(base[0], base[1], base.size() == 3 ? base[2] : 0.0);
-  }
-  if (!cam_pos.empty()) {
-    if (cam_pos.size() != 3) throw InputError("--cam-pos needs 3 numbers");
-    s.depth.cam_pos = Eigen::Vector3d(cam_pos[0], cam_pos[1], cam_pos[2]);
-  }
-  if (!cam_rpy.empty()) {
-    if (cam_rpy.size() != 3) throw InputError("--cam-rpy needs 3 numbers");
-    s.depth.cam_rpy = Eigen::Vector3d(cam_rpy[0], cam_rpy[1], cam_rpy[2]);
   }
   return s;
 }

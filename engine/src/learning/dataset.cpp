@@ -124,7 +124,7 @@ std::vector<uint8_t> random_workspace_image(const RobotModel& robot, int side, d
 }
 
 Workspace random_workspace(const RobotModel& robot, const DatasetOptions& opt, std::mt19937_64& rng) {
-  ImageOptions io;
+  SourceParams io;
   io.mpp = 1.0 / opt.image_side;
   if (!robot.has_table()) {
     const auto img = random_workspace_image(robot, opt.image_side, opt.narrow_share, rng, opt.shapes);

@@ -21,20 +21,22 @@ namespace c2g {
 
 namespace {
 
+Eigen::Vector3d vec3(const Vec3& a) { return Eigen::Vector3d(a[0], a[1], a[2]); }
+
 Eigen::Matrix3d rpy_matrix(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 
-void check_options(const DepthOptions& opt, const std::string& name) {
+void check_options(const SourceParams& opt, const std::string& name) {
   if (!(opt.fx > 0 && opt.fy > 0) || !std::isfinite(opt.fx) || !std::isfinite(opt.fy))
     throw InputError(name + ": a depth image needs focal lengths fx and fy > 0 (pixels)");
   if (!std::isfinite(opt.cx) || !std::isfinite(opt.cy))
     throw InputError(name + ": the principal point cx, cy must be finite (pixels)");
-  if (!opt.cam_pos.allFinite() || !opt.cam_rpy.allFinite())
+  if (!vec3(opt.cam_pos).allFinite() || !vec3(opt.cam_rpy).allFinite())
     throw InputError(name + ": the camera position and roll, pitch, yaw must be finite");
-  if (!(opt.resolution > 0) || !std::isfinite(opt.resolution))
+  if (!(opt.depth_resolution > 0) || !std::isfinite(opt.depth_resolution))
     throw InputError(name + ": the depth map resolution must be a positive number of metres");
   if (!(opt.max_range > 0) || !std::isfinite(opt.max_range))
     throw InputError(name + ": the maximum range must be a positive number of metres");
@@ -48,19 +50,19 @@ DecodedImage decode_depth(const std::vector<uint8_t>& bytes, const std::string& 
 
 }  // namespace
 
-Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
+Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const SourceParams& opt,
                                const std::string& name) {
   check_options(opt, name);
   const DecodedImage img = decode_depth(bytes, name);
-  Workspace ws = reach_grid(robot, opt.resolution, name);
-  const double res = opt.resolution;
+  Workspace ws = reach_grid(robot, opt.depth_resolution, name);
+  const double res = opt.depth_resolution;
   const bool on_table = robot.has_table();
   const double table_top = on_table ? robot.table_z() + res : 0;  // readings at or below this are the table
   // The lowest voxel layer above the table: the first whose centre lies above the plane.
   const int z_floor =
       on_table ? std::max(0, static_cast<int>(std::floor((robot.table_z() - ws.origin.z()) / res - 0.5)) + 1) : 0;
   std::vector<int> column_top(static_cast<std::size_t>(ws.size.x()) * ws.size.y(), -1);
-  const Eigen::Matrix3d rot = rpy_matrix(opt.cam_rpy);
+  const Eigen::Matrix3d rot = rpy_matrix(vec3(opt.cam_rpy));
   std::size_t readings = 0;
   for (int v = 0; v < img.rows; ++v) {
     for (int u = 0; u < img.cols; ++u) {
@@ -70,7 +72,8 @@ Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotMod
       ++readings;
       // Pixel centres; optical z forward, image x right, image y down (row 0 is the top of the picture).
       const Eigen::Vector3d p =
-          rot * Eigen::Vector3d((u + 0.5 - opt.cx) * z / opt.fx, (v + 0.5 - opt.cy) * z / opt.fy, z) + opt.cam_pos;
+          rot * Eigen::Vector3d((u + 0.5 - opt.cx) * z / opt.fx, (v + 0.5 - opt.cy) * z / opt.fy, z) +
+          vec3(opt.cam_pos);
       if (on_table && p.z() <= table_top) continue;
       const Eigen::Vector3d g = (p - ws.origin) / res;
       // Compared as doubles before any cast: extreme intrinsics put points far outside the grid (or at inf, NaN).

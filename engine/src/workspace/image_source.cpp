@@ -9,7 +9,7 @@
 namespace c2g {
 
 Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int cols, const RobotModel& robot,
-                              const ImageOptions& opt, const std::string& name) {
+                              const SourceParams& opt, const std::string& name) {
   if (!(opt.mpp > 0) || !std::isfinite(opt.mpp))
     throw InputError(name + ": metres per pixel must be a positive number");
   if (opt.threshold < 1 || opt.threshold > 255) throw InputError(name + ": grey threshold must be in [1, 255]");
@@ -38,7 +38,7 @@ Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int co
   return ws;
 }
 
-Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const ImageOptions& opt,
+Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const SourceParams& opt,
                                const std::string& name) {
   if (bytes.empty()) throw InputError(name + ": empty image");
   if (bytes.size() > kMaxInputBytes) throw InputError(name + ": image file above the size limit");

@@ -99,9 +99,9 @@ PlacedWorkspace load_workspace(const std::vector<uint8_t>& bytes, std::shared_pt
   const RobotModel& placed = *out.robot;
   const std::string kind = spec.kind.empty() ? guess_workspace_kind(spec.name) : spec.kind;
   if (kind == "image") {
-    out.workspace = workspace_from_image(bytes, placed, spec.image, spec.name);
+    out.workspace = workspace_from_image(bytes, placed, spec.params, spec.name);
   } else if (kind == "depth") {
-    out.workspace = workspace_from_depth(bytes, placed, spec.depth, spec.name);
+    out.workspace = workspace_from_depth(bytes, placed, spec.params, spec.name);
   } else if (kind == "octomap") {
     out.workspace = workspace_from_octomap(bytes, placed, spec.name);
   } else {

@@ -13,16 +13,12 @@
 #include <vector>
 
 #include "c2g/common/types.hpp"
+#include "c2g/params/timing_params.hpp"
 #include "c2g/trajectory/blended_path.hpp"
 
 namespace c2g {
 
-struct TimingOptions {
-  double velocity_scaling = 1.0;      // (0, 1]: fraction of each joint's max_velocity
-  double acceleration_scaling = 1.0;  // (0, 1]: fraction of each joint's max_acceleration
-  double sample_period = 0.01;        // seconds between samples
-  double path_tolerance = 0.01;       // radians: how far a blend may pass from a corner
-};
+// TimingOptions (velocity and acceleration scaling, sample period, path tolerance): c2g/params/timing_params.hpp.
 
 // One row per sample, one column per joint (row-major, as the JSON and numpy forms are).
 using SampleRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

@@ -6,45 +6,34 @@
 #include <string>
 #include <vector>
 
+#include "c2g/params/workspace_params.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace.hpp"
 
 namespace c2g {
 
-struct ImageOptions {
-  double mpp = 1.0 / 256.0;  // metres per pixel
-  int threshold = 128;       // grey < threshold is occupied
-  double extrude = 0.0;      // arm3: obstacle height above the table (0 = refuse for arm3)
-};
-
-// A pinhole camera (docs/depth_camera.md): pixel (row v, column u) with reading d metres is the point
-// ((u + 0.5 - cx) d / fx, (v + 0.5 - cy) d / fy, d) in the camera frame (x right, y down, z along the optical
-// axis), placed in the workspace by cam_pos and R = Rz(yaw) Ry(pitch) Rx(roll). The default roll pi looks
-// straight down with row 0 toward +y, as the overhead image's frame.
-struct DepthOptions {
-  double fx = 0, fy = 0, cx = 0, cy = 0;                  // pinhole intrinsics (pixels)
-  Eigen::Vector3d cam_pos = Eigen::Vector3d(0, 0, 1);     // camera position in the workspace frame
-  Eigen::Vector3d cam_rpy = Eigen::Vector3d(M_PI, 0, 0);  // roll, pitch, yaw of the camera (optical z forward)
-  double resolution = 0.02;                               // voxel edge of the built map (metres)
-  double max_range = 5.0;                                 // metres; farther readings and zero readings are skipped
-};
+// The parameters of each source (mpp, threshold, extrude for images; fx ... max_range for depth images: a pinhole
+// camera, docs/depth_camera.md: pixel (row v, column u) with reading d metres is the point
+// ((u + 0.5 - cx) d / fx, (v + 0.5 - cy) d / fy, d) in the camera frame (x right, y down, z along the optical axis),
+// placed by cam_pos and R = Rz(yaw) Ry(pitch) Rx(roll); the default roll pi looks straight down with row 0 toward
+// +y, as the overhead image's frame) are the rows of c2g/params/workspace_params.hpp, with their defaults.
 
 // Largest image side we accept (pixels), and largest file (bytes).
 constexpr int kMaxImageSide = 8192;
 constexpr std::size_t kMaxInputBytes = 256u * 1024u * 1024u;
 
 // Overhead image bytes (any format OpenCV decodes). Planar: one layer around z = 0. Arm3: boxes on the table.
-Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const ImageOptions& opt,
+Workspace workspace_from_image(const std::vector<uint8_t>& bytes, const RobotModel& robot, const SourceParams& opt,
                                const std::string& name = "image");
 Workspace workspace_from_gray(const std::vector<uint8_t>& gray, int rows, int cols, const RobotModel& robot,
-                              const ImageOptions& opt, const std::string& name = "image");
+                              const SourceParams& opt, const std::string& name = "image");
 // OctoMap .bt (binary) or .ot (full) bytes, cropped to the robot's reach.
 Workspace workspace_from_octomap(const std::vector<uint8_t>& bytes, const RobotModel& robot,
                                  const std::string& name = "octomap");
 // 16-bit millimetre depth image -> points -> voxels on the robot's reach grid. For a robot on a table, readings
 // within one voxel above the table plane (or below it) are the table, and each reading above fills its voxel
 // column down to the table; zero readings and readings beyond max_range add nothing.
-Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const DepthOptions& opt,
+Workspace workspace_from_depth(const std::vector<uint8_t>& bytes, const RobotModel& robot, const SourceParams& opt,
                                const std::string& name = "depth");
 
 // Reads a whole file; throws InputError if missing, empty or larger than kMaxInputBytes.
@@ -54,8 +43,7 @@ std::vector<uint8_t> read_file_bytes(const std::string& path);
 struct WorkspaceSpec {
   std::string kind;  // image | depth | octomap | "" (guess from name)
   std::string name;  // file name (for guessing and messages)
-  ImageOptions image;
-  DepthOptions depth;
+  SourceParams params;
   bool has_base = false;
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  // robot base override
 };

@@ -11,18 +11,12 @@
 
 namespace c2g {
 
-// The defaults that a zero stands for (the engine's ImageOptions and DepthOptions; a test checks they agree).
-constexpr double kDefaultMpp = 1.0 / 256.0;
-constexpr int kDefaultThreshold = 128;
-constexpr double kDefaultDepthResolution = 0.02;
-constexpr double kDefaultMaxRange = 5.0;
-
 // `kind` when given, else from the file name: .bt/.ot -> octomap, .depth.png/_depth.png -> depth, else image.
 std::string resolve_workspace_kind(const std::string& kind, const std::string& name);
 
-// What determines the workspace: the kind resolved, zeros replaced by their defaults, the fields the kind does
-// not use set to zero (image: mpp, threshold, extrude; depth: fx ... max_range; octomap: none), the base zero
-// unless has_base, and -0.0 as 0.0.
+// What determines the workspace: the kind resolved, zeros replaced by their defaults where zero is not valid, the
+// fields the kind does not use set to zero (each field's used_by, c2g/params/workspace_params.hpp: image: mpp,
+// threshold, extrude; depth: fx ... max_range; octomap: none), the base zero unless has_base, and -0.0 as 0.0.
 WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& name);
 
 // "ws-" + 32 hex digits: the id of the workspace that `robot_text` (the robot file's text) and `bytes` make with

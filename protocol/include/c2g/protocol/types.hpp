@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "c2g/params/timing_params.hpp"
+#include "c2g/params/workspace_params.hpp"
+
 namespace c2g {
 
 // The contract's statuses, in the order of idl/c2g.idl's `Status` (the wire value is the enumerator's index).
@@ -32,21 +35,14 @@ const char* wire_status_name(WireStatus s);
 // Inverse of wire_status_name; false for an unknown name.
 bool wire_status_from_name(const std::string& name, WireStatus* out);
 
-// How the workspace bytes become a workspace: the fields of idl/c2g.idl's WorkspaceSource other than the bytes.
-// Zero means "the default" for mpp, threshold, depth_resolution and max_range; a field the kind does not use is
-// ignored (docs/service.md, "Workspace ids").
-struct WorkspaceParams {
-  std::string kind;                                        // image | depth | octomap | "" (guessed from the file name)
-  double mpp = 0;                                          // image: metres per pixel (0 = 1/256)
-  int threshold = 0;                                       // image: grey below this is occupied (0 = 128)
-  double extrude = 0;                                      // image under arm3: obstacle height (metres)
-  double fx = 0, fy = 0, cx = 0, cy = 0;                   // depth: pinhole intrinsics (pixels)
-  std::array<double, 3> cam_pos{0, 0, 1};                  // depth: camera position (workspace frame, metres)
-  std::array<double, 3> cam_rpy{3.141592653589793, 0, 0};  // depth: roll, pitch, yaw (radians; pi, 0, 0 looks down)
-  double depth_resolution = 0;                             // depth: OctoMap resolution (0 = 0.02 m)
-  double max_range = 0;                                    // depth: metres (0 = 5)
-  bool has_base = false;                                   // override of the robot file's base
-  std::array<double, 3> base{0, 0, 0};
+// How the workspace bytes become a workspace: the fields of idl/c2g.idl's WorkspaceSource other than the bytes. The
+// source's parameters and their defaults are the rows of c2g/params/workspace_params.hpp; on the wire a zero in a
+// field whose zero is not valid (mpp, threshold, depth_resolution, max_range) means its default, and a field the
+// kind does not use is ignored (docs/service.md, "Workspace ids").
+struct WorkspaceParams : SourceParams {
+  std::string kind;       // image | depth | octomap | "" (guessed from the file name)
+  bool has_base = false;  // override of the robot file's base
+  Vec3 base{0, 0, 0};
 };
 
 // What to load: a robot (by name on the server, or its file's text) and a workspace (inline bytes, or a path the
@@ -67,14 +63,11 @@ struct WorkspaceUpload : WorkspaceParams {
   std::string path;
 };
 
-// Timing of a plan's verified path (docs/contract.md, "Timing"); the defaults are the engine's. On the wire a
-// scaling or a sample period of 0 means its default (a peer that leaves the fields zeroed).
-struct TimingParams {
+// Timing of a plan's verified path (docs/contract.md, "Timing"): on or off, and the options of
+// c2g/params/timing_params.hpp. On the wire a scaling or a sample period of 0 means its default (a peer that leaves
+// the fields zeroed).
+struct TimingParams : TimingOptions {
   bool enabled = false;
-  double velocity_scaling = 1;      // (0, 1] of each joint's max_velocity
-  double acceleration_scaling = 1;  // (0, 1] of each joint's max_acceleration
-  double sample_period = 0.01;      // seconds
-  double path_tolerance = 0.01;     // radians a corner's blend may pass from the corner (0: stop at corners)
 };
 
 // The timed trajectory: one row per sample time t (seconds; radians, rad/s, rad/s^2).
