@@ -15,10 +15,11 @@ constexpr double kMargin = 2e-4;
 constexpr double kArcStep = 0.01;
 
 // One grid point: the path's derivatives there (of the piece that starts at s), and whether the speed must be 0.
+// The derivatives point into the grid's one array (dof numbers each): no allocation per point.
 struct Point {
   double s;
-  Config d1, d2;      // q'(s), q''(s) of the piece that starts here
-  Config end1, end2;  // the same of the piece that ends here: q'' jumps where an arc meets a straight piece
+  const double *d1, *d2;      // q'(s), q''(s) of the piece that starts here
+  const double *end1, *end2;  // the same of the piece that ends here: q'' jumps where an arc meets a straight piece
   bool stop;
 };
 
@@ -82,33 +83,27 @@ class Limits {
   // Largest x = sdot^2 the velocity limits allow at p.
   double velocity_cap(const Point& p) const {
     double x = kInf;
-    for (int j = 0; j < p.d1.size(); ++j) {
+    for (std::size_t j = 0; j < v_.size(); ++j) {
       const double d = std::abs(p.d1[j]);
-      if (d > 1e-12) x = std::min(x, (v_[static_cast<std::size_t>(j)] / d) * (v_[static_cast<std::size_t>(j)] / d));
+      if (d > 1e-12) x = std::min(x, (v_[j] / d) * (v_[j] / d));
     }
     return x;
   }
   // The largest path acceleration on a straight piece of direction d (the same at every speed there).
-  double line_accel(const Config& d) const {
+  double line_accel(const double* d) const {
     double u = kInf;
-    for (int j = 0; j < d.size(); ++j)
-      if (std::abs(d[j]) > 1e-12) u = std::min(u, a_[static_cast<std::size_t>(j)] / std::abs(d[j]));
+    for (std::size_t j = 0; j < a_.size(); ++j)
+      if (std::abs(d[j]) > 1e-12) u = std::min(u, a_[j] / std::abs(d[j]));
     return u;
   }
   // Joint accelerations at p within the limits: q'' sdot^2 + q' u = d2 x + d1 u.
   void add_point(const Point& p, Interval* in) const {
-    for (int j = 0; j < p.d1.size(); ++j) {
-      const double a = a_[static_cast<std::size_t>(j)];
-      in->add(p.d1[j], p.d2[j], -a, a);
-    }
+    for (std::size_t j = 0; j < a_.size(); ++j) in->add(p.d1[j], p.d2[j], -a_[j], a_[j]);
   }
   // The same at the interval's end p (with the derivatives of the piece that ends there), where the speed^2 is
   // x + 2 u ds: d1 u + d2 (x + 2 u ds).
   void add_end(const Point& p, double ds, Interval* in) const {
-    for (int j = 0; j < p.end1.size(); ++j) {
-      const double a = a_[static_cast<std::size_t>(j)];
-      in->add(p.end1[j] + 2 * ds * p.end2[j], p.end2[j], -a, a);
-    }
+    for (std::size_t j = 0; j < a_.size(); ++j) in->add(p.end1[j] + 2 * ds * p.end2[j], p.end2[j], -a_[j], a_[j]);
   }
 
  private:
@@ -116,26 +111,37 @@ class Limits {
 };
 
 // The grid: every arc in steps that turn by at most kArcStep; a straight piece is one interval (solved exactly).
-std::vector<Point> grid(const BlendedPath& path, std::vector<bool>* line) {
-  std::vector<Point> g;
+// The points' derivatives live in *store (4 dof numbers per point).
+std::vector<Point> grid(const BlendedPath& path, std::vector<bool>* line, std::vector<double>* store) {
   const std::vector<double>& stops = path.stops();
-  Config q(path.dof());
-  auto point = [&](double s) {
-    Point p{s, Config(path.dof()), Config(path.dof()), Config(path.dof()), Config(path.dof()), false};
-    path.eval(s, &q, &p.d1, &p.d2);  // at a boundary the path reads the piece that starts there
-    // Just below s the path reads the piece that ends at s (its limit at s: the pieces are smooth inside).
-    path.eval(s > 0 ? std::nextafter(s, -1.0) : s, &q, &p.end1, &p.end2);
-    for (double st : stops) p.stop = p.stop || std::abs(st - s) < 1e-12;
-    return p;
-  };
+  std::vector<double> at;  // the grid's arc lengths
   for (const auto& piece : path.pieces()) {
     const int n = piece.arc ? std::max(2, static_cast<int>(std::ceil(piece.length / (kArcStep * piece.radius)))) : 1;
     for (int k = 0; k < n; ++k) {
-      g.push_back(point(piece.s0 + piece.length * k / n));
+      at.push_back(piece.s0 + piece.length * k / n);
       line->push_back(!piece.arc);
     }
   }
-  g.push_back(point(path.length()));
+  at.push_back(path.length());
+  const auto dof = static_cast<std::size_t>(path.dof());
+  store->assign(4 * dof * at.size(), 0.0);
+  Config q(path.dof()), d1(path.dof()), d2(path.dof());
+  std::vector<Point> g;
+  g.reserve(at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const double s = at[i];
+    double* mem = store->data() + 4 * dof * i;
+    path.eval(s, &q, &d1, &d2);  // at a boundary the path reads the piece that starts there
+    std::copy(d1.data(), d1.data() + dof, mem);
+    std::copy(d2.data(), d2.data() + dof, mem + dof);
+    // Just below s the path reads the piece that ends at s (its limit at s: the pieces are smooth inside).
+    path.eval(s > 0 ? std::nextafter(s, -1.0) : s, &q, &d1, &d2);
+    std::copy(d1.data(), d1.data() + dof, mem + 2 * dof);
+    std::copy(d2.data(), d2.data() + dof, mem + 3 * dof);
+    bool stop = false;
+    for (double st : stops) stop = stop || std::abs(st - s) < 1e-12;
+    g.push_back(Point{s, mem, mem + dof, mem + 2 * dof, mem + 3 * dof, stop});
+  }
   g.front().stop = g.back().stop = true;
   return g;
 }
@@ -177,7 +183,8 @@ TimedTrajectory time_optimal(const BlendedPath& path, const JointRates& rates, d
   }
   const Limits lim(rates);
   std::vector<bool> line;
-  const std::vector<Point> g = grid(path, &line);
+  std::vector<double> store;
+  const std::vector<Point> g = grid(path, &line, &store);
   const std::size_t n = g.size();
   // Largest admissible speed^2 at each point (velocity limits; and where no acceleration is admissible at all).
   std::vector<double> cap(n);
