@@ -1,5 +1,5 @@
 // Timing of paths (issue 21): a straight one-joint move takes the analytic trapezoidal or triangular time; random
-// blended paths are within 1% of an independent numeric reference (explicit integration of the phase plane on a
+// blended paths (150) are within 1% of an independent numeric reference (explicit integration of the phase plane on a
 // grid ten times finer, Bobrow-style) and never slower than stopping at every waypoint; every sample, and the finite
 // differences of the samples, respect the limits; the ends are the path's ends, at rest; the timed curve of a
 // verified plan is collision-free by the independent reference check; a robot without limits is refused by joint.
@@ -21,6 +21,9 @@ namespace {
 
 // The fastest traversal by explicit integration: the speed limit curve, a backward pass braking as hard as allowed
 // from the end and from each stop, a forward pass accelerating as hard as allowed, limits taken at the grid points.
+// Where the limits force braking in the forward pass (the largest admissible u is negative, near the speed limit
+// curve of an arc) it brakes, and where they force accelerating in the backward pass it does: an earlier version
+// held the speed there instead, which breaks the limits and made the reference up to 2.2% too fast.
 double reference_duration(const BlendedPath& path, const JointRates& rates, int n) {
   const double h = path.length() / n;
   std::vector<double> cap(static_cast<std::size_t>(n) + 1), xb(cap.size()), xf(cap.size());
@@ -63,7 +66,7 @@ double reference_duration(const BlendedPath& path, const JointRates& rates, int 
     double lo, hi;
     range(i * h, xb[static_cast<std::size_t>(i)], &lo, &hi);
     xb[static_cast<std::size_t>(i) - 1] =
-        std::min(cap[static_cast<std::size_t>(i) - 1], xb[static_cast<std::size_t>(i)] - 2 * h * std::min(lo, 0.0));
+        std::min(cap[static_cast<std::size_t>(i) - 1], std::max(0.0, xb[static_cast<std::size_t>(i)] - 2 * h * lo));
   }
   double t = 0;
   xf[0] = 0;
@@ -71,7 +74,7 @@ double reference_duration(const BlendedPath& path, const JointRates& rates, int 
     double lo, hi;
     range(i * h, xf[static_cast<std::size_t>(i)], &lo, &hi);
     xf[static_cast<std::size_t>(i) + 1] =
-        std::min(xb[static_cast<std::size_t>(i) + 1], xf[static_cast<std::size_t>(i)] + 2 * h * std::max(hi, 0.0));
+        std::min(xb[static_cast<std::size_t>(i) + 1], std::max(0.0, xf[static_cast<std::size_t>(i)] + 2 * h * hi));
     t += 2 * h / (std::sqrt(xf[static_cast<std::size_t>(i)]) + std::sqrt(xf[static_cast<std::size_t>(i) + 1]) + 1e-300);
   }
   return t;
@@ -133,7 +136,7 @@ TEST(Timing, OnePointTakesNoTime) {
 TEST(Timing, RandomPathsAreNearTheReferenceAndNeverSlowerThanStopping) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> uni(-1, 1);
-  for (int k = 0; k < 24; ++k) {
+  for (int k = 0; k < 150; ++k) {
     const int dof = 2 + k % 2, points = 2 + k % 5;
     Path p;
     for (int i = 0; i < points; ++i) {
