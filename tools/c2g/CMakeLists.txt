@@ -1,6 +1,6 @@
 file(GLOB C2G_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT C2G_BUILD_SERVICE)
-  list(FILTER C2G_TOOL_SOURCES EXCLUDE REGEX "cmd_(serve|load|status|bench_service)\\.cpp$")
+  list(FILTER C2G_TOOL_SOURCES EXCLUDE REGEX "(cmd_(serve|load|status|bench_service)|echo_floor)\\.cpp$")
 endif()
 add_executable(c2g ${C2G_TOOL_SOURCES})
 target_compile_options(c2g PRIVATE ${C2G_WARNINGS})

@@ -1,6 +1,8 @@
 // c2g bench-service: the DDS service against the in-process planner on the same queries. Starts `c2g serve` as a
 // child process on a loopback domain, then measures warm round trips with 1, 4 and 16 concurrent clients, cold
-// workspace loads by image size, and requests of 1, 10 and 100 goals; results.csv, summary.md and PNGs in --out.
+// workspace loads by image size, and requests of 1, 10 and 100 goals; then, with the server stopped, a bare echo
+// service on the same topics, QoS, partitions and transport (echo_floor.hpp) with the same client counts and request
+// and reply sizes: the DDS floor of the same run. results.csv, summary.md and PNGs in --out.
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +29,7 @@
 #include "c2g/server/server_process.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
+#include "echo_floor.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -48,6 +51,7 @@ struct Row {
   int rep;
   std::string status;
   double time_ms, server_ms;  // server_ms: the server's own handling (service rows)
+  int waypoints = 0;          // warm service rows: the reply's trajectory length
 };
 
 std::vector<int> parse_ints(const std::string& text, const char* option) {
@@ -157,22 +161,38 @@ class Bench {
       co_.dds.security_dir = (fs::absolute(a_.security) / "client").string();
     }
     std::cerr << "bench-service: server on loopback DDS domain " << domain << ", planner " << planner_ << "\n";
-    server::ServerProcess server(args, a_.out + "/server.log");  // SIGTERM when this returns
-    std::string error;
-    if (!server.start(&error)) throw InputError(error);
     co_.dds.domain = domain;
     co_.request_timeout_s = 300;
-    Client client(co_);
-    if (!client.connect(60.0)) throw InputError("no server answered: " + client.last_error());
-    const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
-    if (ws.status != WireStatus::STATUS_OK) throw InputError("workspace upload failed: " + ws.message);
-    ws_id_ = ws.workspace_id;
-    scene_ = local_scene(main_);
+    {
+      server::ServerProcess server(args, a_.out + "/server.log");  // SIGTERM at the end of this scope
+      std::string error;
+      if (!server.start(&error)) throw InputError(error);
+      Client client(co_);
+      if (!client.connect(60.0)) throw InputError("no server answered: " + client.last_error());
+      const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
+      if (ws.status != WireStatus::STATUS_OK) throw InputError("workspace upload failed: " + ws.message);
+      ws_id_ = ws.workspace_id;
+      scene_ = local_scene(main_);
 
-    for (int c : parse_ints(a_.clients, "--clients")) warm(client, c);
-    for (int side : parse_ints(a_.sizes, "--sizes")) cold(client, side);
-    for (int g : parse_ints(a_.goals, "--goals")) multi_goal(client, g);
-    if (!server.alive()) std::cerr << "bench-service: the server exited early; see " << a_.out << "/server.log\n";
+      for (int c : parse_ints(a_.clients, "--clients")) warm(client, c);
+      for (int side : parse_ints(a_.sizes, "--sizes")) cold(client, side);
+      for (int g : parse_ints(a_.goals, "--goals")) multi_goal(client, g);
+      if (!server.alive()) std::cerr << "bench-service: the server exited early; see " << a_.out << "/server.log\n";
+    }
+    // The DDS floor: the echo server alone on the domain, with the warm runs' reply size.
+    std::vector<std::string> echo_args{fs::read_symlink("/proc/self/exe").string(),
+                                       "echo-serve",
+                                       "--domain",
+                                       std::to_string(domain),
+                                       "--waypoints",
+                                       std::to_string(reply_waypoints())};
+    if (!a_.security.empty()) echo_args.insert(echo_args.end(), {"--security", args[args.size() - 1]});
+    {
+      server::ServerProcess echo(echo_args, a_.out + "/echo.log");
+      std::string error;
+      if (!echo.start(&error)) throw InputError(error);
+      for (int c : parse_ints(a_.clients, "--clients")) echo_floor(c);
+    }
     write_csv();
     std::cout << summary(domain);
     return 0;
@@ -243,6 +263,7 @@ class Bench {
           Timer t;
           const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
           per[c].push_back({"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms});
+          if (!r.results.empty()) per[c].back().waypoints = static_cast<int>(r.results[0].trajectory.size());
           ++done;
         }
         finished_ms[c] = wall.ms();
@@ -255,6 +276,71 @@ class Bench {
     }
     for (auto& t : threads) t.join();
     throughput_[{"service", setting}] =
+        1000.0 * static_cast<double>(qs.size()) / *std::max_element(finished_ms.begin(), finished_ms.end());
+    bar.finish();
+    for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
+  }
+
+  // The warm service replies' median trajectory length: the echo replies' size.
+  int reply_waypoints() const {
+    std::vector<double> w;
+    for (const auto& r : rows_)
+      if (r.section == "warm" && r.path == "service" && r.waypoints > 0) w.push_back(r.waypoints);
+    return w.empty() ? 2 : static_cast<int>(std::lround(median(w)));
+  }
+
+  // The echo service with `clients` concurrent clients (each its own participant), the warm runs' request shape
+  // (one start, one goal, the planner's name) and query count: rows "echo" with path "echo".
+  void echo_floor(int clients) {
+    const auto qs = make_queries(*scene_.scene, a_.queries, 1, rng_);
+    const std::string setting = std::to_string(clients) + (clients == 1 ? " client" : " clients");
+    Progress bar("echo floor, " + setting, qs.size());
+    std::vector<std::unique_ptr<EchoClient>> cl;
+    for (int c = 0; c < clients; ++c) {
+      cl.push_back(std::make_unique<EchoClient>(co_.dds));
+      if (!cl.back()->connect(60.0)) throw InputError("echo client: " + cl.back()->error());
+    }
+    auto request = [&](const Query& q) {
+      msg::Request r;
+      r.kind(msg::RequestKind::KIND_PLAN);
+      r.workspace_id(ws_id_);
+      r.start().v(to_vec(q.start));
+      msg::Vector g;
+      g.v(to_vec(q.goals[0]));
+      r.goals().push_back(g);
+      r.planner(planner_);
+      r.smooth(true);
+      r.seed(1);
+      return r;
+    };
+    for (auto& c : cl)
+      if (!c->call(request(qs[0]), 60.0)) throw InputError("echo warm-up: " + c->error());
+    std::vector<std::vector<Row>> per(cl.size());
+    std::vector<double> finished_ms(cl.size(), 0);
+    std::atomic<std::size_t> done{0};
+    std::promise<void> go;
+    std::shared_future<void> started = go.get_future().share();
+    Timer wall;
+    std::vector<std::thread> threads;
+    for (std::size_t c = 0; c < cl.size(); ++c)
+      threads.emplace_back([&, c] {
+        started.wait();
+        for (std::size_t i = c; i < qs.size(); i += cl.size()) {
+          Timer t;
+          const bool ok = cl[c]->call(request(qs[i]), 30.0);
+          per[c].push_back({"echo", setting, "echo", static_cast<int>(i), ok ? "ok" : "timeout", t.ms(), 0});
+          ++done;
+        }
+        finished_ms[c] = wall.ms();
+      });
+    wall.reset();
+    go.set_value();
+    while (done < qs.size()) {
+      bar.update(done);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    for (auto& t : threads) t.join();
+    throughput_[{"echo", setting}] =
         1000.0 * static_cast<double>(qs.size()) / *std::max_element(finished_ms.begin(), finished_ms.end());
     bar.finish();
     for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
@@ -409,6 +495,23 @@ class Bench {
       goals_svc.x.push_back(g);
       goals_svc.y.push_back(b);
     }
+    md << "\n## The DDS floor: a bare echo service\n\nThe same client counts and query count against `c2g echo-serve` "
+          "(echo_floor.hpp): the service's topics, types, QoS, partitions and transport, a reply of "
+       << reply_waypoints()
+       << " waypoints (the warm replies' median) at once, no c2g logic; run after the server stopped, in the same "
+          "run. Targets (issue 22): one client's service round trip <= echo + in-process plan + 0.05 ms; 16 clients' "
+          "service throughput >= 70% of the echo's.\n\n| clients | echo median ms | service median ms | in-process "
+          "median ms | service - echo - in-process ms | echo q/s | service q/s | service / echo throughput "
+          "|\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto& s : settings("echo")) {
+      int ok = 0, n = 0;
+      const double e = median(times("echo", s, "echo", true, &ok, &n)), v = median(times("warm", s, "service"));
+      const double in = median(times("warm", s, "in-process"));
+      md << "| " << s << " | " << num(e) << (ok < n ? " (" + std::to_string(n - ok) + " timed out)" : "") << " | "
+         << num(v) << " | " << num(in) << " | " << num(v - e - in) << " | " << num(throughput_.at({"echo", s}), 4)
+         << " | " << num(throughput_.at({"service", s}), 4) << " | "
+         << num(100.0 * throughput_.at({"service", s}) / throughput_.at({"echo", s}), 3) << "% |\n";
+    }
     md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
     write_histogram(a_.out + "/warm_latency_histogram.png",
                     robot_->kind() + " " + planner_ + ": warm round trip (ms), share of queries", hist, 30, true);
@@ -437,6 +540,16 @@ class Bench {
 }  // namespace
 
 void register_bench_service(CLI::App& app, Registry& reg) {
+  // The echo server of the DDS floor (echo_floor.hpp), started by bench-service as its child; not for users.
+  auto* echo = app.add_subcommand("echo-serve", "bench-service's bare echo server (the DDS floor)");
+  echo->group("");
+  auto eo = std::make_shared<dds::ParticipantOptions>();
+  auto waypoints = std::make_shared<int>(10);
+  echo->add_option("--domain", eo->domain, "DDS domain")->required();
+  echo->add_option("--waypoints", *waypoints, "waypoints of each reply's trajectory")->capture_default_str();
+  echo->add_option("--security", eo->security_dir, "DDS Security identity folder");
+  reg.push_back({echo, [eo, waypoints] { return run_echo_server(*eo, *waypoints); }});
+
   auto* cmd = app.add_subcommand("bench-service", "benchmark the DDS service against the in-process planner");
   auto a = std::make_shared<Args>();
   cmd->add_option("--robot", a->robot, "robot description (its directory is the server's --robots-dir)")->required();
