@@ -170,7 +170,7 @@ TEST(ServiceCliPaths, SendPathLoadsTheServersOwnFile) {
 }
 
 // `c2g bench-service --quick` starts its own server and writes one row per request; every request is answered ok
-// (astar on feasible queries), in both paths and all three sections.
+// (astar on feasible queries), in both paths and all three sections, and by the echo service of the DDS floor.
 TEST(ServiceBench, QuickRunWritesEveryRequestAndItsSummary) {
   const std::string dir = "/tmp/c2g-bench-service-test-" + std::to_string(::getpid());
   std::string out;
@@ -202,9 +202,11 @@ TEST(ServiceBench, QuickRunWritesEveryRequestAndItsSummary) {
   EXPECT_EQ(rows["cold/in-process"], 4);
   EXPECT_EQ(rows["goals/service"], 4);
   EXPECT_EQ(rows["goals/in-process"], 4);
+  EXPECT_EQ(rows["echo/echo"], 40);  // the DDS floor: the same 20 queries for 1 and 4 clients, every one answered
   std::ifstream md(dir + "/summary.md");
   const std::string summary((std::istreambuf_iterator<char>(md)), {});
-  for (const char* part : {"## Warm queries", "| 4 clients | service |", "## Cold workspaces by size", "| 10 goals |"})
+  for (const char* part : {"## Warm queries", "| 4 clients | service |", "## Cold workspaces by size", "| 10 goals |",
+                           "## The DDS floor", "waypoints (the warm replies' median)"})
     EXPECT_NE(summary.find(part), std::string::npos) << part;
   for (const char* png : {"warm_latency_histogram.png", "cold_by_size.png", "goals_per_request.png"})
     EXPECT_TRUE(std::ifstream(dir + "/" + png).good()) << png;
