@@ -1,5 +1,6 @@
 #include "request_mapping.hpp"
 
+#include "c2g/planning/planner.hpp"
 #include "c2g/protocol/wire.hpp"
 #include "c2g/server/engine_protocol.hpp"
 
@@ -93,6 +94,20 @@ void handle(PlanningService& service, msg::Request& req, msg::Reply* rep) {
   }
   rep->status(msg::Status::STATUS_BAD_REQUEST);
   rep->message("unknown request kind");
+}
+
+void fill_status(const PlanningService& service, ServerStatus* st) {
+  const CacheStats cs = service.cache_stats();
+  st->cache_hits = cs.hits;
+  st->cache_misses = cs.misses;
+  st->cache_evictions = cs.evictions;
+  st->cache_bytes = cs.bytes;
+  st->cache_capacity_bytes = cs.capacity;
+  for (const auto& e : cs.entries) st->cache.push_back({e.id, e.robot, e.description, e.bytes, e.hits});
+  st->robots = service.robot_names();
+  st->planners = planner_names();
+  st->default_timeout_s = service.options().default_timeout_s;
+  st->max_timeout_s = service.options().max_timeout_s;
 }
 
 }  // namespace c2g::server

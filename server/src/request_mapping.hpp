@@ -16,6 +16,8 @@ GoalsQuery query_of(const msg::Request& req);
 msg::Reply reply_to(const msg::Request& req, const std::string& server_id);
 // The plan outcome's status, message and results in `rep`.
 void fill_plan(const PlanOutcome& o, msg::Reply* rep);
+// What the service says of itself in the server's status: its cache, robots, planners and time budgets.
+void fill_status(const PlanningService& service, ServerStatus* st);
 // Runs a load, C-map or drop request (a plan too, all goals at once) on `service`; the outcome goes into `rep`.
 // The request's upload bytes are moved out.
 void handle(PlanningService& service, msg::Request& req, msg::Reply* rep);

@@ -22,7 +22,6 @@
 #include <mutex>
 #include <thread>
 
-#include "c2g/planning/planner.hpp"
 #include "c2g/protocol/dds.hpp"
 #include "c2g/protocol/wire.hpp"
 #include "c2g/server/engine_protocol.hpp"
@@ -224,17 +223,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
     st.replies_error = n_error;
     st.duplicates = n_duplicates;
     st.foreign = n_foreign;
-    const CacheStats cs = service.cache_stats();
-    st.cache_hits = cs.hits;
-    st.cache_misses = cs.misses;
-    st.cache_evictions = cs.evictions;
-    st.cache_bytes = cs.bytes;
-    st.cache_capacity_bytes = cs.capacity;
-    for (const auto& e : cs.entries) st.cache.push_back({e.id, e.robot, e.description, e.bytes, e.hits});
-    st.robots = service.robot_names();
-    st.planners = planner_names();
-    st.default_timeout_s = service.options().default_timeout_s;
-    st.max_timeout_s = service.options().max_timeout_s;
+    fill_status(service, &st);
     return wire::to_wire(st);
   }
 
