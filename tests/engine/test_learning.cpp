@@ -14,6 +14,7 @@
 #include "c2g/learning/dataset.hpp"
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "c2g/planning/planner.hpp"
 #include "c2g/robot/arm_family.hpp"
 #include "c2g/robot/robot_files.hpp"
 #include "c2g/training/hof_training.hpp"
@@ -308,6 +309,35 @@ TEST(ShippedModels, LoadAndPlanWhenPresent) {
     EXPECT_GE(q.raw_ok, 7) << name;
     EXPECT_GE(q.unrepaired, 7) << name;
   }
+}
+
+// The goal functions of a learned context: a goal asked again gets the same function, a goal in use stays while
+// thousands of others come and go, the oldest unused ones leave, and the bytes held stay within the bound.
+TEST(ShippedModels, TheGoalCacheKeepsRecentGoalsWithinItsBound) {
+  auto model = shipped_model("planar2");
+  if (!model) return;
+  auto scene = test::random_scene("planar2", 78);
+  const LearnedContext learned(scene, model);
+  auto goal = [](int i) {
+    Config g(2);
+    g << -3.0 + 6.0 * (i % 97) / 97.0, -3.0 + 6.0 * (i / 97) / 97.0;
+    return g;
+  };
+  const auto kept = learned.function(goal(0)), early = learned.function(goal(1));
+  EXPECT_EQ(learned.function(goal(0)), kept);
+  const std::size_t encoding = learned.encoding(Termination())->memory_bytes();
+  std::size_t most = 0;
+  for (int i = 2; i < 4000; ++i) {
+    learned.function(goal(i));
+    if (i % 100 == 0) {
+      EXPECT_EQ(learned.function(goal(0)), kept) << "a goal in use left the cache at " << i;
+    }
+    most = std::max(most, learned.memory_bytes());
+  }
+  EXPECT_EQ(learned.function(goal(0)), kept);
+  EXPECT_NE(learned.function(goal(1)), early) << "the oldest unused goal is still cached after 4000 others";
+  EXPECT_LE(most, encoding + LearnedContext::kGoalBytes);
+  EXPECT_GT(most, encoding + LearnedContext::kGoalBytes / 2) << "the cache keeps far fewer goals than its bound";
 }
 
 // Quality guard for the shipped models and the descent's step rule: on workspaces that training never saw, plain

@@ -24,17 +24,35 @@ std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding(const Terminat
   return encoding_locked(stop);
 }
 
-long LearnedContext::find_locked(const Config& goal) const {
-  for (std::size_t i = 0; i < functions_.size(); ++i)
-    if (functions_[i].first.size() == goal.size() && functions_[i].first == goal) return static_cast<long>(i);
-  return -1;
+namespace {
+std::string key_of(const Config& goal) {
+  return std::string(reinterpret_cast<const char*>(goal.data()),
+                     sizeof(double) * static_cast<std::size_t>(goal.size()));
+}
+}  // namespace
+
+std::shared_ptr<const C2GFunction> LearnedContext::find_locked(const Config& goal) const {
+  const auto it = index_.find(key_of(goal));
+  if (it == index_.end()) return nullptr;
+  functions_.splice(functions_.begin(), functions_, it->second);
+  return it->second->fn;
+}
+
+void LearnedContext::insert_locked(const Config& goal, std::shared_ptr<const C2GFunction> fn) const {
+  std::string key = key_of(goal);
+  if (index_.count(key)) return;
+  const std::size_t bytes = fn->own_bytes();
+  functions_.push_front({key, std::move(fn), bytes});
+  index_.emplace(std::move(key), functions_.begin());
+  function_bytes_ += bytes;
 }
 
 void LearnedContext::trim_locked(std::size_t at_least) const {
-  std::size_t bytes = 0, keep = 0;
-  while (keep < functions_.size() && (keep < at_least || bytes + functions_[keep].second->own_bytes() <= kGoalBytes))
-    bytes += functions_[keep++].second->own_bytes();
-  functions_.resize(keep);
+  while (functions_.size() > at_least && function_bytes_ > kGoalBytes) {
+    function_bytes_ -= functions_.back().bytes;
+    index_.erase(functions_.back().key);
+    functions_.pop_back();
+  }
 }
 
 std::shared_ptr<const C2GFunction> LearnedContext::function(const Config& goal) const {
@@ -45,14 +63,9 @@ std::shared_ptr<const C2GFunction> LearnedContext::function(const Config& goal, 
   std::lock_guard<std::mutex> lock(mu_);
   const auto enc = encoding_locked(stop);
   if (!enc) return nullptr;
-  if (const long i = find_locked(goal); i >= 0) {
-    auto hit = functions_[static_cast<std::size_t>(i)];
-    functions_.erase(functions_.begin() + i);
-    functions_.insert(functions_.begin(), hit);
-    return hit.second;
-  }
+  if (auto hit = find_locked(goal)) return hit;
   auto fn = model_->function(*enc, goal);
-  functions_.insert(functions_.begin(), {goal, fn});
+  insert_locked(goal, fn);
   trim_locked(kMinGoals);
   return fn;
 }
@@ -64,17 +77,15 @@ void LearnedContext::prefetch(const std::vector<Config>& goals, const Terminatio
   if (!enc) return;
   std::vector<Config> missing;
   for (const auto& g : goals)
-    if (find_locked(g) < 0) missing.push_back(g);
+    if (!find_locked(g)) missing.push_back(g);
   const auto fns = model_->functions(*enc, missing);
-  for (std::size_t k = 0; k < fns.size(); ++k) functions_.insert(functions_.begin(), {missing[k], fns[k]});
+  for (std::size_t k = 0; k < fns.size(); ++k) insert_locked(missing[k], fns[k]);
   trim_locked(std::max(kMinGoals, goals.size()));
 }
 
 std::size_t LearnedContext::memory_bytes() const {
   std::lock_guard<std::mutex> lock(mu_);
-  std::size_t bytes = encoding_ ? encoding_->memory_bytes() : 0;
-  for (const auto& f : functions_) bytes += f.second->own_bytes();
-  return bytes;
+  return (encoding_ ? encoding_->memory_bytes() : 0) + function_bytes_;
 }
 
 }  // namespace c2g

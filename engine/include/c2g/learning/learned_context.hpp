@@ -4,8 +4,11 @@
 // the scene (the service's workspace entry, the tool, the Python Scene), and is handed to PlanningScene::plan(); the
 // scene itself stays a view of the workspace. Thread-safe: every method may be called from several threads at once.
 #include <cstddef>
+#include <list>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -43,8 +46,18 @@ class LearnedContext {
   std::size_t memory_bytes() const;
 
  private:
+  // A cached goal function: the goal's bytes (its key), the function and its size.
+  struct Entry {
+    std::string key;
+    std::shared_ptr<const C2GFunction> fn;
+    std::size_t bytes;
+  };
+  using Lru = std::list<Entry>;
+
   std::shared_ptr<const WorkspaceEncoding> encoding_locked(const Termination& stop) const;
-  long find_locked(const Config& goal) const;
+  // The cached function of `goal`, made the most recent; nullptr when none.
+  std::shared_ptr<const C2GFunction> find_locked(const Config& goal) const;
+  void insert_locked(const Config& goal, std::shared_ptr<const C2GFunction> fn) const;
   // Drops the oldest goals beyond the byte bound, keeping at least `at_least`.
   void trim_locked(std::size_t at_least) const;
 
@@ -52,7 +65,10 @@ class LearnedContext {
   const std::shared_ptr<const LearnedModel> model_;
   mutable std::mutex mu_;
   mutable std::shared_ptr<const WorkspaceEncoding> encoding_;
-  mutable std::vector<std::pair<Config, std::shared_ptr<const C2GFunction>>> functions_;  // most recent first
+  // The goal functions, most recent first, found by key in constant time (a server sees thousands of goals).
+  mutable Lru functions_;
+  mutable std::unordered_map<std::string, Lru::iterator> index_;
+  mutable std::size_t function_bytes_ = 0;
 };
 
 }  // namespace c2g
