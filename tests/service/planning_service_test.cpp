@@ -377,6 +377,36 @@ TEST(Protocol, EveryFieldTravelsAndCountsWhereItsKindReadsIt) {
   }
 }
 
+// The routing key is docs/service.md's recipe: the golden keys were computed from that text alone, with Python's
+// hashlib (SHA-256 over the tag, str(robot), str(kind), the 15 source numbers in list order, has_base and base as
+// little-endian doubles, str(data), str(path)). A field list in another order, or a row added without a new tag,
+// fails here.
+TEST(Protocol, WorkspaceIdsAreTheDocumentedHash) {
+  WorkspaceUpload image;
+  image.robot = "planar2";
+  image.kind = "image";
+  image.name = "a.png";
+  image.data = {1, 2, 3};
+  image.mpp = 0.01;
+  image.threshold = 100;
+  EXPECT_EQ(upload_key(image), "up-7d62f1eb8e53bd134a906f3353c90d71");
+  WorkspaceUpload depth;
+  depth.robot = "arm3";
+  depth.kind = "depth";
+  depth.data = {9, 8};
+  depth.mpp = 0.5;  // not read by a depth image
+  depth.fx = 200;
+  depth.fy = 210;
+  depth.cx = 100;
+  depth.cy = 90;
+  depth.cam_pos = {0.5, 0.5, 1.0};
+  depth.depth_resolution = 0;  // the default, 0.02
+  depth.max_range = 2;
+  depth.has_base = true;
+  depth.base = {0.1, 0.2, 0};
+  EXPECT_EQ(upload_key(depth), "up-0c10fe1d1a18bfeedc2b61df327c6500");
+}
+
 TEST(Protocol, KindGuessAgreesWithTheEngine) {
   for (const char* name : {"a.bt", "b.OT", "c.depth.png", "d_depth.PNG", "e.png", "f.pgm", "", "g.bt.png"})
     EXPECT_EQ(resolve_workspace_kind("", name), guess_workspace_kind(name)) << name;

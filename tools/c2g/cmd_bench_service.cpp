@@ -151,13 +151,15 @@ class Bench {
                                   "warn"};
     if (model_) args.insert(args.end(), {"--models-dir", fs::absolute(a_.model).parent_path().string()});
     if (a_.workers > 0) args.insert(args.end(), {"--workers", std::to_string(a_.workers)});
+    std::string server_identity;  // the server's (and the echo server's) DDS Security identity folder
     if (!a_.security.empty()) {
       for (const char* name : {"server", "client"}) {
         if (!fs::is_directory(fs::path(a_.security) / name))
           throw InputError("--security " + a_.security + ": no identity folder '" + name +
                            "' (make it with scripts/make_security.sh " + a_.security + " server:server client:client)");
       }
-      args.insert(args.end(), {"--security", (fs::absolute(a_.security) / "server").string()});
+      server_identity = (fs::absolute(a_.security) / "server").string();
+      args.insert(args.end(), {"--security", server_identity});
       co_.dds.security_dir = (fs::absolute(a_.security) / "client").string();
     }
     std::cerr << "bench-service: server on loopback DDS domain " << domain << ", planner " << planner_ << "\n";
@@ -186,7 +188,7 @@ class Bench {
                                        std::to_string(domain),
                                        "--waypoints",
                                        std::to_string(reply_waypoints())};
-    if (!a_.security.empty()) echo_args.insert(echo_args.end(), {"--security", args[args.size() - 1]});
+    if (!server_identity.empty()) echo_args.insert(echo_args.end(), {"--security", server_identity});
     {
       server::ServerProcess echo(echo_args, a_.out + "/echo.log");
       std::string error;
@@ -250,35 +252,14 @@ class Bench {
       cl.push_back(own.back().get());
     }
     for (auto* c : cl) c->plan(ws_id_, to_vec(qs[0].start), {to_vec(qs[0].goals[0])}, params());  // warm-up
-    std::vector<std::vector<Row>> per(cl.size());
-    std::vector<double> finished_ms(cl.size(), 0);  // when each client's last reply came, from the start
-    std::atomic<std::size_t> done{0};
-    std::promise<void> go;
-    std::shared_future<void> started = go.get_future().share();
-    std::vector<std::thread> threads;
-    for (std::size_t c = 0; c < cl.size(); ++c)
-      threads.emplace_back([&, c] {
-        started.wait();
-        for (std::size_t i = c; i < qs.size(); i += cl.size()) {
-          Timer t;
-          const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
-          per[c].push_back({"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms});
-          if (!r.results.empty()) per[c].back().waypoints = static_cast<int>(r.results[0].trajectory.size());
-          ++done;
-        }
-        finished_ms[c] = wall.ms();
-      });
-    wall.reset();
-    go.set_value();
-    while (done < qs.size()) {
-      bar.update(qs.size() + done);
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    for (auto& t : threads) t.join();
-    throughput_[{"service", setting}] =
-        1000.0 * static_cast<double>(qs.size()) / *std::max_element(finished_ms.begin(), finished_ms.end());
-    bar.finish();
-    for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
+    const double qps = concurrently(cl.size(), qs.size(), bar, qs.size(), [&](std::size_t c, std::size_t i) {
+      Timer t;
+      const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
+      Row row{"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms};
+      if (!r.results.empty()) row.waypoints = static_cast<int>(r.results[0].trajectory.size());
+      return row;
+    });
+    throughput_[{"service", setting}] = qps;
   }
 
   // The warm service replies' median trajectory length: the echo replies' size.
@@ -315,35 +296,44 @@ class Bench {
     };
     for (auto& c : cl)
       if (!c->call(request(qs[0]), 60.0)) throw InputError("echo warm-up: " + c->error());
-    std::vector<std::vector<Row>> per(cl.size());
-    std::vector<double> finished_ms(cl.size(), 0);
+    throughput_[{"echo", setting}] = concurrently(cl.size(), qs.size(), bar, 0, [&](std::size_t c, std::size_t i) {
+      Timer t;
+      const bool ok = cl[c]->call(request(qs[i]), 30.0);
+      return Row{"echo", setting, "echo", static_cast<int>(i), ok ? "ok" : "timeout", t.ms(), 0};
+    });
+  }
+
+  // Runs queries 0 .. n-1 on `clients` threads (client c takes queries c, c + clients, ...), all starting together;
+  // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput
+  // (queries per second until the last client's last reply).
+  template <class Call>
+  double concurrently(std::size_t clients, std::size_t n, Progress& bar, std::size_t shown, Call call) {
+    std::vector<std::vector<Row>> per(clients);
+    std::vector<double> finished_ms(clients, 0);  // when each client's last reply came, from the start
     std::atomic<std::size_t> done{0};
     std::promise<void> go;
     std::shared_future<void> started = go.get_future().share();
     Timer wall;
     std::vector<std::thread> threads;
-    for (std::size_t c = 0; c < cl.size(); ++c)
+    for (std::size_t c = 0; c < clients; ++c)
       threads.emplace_back([&, c] {
         started.wait();
-        for (std::size_t i = c; i < qs.size(); i += cl.size()) {
-          Timer t;
-          const bool ok = cl[c]->call(request(qs[i]), 30.0);
-          per[c].push_back({"echo", setting, "echo", static_cast<int>(i), ok ? "ok" : "timeout", t.ms(), 0});
+        for (std::size_t i = c; i < n; i += clients) {
+          per[c].push_back(call(c, i));
           ++done;
         }
         finished_ms[c] = wall.ms();
       });
     wall.reset();
     go.set_value();
-    while (done < qs.size()) {
-      bar.update(done);
+    while (done < n) {
+      bar.update(shown + done);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     for (auto& t : threads) t.join();
-    throughput_[{"echo", setting}] =
-        1000.0 * static_cast<double>(qs.size()) / *std::max_element(finished_ms.begin(), finished_ms.end());
     bar.finish();
     for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
+    return 1000.0 * static_cast<double>(n) / *std::max_element(finished_ms.begin(), finished_ms.end());
   }
 
   // Cold: a new workspace of `side` pixels, loaded and planned once. One untimed load of the size first, so that the

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <thread>
 
 #include "c2g/protocol/dds.hpp"
 
@@ -23,6 +24,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 namespace {
 
+constexpr const char* kEchoServerId = "echo";
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
@@ -47,7 +49,10 @@ int run_echo_server(const dds::ParticipantOptions& opt, int waypoints) {
     return 1;
   }
   const dds::Topics topics = dds::create_topics(p);
-  auto* sub = topics.ok() ? p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT) : nullptr;
+  // Requests come in the server's own partition, as a c2g client routes them to the server it picked.
+  fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+  sq.partition().push_back(dds::server_partition(kEchoServerId).c_str());
+  auto* sub = topics.ok() ? p->create_subscriber(sq) : nullptr;
   auto* reader = sub ? sub->create_datareader(topics.request, dds::rpc_reader_qos()) : nullptr;
   if (reader == nullptr) {
     std::cerr << "echo-serve: cannot create the request reader\n";
@@ -66,8 +71,9 @@ int run_echo_server(const dds::ParticipantOptions& opt, int waypoints) {
     if (!wait_data(ws, std::chrono::steady_clock::now() + std::chrono::milliseconds(200))) continue;
     while (reader->take_next_sample(&req, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const bool known = writers.count(req.client_id()) > 0;
       fdds::DataWriter*& w = writers[req.client_id()];
-      if (w == nullptr) {
+      if (!known) {  // once per client (a failed writer stays null: that client gets no replies)
         fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
         pq.partition().push_back(dds::client_partition(req.client_id()).c_str());
         auto* pub = p->create_publisher(pq);
@@ -84,7 +90,7 @@ int run_echo_server(const dds::ParticipantOptions& opt, int waypoints) {
       msg::Reply r;
       r.client_id(req.client_id());
       r.request_id(req.request_id());
-      r.server_id("echo");
+      r.server_id(kEchoServerId);
       r.kind(req.kind());
       r.status(msg::Status::STATUS_OK);
       msg::PlanResult g;
@@ -127,7 +133,9 @@ EchoClient::EchoClient(const dds::ParticipantOptions& opt) : impl_(new Impl) {
     error_ = "cannot create the topics";
     return;
   }
-  auto* pub = impl_->p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
+  pq.partition().push_back(dds::server_partition(kEchoServerId).c_str());
+  auto* pub = impl_->p->create_publisher(pq);
   impl_->writer = pub ? pub->create_datawriter(topics.request, dds::rpc_writer_qos()) : nullptr;
   fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
   sq.partition().push_back(dds::client_partition(impl_->client_id).c_str());
@@ -135,6 +143,8 @@ EchoClient::EchoClient(const dds::ParticipantOptions& opt) : impl_(new Impl) {
   impl_->reader = sub ? sub->create_datareader(topics.reply, dds::rpc_reader_qos()) : nullptr;
   if (!impl_->writer || !impl_->reader) {
     error_ = "cannot create the request writer or the reply reader";
+    impl_->writer = nullptr;  // connect() and call() then fail with this message
+    impl_->reader = nullptr;
     return;
   }
   impl_->reader->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
@@ -146,7 +156,7 @@ EchoClient::~EchoClient() {
 }
 
 bool EchoClient::connect(double timeout_s) {
-  if (!impl_->writer) return false;
+  if (!impl_->writer || !impl_->reader) return false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (std::chrono::steady_clock::now() < deadline) {
     fdds::PublicationMatchedStatus s;
@@ -159,7 +169,7 @@ bool EchoClient::connect(double timeout_s) {
 }
 
 bool EchoClient::call(msg::Request req, double timeout_s) {
-  if (!impl_->writer) return false;
+  if (!impl_->writer || !impl_->reader) return false;
   const unsigned long long id = impl_->next_id++;
   req.client_id(impl_->client_id);
   req.request_id(id);

@@ -1,9 +1,10 @@
 #pragma once
 // The DDS floor of the service (issue 22), for `c2g bench-service`: a bare echo service on the service's own topics,
-// types, QoS and partitions, with no c2g logic in it. Its server runs as a child process (`c2g echo-serve`), as the
-// real server does, so that both go through the same transport; its clients each have their own participant, as
-// the bench's clients do. A request gets at once a reply of a given size: one result with `waypoints` waypoints of
-// the request's start's size, and the timing entries a plan reply carries.
+// types, QoS and partitions (requests in the server's partition, replies in each client's), with no c2g logic in it.
+// Its server runs as a child process (`c2g echo-serve`), as the real server does, so that both go through the same
+// transport; its clients each have their own participant, as the bench's clients do. A request gets at once a reply of
+// a given size: one result with `waypoints` waypoints of the request's start's size, and the timing entries a plan
+// reply carries.
 #include <memory>
 #include <string>
 

@@ -1,6 +1,7 @@
 #include "c2g/learning/learned_context.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "c2g/common/status.hpp"
 #include "c2g/learning/learned_model.hpp"
@@ -25,9 +26,14 @@ std::shared_ptr<const WorkspaceEncoding> LearnedContext::encoding(const Terminat
 }
 
 namespace {
+// The goal's numbers as bytes, -0.0 as 0.0 (the two are one goal).
 std::string key_of(const Config& goal) {
-  return std::string(reinterpret_cast<const char*>(goal.data()),
-                     sizeof(double) * static_cast<std::size_t>(goal.size()));
+  std::string key(sizeof(double) * static_cast<std::size_t>(goal.size()), '\0');
+  for (Eigen::Index j = 0; j < goal.size(); ++j) {
+    const double v = goal[j] + 0.0;
+    std::memcpy(&key[sizeof(double) * static_cast<std::size_t>(j)], &v, sizeof v);
+  }
+  return key;
 }
 }  // namespace
 

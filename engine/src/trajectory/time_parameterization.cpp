@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace c2g {
 
@@ -181,6 +182,9 @@ TimedTrajectory time_optimal(const BlendedPath& path, const JointRates& rates, d
     out.qdd = SampleRows::Zero(1, path.dof());
     return out;
   }
+  if (rates.velocity.size() != static_cast<std::size_t>(path.dof()) ||
+      rates.acceleration.size() != static_cast<std::size_t>(path.dof()))
+    throw std::invalid_argument("time_optimal: one velocity and one acceleration limit per joint of the path");
   const Limits lim(rates);
   std::vector<bool> line;
   std::vector<double> store;

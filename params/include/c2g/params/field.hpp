@@ -4,7 +4,10 @@
 // from which its struct and its visitor are made (C2G_PARAM_MEMBER, C2G_PARAM_VISIT below). The name is the C++
 // member, the IDL member, the Python keyword and, with '-' for '_', the CLI flag; the wire copy, the content hash,
 // the CLI flags, the Python keywords and the docs tables all walk the list, so a new parameter is one row here
-// and one member in idl/c2g.idl (docs/design.md, "How to add a field").
+// and one member in idl/c2g.idl (docs/design.md, "How to add a field"). A new workspace-source row changes every
+// workspace id and routing key (they hash the rows in order): bump the content-hash tags with it
+// (protocol/src/content_hash.cpp, docs/service.md); Protocol.WorkspaceIdsAreTheDocumentedHash holds the hash to the
+// documented recipe.
 #include <array>
 #include <string>
 #include <type_traits>
