@@ -198,18 +198,24 @@ std::string PlanningService::own_robot_name(const std::string& text, const std::
   }
 }
 
-// A robot of ours has its own model (models/<name>) where one is shipped; any other robot, an uploaded one too, the
-// model of its joint count (joints-N in the models folder). A joint-count model takes the robot's limits, so it is
-// loaded once per robot definition.
+// The rule of default_model_dir(), with the server's folders: a robot of ours uses its file's `model:` key, else its
+// own model (<models-dir>/<name>) where one is shipped; any other robot, an uploaded one too (whose keys name no file
+// of ours), the model of its joint count (joints-N in the models folder). A joint-count model takes the robot's
+// limits, so it is loaded once per robot definition.
 std::shared_ptr<const LearnedModel> PlanningService::model_for(const std::string& robot_name, const RobotModel& robot) {
   std::string dir;
   const fs::path own = fs::path(opt_.models_dir) / robot_name;
   std::error_code ec;
-  if (robot_name != "inline" && fs::is_regular_file(own / "model.yaml", ec)) {
-    dir = own.string();
-  } else {
-    dir = joint_count_model_dir(opt_.models_dir, robot.dof());
+  if (robot_name != "inline") {
+    try {
+      dir = model_key_dir((fs::path(opt_.robots_dir) / (robot_name + ".yaml")).string());
+    } catch (const InputError& e) {
+      spdlog::warn("no learned model for {}: {}", robot_name, e.what());
+      return nullptr;
+    }
+    if (dir.empty() && fs::is_regular_file(own / "model.yaml", ec)) dir = own.string();
   }
+  if (dir.empty()) dir = joint_count_model_dir(opt_.models_dir, robot.dof());
   const std::string key = dir + "\n" + robot.definition();
   std::lock_guard<std::mutex> lk(models_mu_);
   auto it = models_.find(key);

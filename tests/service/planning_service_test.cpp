@@ -3,9 +3,11 @@
 #include "c2g/server/planning_service.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -90,6 +92,38 @@ TEST(PlanningService, LoadPlanCMapDrop) {
   EXPECT_EQ(p.status, Status::kUnknownWorkspace);
   EXPECT_NE(p.message.find("not loaded on server unit"), std::string::npos) << p.message;
   EXPECT_EQ(svc.cmap(ws.workspace_id).status, Status::kUnknownWorkspace);
+}
+
+// The server picks a robot's model by the CLI's rule (default_model_dir): its file's `model:` key first, then its
+// own folder, then its joint count's. Here the key names models/arm3 for a 2-joint arm, which that model cannot serve:
+// the learned planner is refused; the same robot without the key gets models/joints-2 and plans.
+TEST(PlanningService, ARobotFilesModelKeyChoosesItsModel) {
+  const std::string dir = "/tmp/c2g-model-key-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string planar = file_text(C2G_SOURCE_DIR "/models/robots/planar2.yaml");
+  std::ofstream(dir + "/unkeyed.yaml") << planar;
+  std::ofstream(dir + "/keyed.yaml") << planar << "model: " << C2G_SOURCE_DIR "/models/arm3\n";
+  ServiceOptions o;
+  o.robots_dir = dir;
+  o.models_dir = C2G_SOURCE_DIR "/models";
+  PlanningService svc(o, "unit");
+  for (const std::string robot : {"unkeyed", "keyed"}) {
+    WorkspaceUpload up = box_upload();
+    up.robot = robot;
+    const auto ws = svc.load(up);
+    ASSERT_EQ(ws.status, Status::kOk) << ws.message;
+    GoalsQuery q = query(ws.workspace_id, q2(kPi / 2, 0), {q2(kPi, 0.3)});
+    q.planner = "c2g";
+    const auto p = svc.plan(q);
+    if (robot == "unkeyed") {
+      EXPECT_EQ(p.status, Status::kOk) << p.message;
+    } else {
+      EXPECT_NE(p.status, Status::kOk) << "models/arm3 served a 2-joint arm";
+      ASSERT_EQ(p.results.size(), 1u);
+      EXPECT_NE(p.results[0].message.find("needs a trained model"), std::string::npos) << p.results[0].message;
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // The case: one image uploaded by the tool (robot file text, every field filled from the engine's

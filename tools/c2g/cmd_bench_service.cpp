@@ -25,6 +25,7 @@
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
 #include "c2g/render/plot.hpp"
+#include "c2g/robot/robot_files.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/server_process.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -129,7 +130,14 @@ class Bench {
     robot_name_ = fs::path(a.robot).stem().string();
     if (!a.model.empty()) {
       model_ = LearnedModel::load(a.model, *robot_);
-      if (fs::path(a.model).filename().string() != robot_name_)
+      // The server takes the robot file's `model:` key, else <models-dir>/<robot>/ (model_for): it must plan with
+      // the model measured here.
+      const std::string keyed = model_key_dir(a.robot);
+      std::error_code ec;
+      if (!keyed.empty() && !fs::equivalent(keyed, a.model, ec))
+        throw InputError("--model " + a.model + ": the robot file's model: key names " + keyed +
+                         ", which the server would use; give --model " + keyed + " or a robot file without the key");
+      if (keyed.empty() && fs::path(a.model).filename().string() != robot_name_)
         throw InputError("--model " + a.model + ": the server looks models up as <models-dir>/" + robot_name_ +
                          "/, so the directory must be named " + robot_name_);
     }

@@ -76,6 +76,29 @@ std::string resolve_robot_file(const std::string& name_or_path) {
                         : ""));
 }
 
+namespace {
+// The folder of a parsed robot file's `model:` key, "" without one; throws InputError when it holds no model.yaml.
+std::string model_key_of(const YAML::Node& root, const fs::path& file) {
+  if (!root.IsMap() || !root["model"]) return "";
+  fs::path dir = root["model"].as<std::string>("");
+  if (dir.is_relative()) dir = file.parent_path() / dir;
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "model.yaml", ec))
+    throw InputError(file.string() + ": key 'model': no model.yaml in " + dir.string());
+  return dir.lexically_normal().string();
+}
+}  // namespace
+
+std::string model_key_dir(const std::string& robot_file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(robot_file);
+  } catch (const YAML::Exception&) {
+    return "";  // load_robot reports the file's problem in field terms
+  }
+  return model_key_of(root, robot_file);
+}
+
 std::string default_model_dir(const std::string& robot_file) {
   const fs::path file(robot_file);
   std::error_code ec;
@@ -85,13 +108,7 @@ std::string default_model_dir(const std::string& robot_file) {
   } catch (const YAML::Exception&) {
     return "";  // load_robot reports the file's problem in field terms
   }
-  if (root.IsMap() && root["model"]) {
-    fs::path dir = root["model"].as<std::string>("");
-    if (dir.is_relative()) dir = file.parent_path() / dir;
-    if (!fs::is_regular_file(dir / "model.yaml", ec))
-      throw InputError(robot_file + ": key 'model': no model.yaml in " + dir.string());
-    return dir.lexically_normal().string();
-  }
+  if (const std::string keyed = model_key_of(root, file); !keyed.empty()) return keyed;
   const fs::path guess = file.parent_path() / ".." / file.stem();
   if (fs::is_regular_file(guess / "model.yaml", ec)) return guess.lexically_normal().string();
   // Both robot file forms list one `joints` entry per planned joint. A joint-count model serves the robot only on

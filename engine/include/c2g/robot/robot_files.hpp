@@ -25,6 +25,11 @@ std::string resolve_robot_file(const std::string& name_or_path);
 // 2-joint arm). Throws InputError when `model:` names a folder without model.yaml.
 std::string default_model_dir(const std::string& robot_file);
 
+// The folder of the robot file's `model:` key (relative to the robot file's folder unless absolute), "" when it has
+// none (or cannot be parsed); throws InputError when that folder holds no model.yaml. The first step of
+// default_model_dir, and the server's for its own robots.
+std::string model_key_dir(const std::string& robot_file);
+
 // <models_dir>/joints-<dof> when it holds a model, else "".
 std::string joint_count_model_dir(const std::string& models_dir, int dof);
 
