@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "c2g/common/image_codec.hpp"
 #include "c2g/common/status.hpp"
+#include "c2g/robot/robot_files.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "field_kwargs.hpp"
@@ -88,16 +89,9 @@ class PyClient {
     WorkspaceUpload up;
     std::error_code ec;
     if (std::filesystem::is_regular_file(robot, ec)) {
-      std::ifstream f(robot);
-      std::stringstream ss;
-      ss << f.rdbuf();
-      up.robot_yaml = ss.str();  // a server recognises its own robot files by their text
-      try {
-        for (const auto& [file, path] : robot_file_assets(robot))
-          up.robot_files.push_back({file, read_file_bytes(path)});
-      } catch (const InputError&) {
-        up.robot_files.clear();  // a server that has this robot file recognises it by its text; others say why not
-      }
+      RobotFilePayload rp = read_robot_file_payload(robot);
+      up.robot_yaml = std::move(rp.text);
+      for (auto& [file, data] : rp.files) up.robot_files.push_back({file, std::move(data)});
     } else {
       up.robot = robot;  // a robot the server has (c2g serve --robots-dir)
     }

@@ -13,6 +13,7 @@
 #include "c2g/cmap/cmap.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/planning/planning_scene.hpp"
+#include "c2g/robot/robot_files.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "scene_options.hpp"
@@ -94,19 +95,10 @@ struct RemoteOptions {
 // and meshes it names.
 inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
   WorkspaceUpload up;
-  std::ifstream f(so.robot);
-  if (!f) throw InputError("cannot read robot file " + so.robot);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  up.robot_yaml = ss.str();
-  try {
-    for (const auto& [name, path] : robot_file_assets(so.robot))
-      up.robot_files.push_back({name, read_file_bytes(path)});
-  } catch (const InputError& e) {
-    // A server that has this robot file recognises it by its text; any other says why it cannot take it.
-    std::cerr << "c2g: sending " << so.robot << " without its files: " << e.what() << "\n";
-    up.robot_files.clear();
-  }
+  RobotFilePayload rp = read_robot_file_payload(so.robot);
+  up.robot_yaml = std::move(rp.text);
+  for (auto& [name, data] : rp.files) up.robot_files.push_back({name, std::move(data)});
+  if (!rp.why.empty()) std::cerr << "c2g: sending " << so.robot << " without its files: " << rp.why << "\n";
   static_cast<WorkspaceParams&>(up) = server::to_params(so.resolved_spec());
   up.name = so.workspace;
   if (send_path) {

@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "c2g/common/status.hpp"
+#include "c2g/robot/robot_model.hpp"
+#include "c2g/workspace/workspace_source.hpp"
 
 namespace c2g {
 
@@ -132,6 +134,19 @@ std::string default_model_dir(const std::string& robot_file) {
     }
   }
   return "";
+}
+
+RobotFilePayload read_robot_file_payload(const std::string& robot_file) {
+  RobotFilePayload out;
+  const std::vector<uint8_t> text = read_file_bytes(robot_file);
+  out.text.assign(text.begin(), text.end());
+  try {
+    for (const auto& [name, path] : robot_file_assets(robot_file)) out.files.push_back({name, read_file_bytes(path)});
+  } catch (const InputError& e) {
+    out.files.clear();
+    out.why = e.what();
+  }
+  return out;
 }
 
 std::string joint_count_model_dir(const std::string& models_dir, int dof) {

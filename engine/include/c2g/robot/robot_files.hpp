@@ -7,7 +7,9 @@
 //   2. from the folder of the binary that holds this code (the `c2g` tool or the Python module) and up to five
 //      folders above it: <folder>/share/c2g/models (an install prefix) and <folder>/models (a source tree with
 //      build/bin/c2g or build/python/c2g in it).
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace c2g {
@@ -29,6 +31,17 @@ std::string default_model_dir(const std::string& robot_file);
 // none (or cannot be parsed); throws InputError when that folder holds no model.yaml. The first step of
 // default_model_dir, and the server's for its own robots.
 std::string model_key_dir(const std::string& robot_file);
+
+// A robot file as a client sends it inline: its text (a server recognises its own robot files by it) and the files it
+// names (robot_file_assets(): name from the robot file's folder, bytes). When a named file cannot be read, `files`
+// is empty and `why` says what failed: a server that has this robot file still takes it, any other says why not.
+// Throws InputError when the robot file itself cannot be read.
+struct RobotFilePayload {
+  std::string text;
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> files;
+  std::string why;
+};
+RobotFilePayload read_robot_file_payload(const std::string& robot_file);
 
 // <models_dir>/joints-<dof> when it holds a model, else "".
 std::string joint_count_model_dir(const std::string& models_dir, int dof);
