@@ -6,7 +6,7 @@
 
 // clang-format off
 #define C2G_WORKSPACE_SOURCE_FIELDS(X)                                                                                \
-  X(double, mpp, 1.0 / 256.0, "image", "m/px", "metres per pixel", "size of one pixel (metres per pixel)", true)      \
+  X(double, mpp, 1.0 / 256.0, "image", "m/px", "metres per pixel", "size of one pixel", true)      \
   X(int, threshold, 128, "image", "grey level", "grey threshold", "grey below this is an obstacle, in [1, 255]", true) \
   X(double, extrude, 0.0, "image", "m", "extrusion height",                                                           \
     "robot on a table (arm3): obstacle height above the table; 0 = refuse such a robot", false)                       \
