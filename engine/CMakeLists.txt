@@ -17,6 +17,6 @@ if(C2G_AVX2_KERNELS)
 endif()
 target_link_libraries(c2g_engine
   PUBLIC Eigen3::Eigen c2g_params
-  PRIVATE fcl octomap octomath urdfdom_model assimp ${OMPL_LIBRARIES} yaml-cpp opencv_core opencv_imgproc PNG::PNG JPEG::JPEG
+  PRIVATE fcl octomap octomath urdfdom_model tinyxml assimp ${OMPL_LIBRARIES} yaml-cpp opencv_core opencv_imgproc PNG::PNG JPEG::JPEG
           spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(c2g_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -265,6 +265,38 @@ TEST(UrdfRobot, ALoopOfParentsIsRefused) {
   EXPECT_THROW(load_robot(dir + "/loop.yaml"), InputError);
 }
 
+// A loop with a broken joint after it: urdfdom fails on the broken joint after it has linked the loop, and loses that
+// model in its shared_ptr cycles (a fuzzed upload leaked so). The joints are checked before urdfdom reads them: the
+// loop is named, and urdfdom never builds it.
+TEST(UrdfRobot, ALoopBeforeABrokenJointIsNamedBeforeUrdfdomReadsIt) {
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/bad.urdf",
+                   "<robot name='bad'><link name='a'/><link name='b'/><link name='c'/>"
+                   "<joint name='j1' type='fixed'><parent link='a'/><child link='b'/></joint>"
+                   "<joint name='j2' type='fixed'><parent link='b'/><child link='a'/></joint>"
+                   "<joint name='j3' type='fixed'><parent link='b'/><child link='c'/></joint>"
+                   "<joint name='j4' type='fixed'><parent link='c'/></joint></robot>");
+  test::write_file(dir + "/bad.yaml", "urdf: bad.urdf\njoints: [j1]\ncmap: {cells: [8]}\n");
+  try {
+    load_robot(dir + "/bad.yaml");
+    FAIL() << "a URDF with a loop of parents was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no parent or child link"), std::string::npos) << e.what();
+  }
+  // Without the broken joint, the loop itself is named.
+  test::write_file(dir + "/loop.urdf",
+                   "<robot name='loop'><link name='a'/><link name='b'/>"
+                   "<joint name='j1' type='fixed'><parent link='a'/><child link='b'/></joint>"
+                   "<joint name='j2' type='fixed'><parent link='b'/><child link='a'/></joint></robot>");
+  test::write_file(dir + "/loop.yaml", "urdf: loop.urdf\njoints: [j1]\ncmap: {cells: [8]}\n");
+  try {
+    load_robot(dir + "/loop.yaml");
+    FAIL() << "a URDF with a loop of parents was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the links' parents form a loop"), std::string::npos) << e.what();
+  }
+}
+
 TEST(UrdfRobot, CapsulesContainTheirShapes) {
   std::mt19937_64 rng(6);
   std::normal_distribution<double> g(0, 1);

@@ -9,6 +9,7 @@
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -77,8 +78,49 @@ void cut_links(urdf::ModelInterface& m) {
     }
 }
 
+// urdfdom keeps a model's links in shared_ptr cycles when its joints loop, and drops such a model without cutting them
+// when parsing fails later (a fuzzed upload leaked it, and a server would leak on every such request): the joints'
+// parent graph is checked first, with the XML parser urdfdom itself uses. Each joint names a parent and a child link,
+// no link is the child of two joints, and following parents from any link never comes back to it.
+void check_joint_tree(const std::string& xml, const std::string& where) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (robot == nullptr) throw InputError(where + ": not a URDF (no <robot> element in XML)");
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const TiXmlElement* p = j->FirstChildElement("parent");
+    const TiXmlElement* c = j->FirstChildElement("child");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    if (!parent || !child)
+      throw InputError(where + ": not a URDF (joint '" + (name ? name : "") + "' has no parent or child link)");
+    if (!parent_of.emplace(child, parent).second)
+      throw InputError(where + ": not a URDF (link '" + std::string(child) + "' is the child of two joints)");
+  }
+  // Walk up from each link once: 1 = on the current walk, 2 = known to reach a root.
+  std::map<std::string, int> state;
+  for (const auto& start : parent_of) {
+    std::vector<std::string> walk;
+    std::string at = start.first;
+    while (true) {
+      int& s = state[at];
+      if (s == 2) break;
+      if (s == 1) throw InputError(where + ": the links' parents form a loop at link '" + at + "'");
+      s = 1;
+      walk.push_back(at);
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second;
+    }
+    for (const auto& l : walk) state[l] = 2;
+  }
+}
+
 urdf::ModelInterfaceSharedPtr read_urdf(const fs::path& path, const std::string& what) {
   const std::string xml = read_text(path.string(), what);
+  check_joint_tree(xml, path.string());
   urdf::ModelInterfaceSharedPtr parsed;
   try {
     parsed = urdf::parseURDF(xml);
