@@ -58,3 +58,14 @@ void zeros_to_defaults(P* params) {
     static constexpr ::c2g::FieldInfo kInfo{#name, used_by, unit, label, help, zero}; \
     v(kInfo, p.name, static_cast<type>(def));                                         \
   }
+// The two visitors of a list's struct, for const and non-const structs alike: for_each_field(p, v) calls
+// v(const FieldInfo&, member, default) for every row of LIST, in list order.
+#define C2G_FIELD_VISITORS(Struct, LIST)        \
+  template <class V>                            \
+  void for_each_field(Struct& p, V&& v) {       \
+    LIST(C2G_PARAM_VISIT)                       \
+  }                                             \
+  template <class V>                            \
+  void for_each_field(const Struct& p, V&& v) { \
+    LIST(C2G_PARAM_VISIT)                       \
+  }

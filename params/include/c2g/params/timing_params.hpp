@@ -20,13 +20,6 @@ struct TimingOptions {
   C2G_TIMING_FIELDS(C2G_PARAM_MEMBER)
 };
 
-template <class V>
-void for_each_field(TimingOptions& p, V&& v) {
-  C2G_TIMING_FIELDS(C2G_PARAM_VISIT)
-}
-template <class V>
-void for_each_field(const TimingOptions& p, V&& v) {
-  C2G_TIMING_FIELDS(C2G_PARAM_VISIT)
-}
+C2G_FIELD_VISITORS(TimingOptions, C2G_TIMING_FIELDS)
 
 }  // namespace c2g

@@ -29,14 +29,6 @@ struct SourceParams {
   C2G_WORKSPACE_SOURCE_FIELDS(C2G_PARAM_MEMBER)
 };
 
-// v(const FieldInfo&, member, default) for every field, in list order.
-template <class V>
-void for_each_field(SourceParams& p, V&& v) {
-  C2G_WORKSPACE_SOURCE_FIELDS(C2G_PARAM_VISIT)
-}
-template <class V>
-void for_each_field(const SourceParams& p, V&& v) {
-  C2G_WORKSPACE_SOURCE_FIELDS(C2G_PARAM_VISIT)
-}
+C2G_FIELD_VISITORS(SourceParams, C2G_WORKSPACE_SOURCE_FIELDS)
 
 }  // namespace c2g
