@@ -351,10 +351,7 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
   for (auto link = model->getLink(tip_link); link->name != base_link;) {
     if (!link->parent_joint)
       throw InputError(u + ": no chain from link '" + base_link + "' to link '" + tip_link + "'");
-    chain.push_back(link->parent_joint);
-    // urdfdom lets a joint name its own child as parent: a walk longer than the links is such a loop.
-    if (chain.size() > model->links_.size())
-      throw InputError(u + ": the links' parents form a loop above link '" + tip_link + "'");
+    chain.push_back(link->parent_joint);  // ends: read_urdf refused loops (check_joint_tree)
     link = model->getLink(link->parent_joint->parent_link_name);
     if (!link) throw InputError(u + ": no chain from link '" + base_link + "' to link '" + tip_link + "'");
   }
@@ -475,14 +472,13 @@ std::shared_ptr<RobotModel> load_urdf_robot(const YAML::Node& root, const Reader
     if (j->type == urdf::Joint::PRISMATIC) return Eigen::Isometry3d(t * Eigen::Translation3d(v * axis));
     return Eigen::Isometry3d(t * Eigen::AngleAxisd(v, axis));
   };
-  // Each branch joint is taken once (in_branch holds each once): a loop in a malformed URDF cannot recurse forever.
-  std::set<std::string> branched;
+  // A tree (read_urdf refused loops and second parents): each branch joint is reached once.
   std::function<void(const std::string&, const Eigen::Isometry3d&)> add_branches = [&](const std::string& link_name,
                                                                                        const Eigen::Isometry3d& at) {
     const auto link = model->getLink(link_name);
     if (!link) return;
     for (const auto& cj : link->child_joints) {
-      if (!in_branch.count(cj->name) || !branched.insert(cj->name).second) continue;
+      if (!in_branch.count(cj->name)) continue;
       const Eigen::Isometry3d t = at * held(cj);
       add_link_bodies(cj->child_link_name, t);
       add_branches(cj->child_link_name, t);
