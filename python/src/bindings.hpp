@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <array>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -48,6 +49,8 @@ Timed timed_arrays(double duration, const std::vector<double>& t, const std::vec
                    const std::vector<std::vector<double>>& qd, const std::vector<std::vector<double>>& qdd, int dof);
 // A configuration from a Python sequence or 1-D array; throws InputError naming `what` otherwise.
 std::vector<double> config_from(const py::handle& obj, const char* what);
+// The `base=` keyword: x, y[, z] (metres; z 0 when left out); throws InputError otherwise.
+std::array<double, 3> base_from(const py::handle& obj);
 // A C-map as an array of shape (n0, n1[, n2]) (a copy).
 py::array_t<uint8_t> cmap_array(const std::vector<int>& shape, const std::vector<uint8_t>& cells);
 

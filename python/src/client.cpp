@@ -98,10 +98,8 @@ class PyClient {
     up.kind = kind;
     set_fields(static_cast<SourceParams*>(&up), params, "load_workspace");
     if (!base.is_none()) {
-      auto b = config_from(base, "base");
-      if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
       up.has_base = true;
-      up.base = {b[0], b[1], b.size() == 3 ? b[2] : 0.0};
+      up.base = base_from(base);
     }
     up.name = name;
     if (py::isinstance<py::array>(workspace)) {

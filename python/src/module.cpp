@@ -51,6 +51,12 @@ std::vector<double> config_from(const py::handle& obj, const char* what) {
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
+std::array<double, 3> base_from(const py::handle& obj) {
+  const auto b = config_from(obj, "base");
+  if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
+  return {b[0], b[1], b.size() == 3 ? b[2] : 0.0};
+}
+
 py::array_t<uint8_t> cmap_array(const std::vector<int>& shape, const std::vector<uint8_t>& cells) {
   std::vector<py::ssize_t> dims(shape.begin(), shape.end());
   py::array_t<uint8_t> a(dims);

@@ -58,10 +58,9 @@ class Scene {
     spec.kind = kind;
     set_fields(&spec.params, params, "Scene");
     if (!base.is_none()) {
-      auto b = config_from(base, "base");
-      if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
+      const auto b = base_from(base);
       spec.has_base = true;
-      spec.base = Eigen::Vector3d(b[0], b[1], b.size() == 3 ? b[2] : 0.0);
+      spec.base = Eigen::Vector3d(b[0], b[1], b[2]);
     }
     scene_ = std::make_shared<const PlanningScene>(load(workspace, name, robot_model, &spec), module_tables());
     // model: None = the robot's shipped model (loaded on the first learned plan), False = none, else a folder.
