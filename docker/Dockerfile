@@ -31,7 +31,7 @@ COPY scripts/install_deps.sh /tmp/install_deps.sh
 # Runtime libraries only (Fast DDS, FCL, OctoMap, OpenCV core/imgproc, libpng, libjpeg, OMPL, yaml-cpp, spdlog; no
 # LibTorch: the network runs in Eigen),
 # and tini as PID 1: it forwards SIGTERM to c2g and reaps the health checks' processes.
-RUN bash /tmp/install_deps.sh --runtime && apt-get update -qq && apt-get install -y -qq --no-install-recommends tini \
+RUN bash /tmp/install_deps.sh --runtime \
     && apt-get clean && rm -rf /var/lib/apt/lists/* /tmp/install_deps.sh \
     && useradd --system --uid 10001 --user-group --home-dir /var/lib/c2g --create-home --shell /usr/sbin/nologin c2g
 COPY --from=build /opt/c2g /opt/c2g

@@ -29,14 +29,14 @@ set(C2G_HELLO_OUT ${CMAKE_CURRENT_BINARY_DIR}/include/c2g/hello)
 c2g_idl(c2g_hello hello)
 
 add_library(c2g_protocol SHARED ${C2G_IDL_OUT}/c2g.cxx ${C2G_IDL_OUT}/c2gPubSubTypes.cxx ${C2G_HELLO_OUT}/c2g_hello.cxx
-                                ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx src/types.cpp src/wire.cpp
+                                ${C2G_HELLO_OUT}/c2g_helloPubSubTypes.cxx src/wire.cpp
                                 src/content_hash.cpp src/dds.cpp src/security.cpp)
 add_library(c2g::protocol ALIAS c2g_protocol)
 target_include_directories(c2g_protocol PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                                $<INSTALL_INTERFACE:include>)
 target_link_libraries(c2g_protocol PUBLIC c2g_params fastcdr fastrtps PRIVATE OpenSSL::Crypto)
-set_source_files_properties(src/types.cpp src/wire.cpp src/content_hash.cpp src/dds.cpp src/security.cpp
+set_source_files_properties(src/wire.cpp src/content_hash.cpp src/dds.cpp src/security.cpp
                             PROPERTIES COMPILE_OPTIONS "${C2G_WARNINGS}")
 set_target_properties(c2g_protocol PROPERTIES EXPORT_NAME protocol VERSION ${PROJECT_VERSION}
                                               SOVERSION ${PROJECT_VERSION_MAJOR})

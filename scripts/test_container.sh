@@ -206,11 +206,16 @@ compilers=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for c in cc gcc g++ c++ c
 say "runs as uid $uid; no compiler in the runtime image"
 # The query path has no LibTorch, oneDNN, OpenBLAS or OpenCV imgcodecs (GDAL): neither loaded by the binaries nor
 # installed in the image.
-heavy=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for b in /opt/c2g/bin/c2g /opt/c2g/bin/c2g-server; do ldd $b; done;
-  ls /usr/lib/x86_64-linux-gnu' | grep -E 'libtorch|libc10|libdnnl|libopenblas|libopencv_imgcodecs|libgdal' | sort -u ||
-  true)
+# Nor Mesa's GLX vendor, DRI drivers or LLVM (scripts/install_deps.sh: OpenCV's core needs only libglvnd's GLX
+# dispatcher), and every library the binaries need resolves.
+libs=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for b in /opt/c2g/bin/c2g /opt/c2g/bin/c2g-server /opt/c2g/bin/c2g-discovery;
+  do ldd $b; done; ls /usr/lib/x86_64-linux-gnu /usr/lib/x86_64-linux-gnu/dri 2>/dev/null') || fail "ldd in the image"
+unresolved=$(grep 'not found' <<<"$libs" | sort -u || true)
+[ -z "$unresolved" ] || fail "libraries of the binaries not found in the runtime image: $unresolved"
+heavy=$(grep -E 'libtorch|libc10|libdnnl|libopenblas|libopencv_imgcodecs|libgdal|libLLVM|libGLX_mesa|_dri\.so|libz3' \
+  <<<"$libs" | sort -u || true)
 [ -z "$heavy" ] || fail "the runtime image has heavy libraries the query path does not use: $heavy"
-say "no LibTorch, oneDNN, OpenBLAS or OpenCV imgcodecs in the runtime image"
+say "every library resolves; no LibTorch, oneDNN, OpenBLAS, OpenCV imgcodecs, Mesa or LLVM in the runtime image"
 # The health check's command fails when no server answers (nothing runs on our domain yet).
 if crun_img "$IMAGE" c2g status --timeout 2 >"$WORK/status0.log" 2>&1; then
   fail "c2g status succeeded with no server: $(cat "$WORK/status0.log")"

@@ -35,18 +35,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto ws = client.load_workspace(up);
-  if (ws.status != c2g::WireStatus::STATUS_OK) {
-    std::cerr << c2g::wire_status_name(ws.status) << ": " << ws.message << "\n";
+  if (ws.status != c2g::Status::kOk) {
+    std::cerr << c2g::to_string(ws.status) << ": " << ws.message << "\n";
     return 1;
   }
   c2g::PlanParams params;
   if (argc > 5) params.planner = argv[5];
   auto r = client.plan(ws.workspace_id, parse(argv[3]), {parse(argv[4])}, params);
-  std::cout << c2g::wire_status_name(r.status) << " (" << r.round_trip_ms << " ms)";
+  std::cout << c2g::to_string(r.status) << " (" << r.round_trip_ms << " ms)";
   if (!r.results.empty())
     std::cout << ": " << r.results[0].trajectory.size() << " waypoints, length " << r.results[0].length
               << (r.results[0].verified ? ", verified" : ", not verified")
               << (r.results[0].repaired ? ", repaired" : "");
   std::cout << "\n";
-  return r.status == c2g::WireStatus::STATUS_OK ? 0 : 1;
+  return r.status == c2g::Status::kOk ? 0 : 1;
 }

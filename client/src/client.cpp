@@ -280,7 +280,7 @@ struct Client::Impl {
   }
 
   // Sends `req` (client_id and request_id filled in) and waits for its reply, re-sending it (first_resend_s, then
-  // doubling up to resend_interval_s); status STATUS_TIMEOUT when none came within timeout_s.
+  // doubling up to resend_interval_s); status timeout when none came within timeout_s.
   Reply call(Request req, double timeout_s, const std::string& route_key) {
     Reply timeout_reply;
     timeout_reply.client_id(opt->client_id);
@@ -415,7 +415,7 @@ LoadReply Client::load_workspace(const WorkspaceUpload& up, double call_timeout_
   wire::put_upload(up, &req);
   Reply r = impl_->call(std::move(req), call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, upload_key(up));
   LoadReply out = to_load_reply(r, ms_since(t0));
-  if (out.status == WireStatus::STATUS_OK) {
+  if (out.status == Status::kOk) {
     std::lock_guard<std::mutex> lk(impl_->mu);
     impl_->ws_server[out.workspace_id] = out.server_id;
     if (opt_.keep_uploads) impl_->uploads[out.workspace_id] = up;
@@ -460,7 +460,7 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
     double left = budget - ms_since(t0) / 1000.0;
     if (up && left > 0) {
       LoadReply lr = load_workspace(*up, left);
-      if (lr.status == WireStatus::STATUS_OK && lr.workspace_id == workspace_id) {
+      if (lr.status == Status::kOk && lr.workspace_id == workspace_id) {
         reloaded = true;
         left = budget - ms_since(t0) / 1000.0;
         if (left > 0) r = impl_->call(req, left, workspace_id);
@@ -493,8 +493,7 @@ CMapReply Client::cmap(const std::string& workspace_id, double call_timeout_s) {
   Reply r = impl_->call(req, budget, workspace_id);
   if (r.status() == msg::Status::STATUS_UNKNOWN_WORKSPACE) {
     auto up = impl_->kept_upload(workspace_id);
-    if (up && load_workspace(*up, call_timeout_s).status == WireStatus::STATUS_OK)
-      r = impl_->call(req, budget, workspace_id);
+    if (up && load_workspace(*up, call_timeout_s).status == Status::kOk) r = impl_->call(req, budget, workspace_id);
   }
   CMapReply out;
   out.status = wire::from_wire(r.status());

@@ -2,23 +2,20 @@
 
 namespace c2g::wire {
 
-// Every value, so that an enumerator added to one of the two enums and not the other fails to compile.
-#define C2G_SAME_STATUS(name) static_cast<int>(msg::Status::name) == static_cast<int>(WireStatus::name)
-static_assert(C2G_SAME_STATUS(STATUS_OK) && C2G_SAME_STATUS(STATUS_START_IN_COLLISION) &&
-                  C2G_SAME_STATUS(STATUS_GOAL_IN_COLLISION) && C2G_SAME_STATUS(STATUS_OUT_OF_LIMITS) &&
-                  C2G_SAME_STATUS(STATUS_UNREACHABLE) && C2G_SAME_STATUS(STATUS_NO_SOLUTION) &&
-                  C2G_SAME_STATUS(STATUS_BAD_REQUEST) && C2G_SAME_STATUS(STATUS_UNKNOWN_WORKSPACE) &&
-                  C2G_SAME_STATUS(STATUS_TIMEOUT) && C2G_SAME_STATUS(STATUS_INTERNAL_ERROR) &&
-                  C2G_SAME_STATUS(STATUS_BUSY),
-              "WireStatus follows the order of idl/c2g.idl's Status, value for value");
+// Every status of c2g/params/status.hpp has the value of the IDL enumerator its row names, so that the wire value is
+// the enumerator's index both ways; a status added to one list and not the other fails to compile.
+#define C2G_SAME_STATUS(e, name, idl)                                              \
+  static_assert(static_cast<int>(msg::Status::idl) == static_cast<int>(Status::e), \
+                "status '" name "' differs from idl/c2g.idl's " #idl);
+C2G_STATUSES(C2G_SAME_STATUS)
 #undef C2G_SAME_STATUS
 
-msg::Status to_wire(WireStatus s) { return static_cast<msg::Status>(static_cast<int>(s)); }
+msg::Status to_wire(Status s) { return static_cast<msg::Status>(static_cast<int>(s)); }
 
-WireStatus from_wire(msg::Status s) {
+Status from_wire(msg::Status s) {
   const int v = static_cast<int>(s);
-  if (v < 0 || v > static_cast<int>(WireStatus::STATUS_BUSY)) return WireStatus::STATUS_INTERNAL_ERROR;
-  return static_cast<WireStatus>(v);
+  if (v < 0 || v >= static_cast<int>(kStatusCount)) return Status::kInternalError;
+  return static_cast<Status>(v);
 }
 
 msg::Vector to_wire(const std::vector<double>& v) {

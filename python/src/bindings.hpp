@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "c2g/params/status.hpp"
+
 namespace c2g::python {
 
 namespace py = pybind11;
@@ -47,6 +49,25 @@ py::array_t<double> trajectory_array(const std::vector<std::vector<double>>& row
 // The arrays of a timed trajectory from its rows (one per sample time t).
 Timed timed_arrays(double duration, const std::vector<double>& t, const std::vector<std::vector<double>>& q,
                    const std::vector<std::vector<double>>& qd, const std::vector<std::vector<double>>& qdd, int dof);
+
+// The Python result of either instance of the one result type (c2g/params/plan_result.hpp): the engine's (Scene) or
+// the protocol's (Client); `rows` gives the rows of one of its arrays.
+template <class PlanResultT, class RowsFn>
+Result to_result(const PlanResultT& r, int dof, RowsFn rows) {
+  Result out;
+  out.status = to_string(r.status);
+  out.message = r.message;
+  out.planner = r.planner;
+  out.trajectory = trajectory_array(rows(r.trajectory), dof);
+  out.length = r.length;
+  out.verified = r.verified;
+  out.repaired = r.repaired;
+  out.time_ms = r.time_ms;
+  if (r.timed)
+    out.timed =
+        timed_arrays(r.timed->duration, r.timed->t, rows(r.timed->q), rows(r.timed->qd), rows(r.timed->qdd), dof);
+  return out;
+}
 // A configuration from a Python sequence or 1-D array; throws InputError naming `what` otherwise.
 std::vector<double> config_from(const py::handle& obj, const char* what);
 // The `base=` keyword: x, y[, z] (metres; z 0 when left out); throws InputError otherwise.

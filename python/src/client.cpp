@@ -20,26 +20,16 @@ namespace c2g::python {
 namespace {
 
 // Reply-level failures raise, with the server's message; "timeout" raises c2g.TimeoutError.
-void check(WireStatus s, const std::string& message, const char* call) {
-  if (s == WireStatus::STATUS_OK) return;
-  throw ServiceFailure(wire_status_name(s), std::string(call) + ": " + message);
+void check(Status s, const std::string& message, const char* call) {
+  if (s == Status::kOk) return;
+  throw ServiceFailure(to_string(s), std::string(call) + ": " + message);
 }
 
-Result to_result(const GoalResult& g, const PlanReply& r, std::size_t dof) {
-  Result out;
-  out.status = wire_status_name(g.status);
-  out.message = g.message;
-  out.planner = g.planner;
-  out.trajectory = trajectory_array(g.trajectory, static_cast<int>(dof));
-  out.length = g.length;
-  out.verified = g.verified;
-  out.repaired = g.repaired;
-  out.time_ms = g.time_ms;
+// A goal of a reply, with the round trip and the server that answered.
+Result reply_result(const GoalResult& g, const PlanReply& r, std::size_t dof) {
+  Result out = to_result(g, static_cast<int>(dof), [](const Rows& a) -> const Rows& { return a; });
   out.time_ms["round_trip"] = r.round_trip_ms;
   out.server_id = r.server_id;
-  if (g.timed)
-    out.timed =
-        timed_arrays(g.timed->duration, g.timed->t, g.timed->q, g.timed->qd, g.timed->qdd, static_cast<int>(dof));
   return out;
 }
 
@@ -160,13 +150,13 @@ class PyClient {
     // With one result per goal the reply's status only summarises them ("1 of 3 goals failed"): each goal's
     // outcome is its Result's status. Without results the request failed as a whole.
     if (r.results.size() != gs.size())
-      check(r.status == WireStatus::STATUS_OK ? WireStatus::STATUS_INTERNAL_ERROR : r.status,
-            r.status == WireStatus::STATUS_OK ? "the reply has " + std::to_string(r.results.size()) + " results for " +
-                                                    std::to_string(gs.size()) + " goals"
-                                              : r.message,
+      check(r.status == Status::kOk ? Status::kInternalError : r.status,
+            r.status == Status::kOk ? "the reply has " + std::to_string(r.results.size()) + " results for " +
+                                          std::to_string(gs.size()) + " goals"
+                                    : r.message,
             "plan");
     py::list out;
-    for (const auto& g : r.results) out.append(to_result(g, r, s.size()));
+    for (const auto& g : r.results) out.append(reply_result(g, r, s.size()));
     if (one && out.size() == 1) return out[0];
     return std::move(out);
   }

@@ -25,23 +25,6 @@ Config to_config(const std::vector<double>& v) {
   return Eigen::Map<const Config>(v.data(), static_cast<long>(v.size()));
 }
 
-Result to_result(const PlanResult& r, int dof) {
-  Result out;
-  out.status = to_string(r.status);
-  out.message = r.message;
-  out.planner = r.planner;
-  out.trajectory = trajectory_array(rows_of(r.trajectory), dof);
-  out.length = r.length;
-  out.verified = r.verified;
-  out.repaired = r.repaired;
-  out.time_ms = r.time_ms;
-  if (r.timed) {
-    out.timed = timed_arrays(r.timed->duration, r.timed->t, rows_of(r.timed->q), rows_of(r.timed->qd),
-                             rows_of(r.timed->qdd), dof);
-  }
-  return out;
-}
-
 // The fast C-map builder's tables of this Python process, shared by its scenes.
 std::shared_ptr<CMapTables> module_tables() {
   static const auto tables = std::make_shared<CMapTables>();
@@ -96,7 +79,7 @@ class Scene {
     }
     if (r.status == Status::kBadRequest && !learned && planner_needs_model(planner))
       r.message += " (give model='DIR' or a 'model:' key in " + robot_file_ + ")";
-    return to_result(r, scene_->robot().dof());
+    return to_result(r, scene_->robot().dof(), [](const auto& a) { return rows_of(a); });
   }
 
   py::array_t<uint8_t> cmap() {

@@ -4,18 +4,6 @@
 
 namespace c2g::server {
 
-WireStatus to_wire_status(Status s) {
-  WireStatus w = WireStatus::STATUS_INTERNAL_ERROR;
-  wire_status_from_name(to_string(s), &w);
-  return w;
-}
-
-Status to_engine_status(WireStatus s) {
-  Status e = Status::kInternalError;
-  status_from_string(wire_status_name(s), &e);
-  return e;
-}
-
 TimingOptions to_timing_options(const TimingParams& t) {
   return t;  // TimingParams is TimingOptions and `enabled`
 }
@@ -44,36 +32,11 @@ Path path_of(const std::vector<std::vector<double>>& rows) {
 }  // namespace
 
 GoalResult to_goal_result(const PlanResult& r) {
-  GoalResult g;
-  g.status = to_wire_status(r.status);
-  g.message = r.message;
-  g.planner = r.planner;
-  g.trajectory = rows_of(r.trajectory);
-  g.length = r.length;
-  g.verified = r.verified;
-  g.repaired = r.repaired;
-  g.time_ms = r.time_ms;
-  if (r.timed)
-    g.timed =
-        TimedSamples{r.timed->duration, r.timed->t, rows_of(r.timed->q), rows_of(r.timed->qd), rows_of(r.timed->qdd)};
-  return g;
+  return convert_result<GoalResult>(
+      r, [](const Path& p) { return rows_of(p); }, [](const SampleRows& m) { return rows_of(m); });
 }
 
-PlanResult to_plan_result(const GoalResult& g) {
-  PlanResult r;
-  r.status = to_engine_status(g.status);
-  r.message = g.message;
-  r.planner = g.planner;
-  r.trajectory = path_of(g.trajectory);
-  r.length = g.length;
-  r.verified = g.verified;
-  r.repaired = g.repaired;
-  r.time_ms = g.time_ms;
-  if (g.timed)
-    r.timed = TimedTrajectory{g.timed->duration, g.timed->t, samples_of(g.timed->q), samples_of(g.timed->qd),
-                              samples_of(g.timed->qdd)};
-  return r;
-}
+PlanResult to_plan_result(const GoalResult& g) { return convert_result<PlanResult>(g, path_of, samples_of); }
 
 WorkspaceSpec to_spec(const WorkspaceParams& p, const std::string& name) {
   WorkspaceSpec s;

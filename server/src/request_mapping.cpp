@@ -7,7 +7,7 @@
 namespace c2g::server {
 
 namespace {
-msg::Status wire_of(Status s) { return wire::to_wire(to_wire_status(s)); }
+msg::Status wire_of(Status s) { return wire::to_wire(s); }
 
 Config to_config(const std::vector<double>& v) {
   return Eigen::Map<const Config>(v.data(), static_cast<Eigen::Index>(v.size()));

@@ -195,7 +195,7 @@ struct Server::Impl : public fdds::DomainParticipantListener {
       spdlog::debug("{} {}#{}: busy", kind_name(req.kind()), req.client_id(), req.request_id());
     } else if (rep.status() != WS::STATUS_OK) {
       spdlog::info("{} {}#{}: {}: {}", kind_name(req.kind()), req.client_id(), req.request_id(),
-                   wire_status_name(wire::from_wire(rep.status())), rep.message());
+                   to_string(wire::from_wire(rep.status())), rep.message());
     } else {
       spdlog::debug("{} {}#{}: ok in {:.2f} ms", kind_name(req.kind()), req.client_id(), req.request_id(),
                     rep.server_ms());

@@ -1,4 +1,4 @@
-// Bounded work: a full queue answers STATUS_BUSY at once, and a client that asked for it retries with backoff.
+// Bounded work: a full queue answers busy at once, and a client that asked for it retries with backoff.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,7 +11,7 @@
 namespace c2g::test {
 namespace {
 
-using S = WireStatus;
+using S = Status;
 using server::WorkerPool;
 
 TEST(WorkerPool, BoundedPushRefusesWhenFullAndStillRunsWhatItTook) {
@@ -70,10 +70,10 @@ TEST_F(Busy, FullQueueAnswersBusyAtOnce) {
   Client c(client_options());
   ASSERT_TRUE(c.connect(20.0)) << c.last_error() << "\nserver log:\n" << server_->log();
   auto ws = c.load_workspace(planar_upload(5, 0));
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   int busy = 0, ok = 0;
   for (const auto& r : flood(c, ws.workspace_id)) {
-    if (r.status == S::STATUS_BUSY) {
+    if (r.status == S::kBusy) {
       ++busy;
       EXPECT_NE(r.message.find("max_queued_plans"), std::string::npos) << r.message;
       EXPECT_TRUE(r.results.empty());
@@ -87,7 +87,7 @@ TEST_F(Busy, FullQueueAnswersBusyAtOnce) {
   // ctest runs on 2026-12-20, after faster collision checks shortened each request).
   EXPECT_GE(ok, 1);
   EXPECT_EQ(ok + busy, 8);
-  EXPECT_STREQ(wire_status_name(S::STATUS_BUSY), "busy");
+  EXPECT_STREQ(to_string(S::kBusy), "busy");
 }
 
 TEST_F(Busy, ClientThatAskedRetriesUntilServed) {
@@ -96,9 +96,9 @@ TEST_F(Busy, ClientThatAskedRetriesUntilServed) {
   Client c(o);
   ASSERT_TRUE(c.connect(20.0)) << c.last_error() << "\nserver log:\n" << server_->log();
   auto ws = c.load_workspace(planar_upload(5, 0));
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   for (const auto& r : flood(c, ws.workspace_id)) {
-    EXPECT_EQ(r.status, S::STATUS_OK) << wire_status_name(r.status) << ": " << r.message;
+    EXPECT_EQ(r.status, S::kOk) << to_string(r.status) << ": " << r.message;
     EXPECT_EQ(r.results.size(), 300u);
   }
 }

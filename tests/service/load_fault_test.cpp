@@ -31,7 +31,7 @@
 namespace c2g::test {
 namespace {
 
-using S = WireStatus;
+using S = Status;
 using Clock = std::chrono::steady_clock;
 
 int env_int(const char* name, int fallback) {
@@ -137,8 +137,8 @@ void client_run(int c, int n, ClientOptions o, Tally* t, Clock::time_point t0) {
     std::string status, server, err;
     bool reload = false, lost = false, cross = false, wrong = false;
     auto expect = [&](S got, std::initializer_list<S> want, const std::string& message) {
-      status = wire_status_name(got);
-      if (got == S::STATUS_TIMEOUT) {
+      status = to_string(got);
+      if (got == S::kTimeout) {
         lost = true;
       } else if (std::find(want.begin(), want.end(), got) == want.end()) {
         wrong = true;
@@ -153,11 +153,11 @@ void client_run(int c, int n, ClientOptions o, Tally* t, Clock::time_point t0) {
         const LoadReply r = client.load_workspace(up);
         server = r.server_id;
         if (op == Op::kBadLoad) {
-          expect(r.status, {S::STATUS_BAD_REQUEST}, r.message);
+          expect(r.status, {S::kBadRequest}, r.message);
           break;
         }
-        expect(r.status, {S::STATUS_OK}, r.message);
-        if (r.status == S::STATUS_OK) {
+        expect(r.status, {S::kOk}, r.message);
+        if (r.status == S::kOk) {
           if (expected_id[slot].empty()) expected_id[slot] = r.workspace_id;
           cross = r.workspace_id != expected_id[slot];
           loaded[slot] = true;
@@ -181,14 +181,14 @@ void client_run(int c, int n, ClientOptions o, Tally* t, Clock::time_point t0) {
         server = r.server_id;
         reload = r.reloaded;
         if (op == Op::kUnknownWs) {
-          expect(r.status, {S::STATUS_UNKNOWN_WORKSPACE}, r.message);
+          expect(r.status, {S::kUnknownWorkspace}, r.message);
         } else if (op == Op::kPlan1 || op == Op::kPlan10) {
-          expect(r.status, {S::STATUS_OK}, r.message);
+          expect(r.status, {S::kOk}, r.message);
         } else {
-          expect(r.status, {S::STATUS_BAD_REQUEST}, r.message);
+          expect(r.status, {S::kBadRequest}, r.message);
         }
         // Crossed: a plan's results are for other goals or another start; a refusal carries goal results.
-        if (r.status == S::STATUS_OK) {
+        if (r.status == S::kOk) {
           cross = r.results.size() != goals.size();
           for (std::size_t g = 0; !cross && g < r.results.size(); ++g) {
             const auto& tr = r.results[g].trajectory;
@@ -205,8 +205,8 @@ void client_run(int c, int n, ClientOptions o, Tally* t, Clock::time_point t0) {
         const LoadReply r = client.drop_workspace(expected_id[slot]);
         server = r.server_id;
         // Unknown is right too when the server that had it was killed meanwhile.
-        expect(r.status, {S::STATUS_OK, S::STATUS_UNKNOWN_WORKSPACE}, r.message);
-        if (r.status != S::STATUS_TIMEOUT) cross = r.workspace_id != expected_id[slot];
+        expect(r.status, {S::kOk, S::kUnknownWorkspace}, r.message);
+        if (r.status != S::kTimeout) cross = r.workspace_id != expected_id[slot];
         loaded[slot] = false;
         break;
       }

@@ -71,7 +71,7 @@ TEST(MalformedSample, DroppedAndTheServerKeepsServing) {
   ASSERT_TRUE(server.running());
   Client client(client_options());
   ASSERT_TRUE(client.connect(20.0)) << client.last_error() << "\nserver log:\n" << server.log();
-  ASSERT_EQ(client.load_workspace(small_upload(1)).status, WireStatus::STATUS_OK);
+  ASSERT_EQ(client.load_workspace(small_upload(1)).status, Status::kOk);
 
   std::string error;
   fdds::DomainParticipant* p = raw_participant("c2g-malformed", &error);
@@ -98,7 +98,7 @@ TEST(MalformedSample, DroppedAndTheServerKeepsServing) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_TRUE(server.running()) << "server log:\n" << server.log();
   const auto ws = client.load_workspace(small_upload(2));
-  EXPECT_EQ(ws.status, WireStatus::STATUS_OK) << ws.message << "\nserver log:\n" << server.log();
+  EXPECT_EQ(ws.status, Status::kOk) << ws.message << "\nserver log:\n" << server.log();
   dds::delete_participant(p);
 }
 

@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace fdds = eprosima::fastdds::dds;
-using S = WireStatus;
+using S = Status;
 
 // Keystores shared by the tests: "main" (server srv; clients alice and bob; observer watch, which may only read
 // the status topic) and "rogue" (its own CAs, with a client also named alice).
@@ -143,20 +143,20 @@ class Sniffer : public fdds::DataReaderListener {
 // Loads a workspace and plans once; returns the plan's status.
 S load_and_plan(Client& c) {
   auto ws = c.load_workspace(planar_upload(7));
-  if (ws.status != S::STATUS_OK) return ws.status;
+  if (ws.status != S::kOk) return ws.status;
   auto r = c.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.5}}, {});
-  if (r.status == S::STATUS_OK && (r.results.size() != 1 || !r.results[0].verified)) return S::STATUS_INTERNAL_ERROR;
+  if (r.status == S::kOk && (r.results.size() != 1 || !r.results[0].verified)) return S::kInternalError;
   return r.status;
 }
 
 TEST_F(Security, SecuredClientPlansThroughSecuredServer) {
   Client alice(options(ks("main", "alice")));
   ASSERT_TRUE(alice.connect(30.0)) << alice.last_error() << "\nserver log:\n" << server_->log();
-  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(alice), S::kOk);
   EXPECT_EQ(server_requests(alice), 2u);
   Client carol(options(ks("main", "carol")));  // made by the second run of the script
   ASSERT_TRUE(carol.connect(30.0)) << carol.last_error();
-  EXPECT_EQ(load_and_plan(carol), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(carol), S::kOk);
 }
 
 // A Fast DDS profile with UDP on 127.0.0.1 only (no shared memory), so that the exchange crosses the wire.
@@ -214,8 +214,8 @@ std::string capture_exchange(ServerProcess& server, const fs::path& client_secur
   Client c(o);
   EXPECT_TRUE(c.connect(30.0)) << c.last_error() << "\nserver log:\n" << server.log();
   auto ws = c.load_workspace(up);
-  EXPECT_EQ(ws.status, S::STATUS_OK) << ws.message;
-  EXPECT_EQ(c.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.5}}, {}).status, S::STATUS_OK);
+  EXPECT_EQ(ws.status, S::kOk) << ws.message;
+  EXPECT_EQ(c.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.5}}, {}).status, S::kOk);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   cap.stop();
   out->saw_marker = cap.saw_needle();
@@ -276,7 +276,7 @@ TEST_F(Security, StrangerWithoutCredentialsGetsNoReplyAndSeesNothing) {
   Sniffer sniffer;
   Client alice(options(ks("main", "alice")));
   ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
-  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(alice), S::kOk);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(sniffer.matched.load(), 0);
   EXPECT_EQ(sniffer.requests.load(), 0);
@@ -291,12 +291,12 @@ TEST_F(Security, SnifferSeesAnUnsecuredExchange) {
   Sniffer sniffer;
   Client plain(options(""));
   ASSERT_TRUE(plain.connect(20.0)) << plain.last_error();
-  EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(plain), S::kOk);
   // Writers made on first use (the request writer, the per-client reply writer) may send before they matched the
   // sniffer; a second exchange after a pause goes through writers that have. The pauses are 2 s: 0.5 s was too short
   // once in three ctest -j2 runs on 2026-12-20 (the sniffer had matched no reply writer yet).
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  EXPECT_EQ(load_and_plan(plain), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(plain), S::kOk);
   std::this_thread::sleep_for(std::chrono::seconds(2));
   EXPECT_GE(sniffer.matched.load(), 2);
   EXPECT_GE(sniffer.requests.load(), 1);
@@ -325,7 +325,7 @@ TEST_F(Security, ClientNotAllowedToWriteRequestsCannotMakeTheServerPlan) {
   Client watch(options(ks("main", "watch")));
   EXPECT_FALSE(watch.connect(6.0));
   auto r = watch.plan("ws-0", {0, 0}, {{1, 1}}, {});
-  EXPECT_NE(r.status, S::STATUS_OK);
+  EXPECT_NE(r.status, S::kOk);
   Client alice(options(ks("main", "alice")));
   ASSERT_TRUE(alice.connect(30.0)) << alice.last_error();
   EXPECT_EQ(server_requests(alice), 0u);
@@ -345,7 +345,7 @@ TEST_F(Security, RevokedClientIsRejectedOthersStillServed) {
   EXPECT_FALSE(bob.connect(6.0)) << "a revoked certificate was accepted";
   Client alice(options(ks("revoking", "alice")));
   ASSERT_TRUE(alice.connect(30.0)) << alice.last_error() << "\nserver log:\n" << server_->log();
-  EXPECT_EQ(load_and_plan(alice), S::STATUS_OK);
+  EXPECT_EQ(load_and_plan(alice), S::kOk);
 }
 
 TEST(SecurityFolder, MissingFileIsNamed) {

@@ -66,7 +66,7 @@ TEST_F(ServiceCli, LoadThenPlanAndCMapThroughTheServer) {
   up.name = "ws.pgm";
   up.data = pgm_image(256, 11, 2, 12);
   const auto by_client = client.load_workspace(up);
-  ASSERT_EQ(by_client.status, WireStatus::STATUS_OK) << by_client.message;
+  ASSERT_EQ(by_client.status, Status::kOk) << by_client.message;
   EXPECT_EQ(by_client.workspace_id, id);
   EXPECT_TRUE(by_client.cache_hit);
 

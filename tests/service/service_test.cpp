@@ -23,7 +23,7 @@
 namespace c2g::test {
 namespace {
 
-using S = WireStatus;
+using S = Status;
 constexpr double kPi = 3.14;  // below the joint limit 3.14159265
 
 // White 256 x 256 picture with one black box (rows r0..r1, cols c0..c1) where planar2 at q = (0, 0) lies
@@ -61,15 +61,15 @@ class Service : public ::testing::Test {
 
 TEST_F(Service, RoundTrip) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   EXPECT_EQ(ws.workspace_id.rfind("ws-", 0), 0u);
   EXPECT_FALSE(ws.cache_hit);
   std::vector<double> start{kPi / 2, 0}, goal{kPi, 0.3};
   auto r = client_->plan(ws.workspace_id, start, {goal}, {});
-  ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+  ASSERT_EQ(r.status, S::kOk) << r.message;
   ASSERT_EQ(r.results.size(), 1u);
   const auto& g = r.results[0];
-  ASSERT_EQ(g.status, S::STATUS_OK) << g.message;
+  ASSERT_EQ(g.status, S::kOk) << g.message;
   ASSERT_GE(g.trajectory.size(), 2u);
   EXPECT_EQ(g.trajectory.front(), start);
   EXPECT_EQ(g.trajectory.back(), goal);
@@ -82,15 +82,15 @@ TEST_F(Service, RoundTrip) {
 TEST_F(Service, SameUploadIsOneCacheEntryAndStatusCountsIt) {
   auto a = client_->load_workspace(box_upload());
   auto b = client_->load_workspace(box_upload());
-  ASSERT_EQ(a.status, S::STATUS_OK) << a.message;
-  ASSERT_EQ(b.status, S::STATUS_OK) << b.message;
+  ASSERT_EQ(a.status, S::kOk) << a.message;
+  ASSERT_EQ(b.status, S::kOk) << b.message;
   EXPECT_EQ(a.workspace_id, b.workspace_id);
   EXPECT_FALSE(a.cache_hit);
   EXPECT_TRUE(b.cache_hit);
   auto other = box_upload();
   other.data[other.data.size() - 1] = 0;  // one pixel differs
   auto c = client_->load_workspace(other);
-  ASSERT_EQ(c.status, S::STATUS_OK) << c.message;
+  ASSERT_EQ(c.status, S::kOk) << c.message;
   EXPECT_NE(c.workspace_id, a.workspace_id);
   // The status topic (transient local) shows both entries; a client that joins late sees it too.
   Client late(client_options());
@@ -109,7 +109,7 @@ TEST_F(Service, SameUploadIsOneCacheEntryAndStatusCountsIt) {
 // goal's status (so swapping the two swaps the request's status).
 TEST_F(Service, MultiGoal) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   const std::vector<double> start{kPi / 2, 0}, in_box{0, 0}, beyond_limit{4.0, 0};
   for (const bool limits_first : {true, false}) {
     std::vector<std::vector<double>> goals{{kPi, 0},
@@ -122,17 +122,17 @@ TEST_F(Service, MultiGoal) {
     for (std::size_t i = 0; i < goals.size(); ++i) {
       const auto& g = r.results[i];
       if (goals[i] == in_box) {
-        EXPECT_EQ(g.status, S::STATUS_GOAL_IN_COLLISION) << i << ": " << g.message;
+        EXPECT_EQ(g.status, S::kGoalInCollision) << i << ": " << g.message;
       } else if (goals[i] == beyond_limit) {
-        EXPECT_EQ(g.status, S::STATUS_OUT_OF_LIMITS) << i << ": " << g.message;
+        EXPECT_EQ(g.status, S::kOutOfLimits) << i << ": " << g.message;
         EXPECT_NE(g.message.find("limits"), std::string::npos) << g.message;
       } else {
-        ASSERT_EQ(g.status, S::STATUS_OK) << i << ": " << g.message;
+        ASSERT_EQ(g.status, S::kOk) << i << ": " << g.message;
         EXPECT_EQ(g.trajectory.front(), start);
         EXPECT_EQ(g.trajectory.back(), goals[i]);
       }
     }
-    EXPECT_EQ(r.status, limits_first ? S::STATUS_OUT_OF_LIMITS : S::STATUS_GOAL_IN_COLLISION) << r.message;
+    EXPECT_EQ(r.status, limits_first ? S::kOutOfLimits : S::kGoalInCollision) << r.message;
     EXPECT_NE(r.message.find("2 of 5"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find(limits_first ? "limits" : "collision"), std::string::npos) << r.message;
   }
@@ -141,7 +141,7 @@ TEST_F(Service, MultiGoal) {
 TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
   WorkspaceUpload up = planar_upload(7, 0);  // empty picture: every configuration is free
   auto ws = client_->load_workspace(up);
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   constexpr int kClients = 8, kRequests = 200, kInFlight = 4;
   std::atomic<int> ok{0}, mismatched{0}, failed{0};
   std::vector<std::thread> threads;
@@ -162,7 +162,7 @@ TEST_F(Service, ConcurrentClientsEveryReplyMatched) {
         }
         for (auto& [goal, fut] : batch) {
           PlanReply r = fut.get();
-          if (r.status != S::STATUS_OK || r.results.size() != 1) {
+          if (r.status != S::kOk || r.results.size() != 1) {
             ++failed;
           } else if (r.results[0].trajectory.back() != goal) {
             ++mismatched;
@@ -186,7 +186,7 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   ASSERT_TRUE(other1.connect(20.0)) << other1.last_error();
   ASSERT_TRUE(other2.connect(20.0)) << other2.last_error();
   auto ws = client_->load_workspace(planar_upload(9, 0));
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   std::vector<std::vector<double>> goals;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
@@ -194,7 +194,7 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   PlanParams p;
   p.smooth = false;  // grid paths: many waypoints
   auto r = client_->plan(ws.workspace_id, {0.1, 0.2}, goals, p);
-  ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+  ASSERT_EQ(r.status, S::kOk) << r.message;
   ASSERT_EQ(r.results.size(), goals.size());
   std::size_t waypoints = 0;
   for (const auto& g : r.results) waypoints += g.trajectory.size();
@@ -203,7 +203,7 @@ TEST_F(Service, LargeReplyWithOtherClientsConnected) {
   // The other clients' own calls are answered; none of them received the large reply (or any other's).
   for (Client* c : {&other1, &other2}) {
     auto mine = c->plan(ws.workspace_id, {0.1, 0.2}, {goals[0]}, p);
-    EXPECT_EQ(mine.status, S::STATUS_OK) << mine.message;
+    EXPECT_EQ(mine.status, S::kOk) << mine.message;
   }
   EXPECT_EQ(other1.foreign_replies(), 0u);
   EXPECT_EQ(other2.foreign_replies(), 0u);
@@ -228,7 +228,7 @@ TEST(ServiceOnePlanningWorker, SlowColdLoadDoesNotStallWarmQueries) {
   ASSERT_EQ(client.servers().size(), 1u);
   EXPECT_EQ(client.servers()[0].status.workers, 2u) << "one planning and one load worker";
   auto warm = client.load_workspace(box_upload());
-  ASSERT_EQ(warm.status, S::STATUS_OK) << warm.message;
+  ASSERT_EQ(warm.status, S::kOk) << warm.message;
   // 700 x 700 pixels at 1/700 m, a grid geometry the server has not seen: tabulating the fast C-map builder for
   // it takes seconds (grids above half a million voxels use the reference builder instead).
   WorkspaceUpload slow;
@@ -254,7 +254,7 @@ TEST(ServiceOnePlanningWorker, SlowColdLoadDoesNotStallWarmQueries) {
       std::pair<int, double> out{0, 0.0};
       for (int i = 0; i < kPlans; ++i) {
         auto r = client.plan(warm.workspace_id, {kPi / 2, 0}, {{kPi - 0.01 * i, 0.1}}, {});
-        out.first += r.status == S::STATUS_OK;
+        out.first += r.status == S::kOk;
         out.second = std::max(out.second, r.round_trip_ms);
       }
       return out;
@@ -277,13 +277,13 @@ TEST(ServiceOnePlanningWorker, SlowColdLoadDoesNotStallWarmQueries) {
 
 TEST_F(Service, UnknownWorkspace) {
   auto r = client_->plan("ws-0123456789abcdef0123456789abcdef", {0, 0}, {{1, 1}}, {});
-  EXPECT_EQ(r.status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_EQ(r.status, S::kUnknownWorkspace);
   EXPECT_NE(r.message.find("not loaded"), std::string::npos) << r.message;
   auto c = client_->cmap("ws-nope");
-  EXPECT_EQ(c.status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_EQ(c.status, S::kUnknownWorkspace);
   // The server carries on.
   auto ws = client_->load_workspace(box_upload());
-  EXPECT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  EXPECT_EQ(ws.status, S::kOk) << ws.message;
 }
 
 TEST_F(Service, MalformedRequests) {
@@ -291,50 +291,50 @@ TEST_F(Service, MalformedRequests) {
   bad.name = "garbage.png";
   bad.data = std::vector<uint8_t>(1000, 0x42);
   auto r = client_->load_workspace(bad);
-  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.status, S::kBadRequest);
   EXPECT_FALSE(r.message.empty());
 
   WorkspaceUpload octo = bad;
   octo.kind = "octomap";
   r = client_->load_workspace(octo);
-  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST) << r.message;
+  EXPECT_EQ(r.status, S::kBadRequest) << r.message;
 
   WorkspaceUpload robot = box_upload();
   robot.robot = "../etc/passwd";
   r = client_->load_workspace(robot);
-  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.status, S::kBadRequest);
   robot.robot = "no_such_robot";
   r = client_->load_workspace(robot);
-  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.status, S::kBadRequest);
   EXPECT_NE(r.message.find("planar2"), std::string::npos) << r.message;  // lists the robots it has
 
   WorkspaceUpload empty = box_upload();
   empty.data.clear();
   r = client_->load_workspace(empty);
-  EXPECT_EQ(r.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.status, S::kBadRequest);
 
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   auto p = client_->plan(ws.workspace_id, {0.1}, {{1, 1}}, {});  // wrong joint count
   EXPECT_EQ(p.results.size(), 1u);
-  EXPECT_NE(p.status, S::STATUS_OK);
+  EXPECT_NE(p.status, S::kOk);
   p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {}, {});  // no goal
-  EXPECT_EQ(p.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(p.status, S::kBadRequest);
   PlanParams unknown;
   unknown.planner = "no-such-planner";
   p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, unknown);
-  EXPECT_EQ(p.status, S::STATUS_BAD_REQUEST) << p.message;
+  EXPECT_EQ(p.status, S::kBadRequest) << p.message;
   p = client_->plan(ws.workspace_id, {0, 0}, {{kPi, 0}}, {});  // start inside the box
-  EXPECT_EQ(p.status, S::STATUS_START_IN_COLLISION) << p.message;
+  EXPECT_EQ(p.status, S::kStartInCollision) << p.message;
   p = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, {});
-  EXPECT_EQ(p.status, S::STATUS_OK) << p.message;  // still serving
+  EXPECT_EQ(p.status, S::kOk) << p.message;  // still serving
 }
 
 TEST_F(Service, CMapMatchesShape) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   auto c = client_->cmap(ws.workspace_id);
-  ASSERT_EQ(c.status, S::STATUS_OK) << c.message;
+  ASSERT_EQ(c.status, S::kOk) << c.message;
   ASSERT_EQ(c.shape, (std::vector<int>{64, 64}));
   ASSERT_EQ(c.cells.size(), 64u * 64u);
   // q = (0, 0) lies in the box: cell (32, 32) is centred at (0.049, 0.049) rad.
@@ -363,7 +363,7 @@ TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
   const auto limits = planar2_limits();
   ASSERT_EQ(limits.size(), 2u);
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   const std::vector<double> start{kPi / 2, 0}, goal{kPi, 0.3};
   double duration[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
@@ -372,7 +372,7 @@ TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
     p.timing.velocity_scaling = k == 0 ? 1.0 : 0.5;
     p.timing.sample_period = 0.02;
     auto r = client_->plan(ws.workspace_id, start, {goal}, p);
-    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    ASSERT_EQ(r.status, S::kOk) << r.message;
     const GoalResult& g = r.results.at(0);
     ASSERT_TRUE(g.timed.has_value());
     const TimedSamples& tr = *g.timed;
@@ -410,7 +410,7 @@ TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
   bad.timing.acceleration_scaling = 1.5;
   auto r = client_->plan(ws.workspace_id, start, {goal}, bad);
   ASSERT_EQ(r.results.size(), 1u);
-  EXPECT_EQ(r.results[0].status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.results[0].status, S::kBadRequest);
   EXPECT_NE(r.results[0].message.find("acceleration scaling"), std::string::npos) << r.results[0].message;
   EXPECT_FALSE(r.results[0].timed.has_value());
 }
@@ -419,7 +419,7 @@ TEST_F(Service, TimedPlanComesBackWithinTheScaledLimits) {
 // longer on the same seed), and one the planner does not have is bad_request naming it.
 TEST_F(Service, PlannerSettingsTravelAndABadOneIsNamed) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   PlanParams p;
   p.planner = "rrtconnect";
   p.smooth = false;
@@ -428,14 +428,14 @@ TEST_F(Service, PlannerSettingsTravelAndABadOneIsNamed) {
   for (int simplify = 0; simplify < 2; ++simplify) {
     p.settings = {{"simplify", simplify}};
     auto r = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}, p);
-    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    ASSERT_EQ(r.status, S::kOk) << r.message;
     length[simplify] = r.results.at(0).length;
   }
   EXPECT_GT(length[0], length[1]);
   p.settings = {{"bogus", 1}};
   auto r = client_->plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}, p);
   ASSERT_EQ(r.results.size(), 1u);
-  EXPECT_EQ(r.results[0].status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(r.results[0].status, S::kBadRequest);
   EXPECT_NE(r.results[0].message.find("'bogus'"), std::string::npos) << r.results[0].message;
 }
 
@@ -489,14 +489,14 @@ TEST(ServiceVersions, AClientThatFindsOnlyAnotherVersionNamesIt) {
 // repaired exactly where c2g-raw stopped, and the descent alone reaches most goals.
 TEST_F(Service, LearnedPlannersThroughTheService) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   const std::vector<double> start{kPi / 2, 0};
   const std::vector<std::vector<double>> goals{{kPi, 0.3}, {-kPi / 2, 0}, {2.0, -1.0}, {-2.5, 1.0},
                                                {1.0, 2.0}, {-1.0, -2.0},  {2.5, 2.5},  {-0.5, 2.8}};
   PlanParams p;
   p.planner = "c2g";
   const auto full = client_->plan(ws.workspace_id, start, goals, p);
-  ASSERT_EQ(full.status, S::STATUS_OK) << full.message;
+  ASSERT_EQ(full.status, S::kOk) << full.message;
   p.planner = "c2g-raw";
   const auto raw = client_->plan(ws.workspace_id, start, goals, p);
   ASSERT_EQ(full.results.size(), goals.size());
@@ -504,7 +504,7 @@ TEST_F(Service, LearnedPlannersThroughTheService) {
   int raw_ok = 0;
   for (std::size_t i = 0; i < goals.size(); ++i) {
     const auto& g = full.results[i];
-    ASSERT_EQ(g.status, S::STATUS_OK) << i << ": " << g.message;
+    ASSERT_EQ(g.status, S::kOk) << i << ": " << g.message;
     EXPECT_EQ(g.planner, "c2g");
     EXPECT_TRUE(g.verified);
     EXPECT_EQ(g.trajectory.front(), start);
@@ -512,8 +512,8 @@ TEST_F(Service, LearnedPlannersThroughTheService) {
     EXPECT_EQ(g.time_ms.count("network"), 1u) << i;
     const auto& r = raw.results[i];
     EXPECT_EQ(r.planner, "c2g-raw");
-    EXPECT_EQ(g.repaired, r.status != S::STATUS_OK) << i << ": " << r.message;
-    if (r.status != S::STATUS_OK) continue;
+    EXPECT_EQ(g.repaired, r.status != S::kOk) << i << ": " << r.message;
+    if (r.status != S::kOk) continue;
     ++raw_ok;
     EXPECT_TRUE(r.verified);
     EXPECT_FALSE(r.repaired);
@@ -524,23 +524,23 @@ TEST_F(Service, LearnedPlannersThroughTheService) {
 
 TEST_F(Service, DropWorkspaceRemovesItFromTheCache) {
   auto ws = client_->load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   const std::vector<double> start{kPi / 2, 0};
   const std::vector<std::vector<double>> goal{{kPi, 0.3}};
-  ASSERT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::STATUS_OK);
+  ASSERT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::kOk);
   auto dropped = client_->drop_workspace(ws.workspace_id);
-  EXPECT_EQ(dropped.status, S::STATUS_OK) << dropped.message;
+  EXPECT_EQ(dropped.status, S::kOk) << dropped.message;
   // Gone for every client: the dropping one forgot its copy of the upload, so it does not send it again.
   auto p = client_->plan(ws.workspace_id, start, goal);
-  EXPECT_EQ(p.status, S::STATUS_UNKNOWN_WORKSPACE) << p.message;
+  EXPECT_EQ(p.status, S::kUnknownWorkspace) << p.message;
   EXPECT_FALSE(p.reloaded);
-  EXPECT_EQ(client_->cmap(ws.workspace_id).status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_EQ(client_->cmap(ws.workspace_id).status, S::kUnknownWorkspace);
   ClientOptions o = client_options();
   o.keep_uploads = false;
   Client other(o);
   ASSERT_TRUE(other.connect(20.0)) << other.last_error();
-  EXPECT_EQ(other.plan(ws.workspace_id, start, goal).status, S::STATUS_UNKNOWN_WORKSPACE);
-  EXPECT_EQ(client_->drop_workspace(ws.workspace_id).status, S::STATUS_UNKNOWN_WORKSPACE);
+  EXPECT_EQ(other.plan(ws.workspace_id, start, goal).status, S::kUnknownWorkspace);
+  EXPECT_EQ(client_->drop_workspace(ws.workspace_id).status, S::kUnknownWorkspace);
   // The status topic no longer lists it.
   bool listed = true;
   for (int i = 0; i < 40 && listed; ++i) {
@@ -553,10 +553,10 @@ TEST_F(Service, DropWorkspaceRemovesItFromTheCache) {
   EXPECT_FALSE(listed);
   // Loading it again is a miss (it was removed, not hidden) and it plans again.
   auto again = client_->load_workspace(box_upload());
-  ASSERT_EQ(again.status, S::STATUS_OK) << again.message;
+  ASSERT_EQ(again.status, S::kOk) << again.message;
   EXPECT_EQ(again.workspace_id, ws.workspace_id);
   EXPECT_FALSE(again.cache_hit);
-  EXPECT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::STATUS_OK);
+  EXPECT_EQ(client_->plan(ws.workspace_id, start, goal).status, S::kOk);
 }
 
 std::string robot_file_text(const std::string& name) {
@@ -570,13 +570,13 @@ std::string robot_file_text(const std::string& name) {
 // its learned model); any other text is a robot of its own (its own id and C-map, no learned model).
 TEST_F(Service, InlineRobotYaml) {
   auto named = client_->load_workspace(box_upload());
-  ASSERT_EQ(named.status, S::STATUS_OK) << named.message;
+  ASSERT_EQ(named.status, S::kOk) << named.message;
   WorkspaceUpload same = box_upload();
   same.robot.clear();
   same.robot_yaml = robot_file_text("planar2");
   ASSERT_FALSE(same.robot_yaml.empty());
   auto same_reply = client_->load_workspace(same);
-  ASSERT_EQ(same_reply.status, S::STATUS_OK) << same_reply.message;
+  ASSERT_EQ(same_reply.status, S::kOk) << same_reply.message;
   EXPECT_EQ(same_reply.workspace_id, named.workspace_id);
   EXPECT_TRUE(same_reply.cache_hit);
 
@@ -586,12 +586,12 @@ TEST_F(Service, InlineRobotYaml) {
   ASSERT_NE(at, std::string::npos) << longer.robot_yaml;
   longer.robot_yaml.replace(at, first_link.size(), "{length: 0.40, radius: 0.015}");
   auto own = client_->load_workspace(longer);
-  ASSERT_EQ(own.status, S::STATUS_OK) << own.message;
+  ASSERT_EQ(own.status, S::kOk) << own.message;
   EXPECT_NE(own.workspace_id, named.workspace_id);
   EXPECT_FALSE(own.cache_hit);
   const auto named_map = client_->cmap(named.workspace_id), own_map = client_->cmap(own.workspace_id);
-  ASSERT_EQ(named_map.status, S::STATUS_OK) << named_map.message;
-  ASSERT_EQ(own_map.status, S::STATUS_OK) << own_map.message;
+  ASSERT_EQ(named_map.status, S::kOk) << named_map.message;
+  ASSERT_EQ(own_map.status, S::kOk) << own_map.message;
   EXPECT_EQ(own_map.shape, named_map.shape);
   EXPECT_NE(own_map.cells, named_map.cells) << "a longer first link must collide elsewhere";
 
@@ -599,18 +599,18 @@ TEST_F(Service, InlineRobotYaml) {
   const std::vector<std::vector<double>> goal{{kPi, 0.3}};
   PlanParams learned;
   learned.planner = "c2g";
-  EXPECT_EQ(client_->plan(named.workspace_id, start, goal, learned).status, S::STATUS_OK);
-  EXPECT_EQ(client_->plan(own.workspace_id, start, goal).status, S::STATUS_OK);  // astar
+  EXPECT_EQ(client_->plan(named.workspace_id, start, goal, learned).status, S::kOk);
+  EXPECT_EQ(client_->plan(own.workspace_id, start, goal).status, S::kOk);  // astar
   // Not a robot of the server's: the model of its joint count (models/joints-2) serves it.
   auto by_joint_count = client_->plan(own.workspace_id, start, goal, learned);
-  ASSERT_EQ(by_joint_count.status, S::STATUS_OK) << by_joint_count.message;
+  ASSERT_EQ(by_joint_count.status, S::kOk) << by_joint_count.message;
   EXPECT_EQ(by_joint_count.results.at(0).planner, "c2g");
   EXPECT_TRUE(by_joint_count.results.at(0).verified);
 
   WorkspaceUpload broken = same;
   broken.robot_yaml = "kind: planar\nlinks: [{length: 0.25";
   auto bad = client_->load_workspace(broken);
-  EXPECT_EQ(bad.status, S::STATUS_BAD_REQUEST);
+  EXPECT_EQ(bad.status, S::kBadRequest);
   EXPECT_FALSE(bad.message.empty());
 }
 
@@ -629,7 +629,7 @@ TEST(ServiceLarge, TenMegabyteUploadIsLoadedThenACacheHit) {
   up.data = pgm_image(3240, 3, 20, 40);
   ASSERT_GT(up.data.size(), 10u * 1000u * 1000u);
   auto r = client.load_workspace(up, 180.0);
-  ASSERT_EQ(r.status, S::STATUS_OK) << r.message << "\n" << server.log();
+  ASSERT_EQ(r.status, S::kOk) << r.message << "\n" << server.log();
   double transfer_ms = r.round_trip_ms - r.server_ms;
   std::printf("10 MB upload: round trip %.1f ms, server %.1f ms (load %.1f ms), transfer %.1f ms\n", r.round_trip_ms,
               r.server_ms, r.load_ms, transfer_ms);
@@ -645,7 +645,7 @@ TEST(ServiceRestart, ServerKilledAndRestartedWhileClientWaits) {
   Client client(client_options());
   ASSERT_TRUE(client.connect(20.0)) << client.last_error();
   auto ws = client.load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   server->kill(SIGKILL);
   PlanParams p;
   p.call_timeout_s = 40;
@@ -655,7 +655,7 @@ TEST(ServiceRestart, ServerKilledAndRestartedWhileClientWaits) {
   auto restarted = std::make_unique<ServerProcess>(std::vector<std::string>{"--status-period", "0.2"});
   restarted->start();
   auto r = fut.get();
-  ASSERT_EQ(r.status, S::STATUS_OK) << r.message << "\n" << restarted->log();
+  ASSERT_EQ(r.status, S::kOk) << r.message << "\n" << restarted->log();
   EXPECT_TRUE(r.reloaded);  // the new server did not know the workspace: the client re-sent it
   EXPECT_NE(r.server_id, ws.server_id);
   EXPECT_EQ(r.results.at(0).trajectory.back(), (std::vector<double>{kPi, 0}));
@@ -674,7 +674,7 @@ TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
   Client client(client_options());
   ASSERT_TRUE(client.connect(20.0)) << client.last_error();
   auto ws = client.load_workspace(box_upload());
-  ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, S::kOk) << ws.message;
   const auto client_files = fastdds_shm_files(::getpid());
   ASSERT_FALSE(client_files.empty()) << "no shared memory in this process";
   std::set<std::string> seen_servers = {ws.server_id};
@@ -688,7 +688,7 @@ TEST(ServiceRestart, TwoKillsWhileAClientLivesTheThirdServerAnswers) {
     PlanParams p;
     p.call_timeout_s = 20;
     auto r = client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0}}, p);
-    ASSERT_EQ(r.status, S::STATUS_OK) << "restart " << restart << ": " << r.message << "\n" << server->log();
+    ASSERT_EQ(r.status, S::kOk) << "restart " << restart << ": " << r.message << "\n" << server->log();
     EXPECT_TRUE(r.reloaded);  // a new server: the client re-sent its workspace
     EXPECT_TRUE(seen_servers.insert(r.server_id).second) << r.server_id;
     EXPECT_EQ(r.results.at(0).trajectory.back(), (std::vector<double>{kPi, 0}));
@@ -715,7 +715,7 @@ TEST(ServiceShutdown, SigtermStopsCleanlyAndClientsNotice) {
   PlanParams one_second;
   one_second.call_timeout_s = 1.0;
   auto r = client.plan("ws-x", {0, 0}, {{1, 1}}, one_second);
-  EXPECT_EQ(r.status, S::STATUS_TIMEOUT);
+  EXPECT_EQ(r.status, S::kTimeout);
 }
 
 TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
@@ -732,7 +732,7 @@ TEST(ServiceTwoServers, RendezvousHashingSharesTheLoad) {
   for (int i = 0; i < 12; ++i) {
     auto up = planar_upload(100 + i);
     auto r = client.load_workspace(up);
-    ASSERT_EQ(r.status, S::STATUS_OK) << r.message;
+    ASSERT_EQ(r.status, S::kOk) << r.message;
     EXPECT_EQ(r.server_id, client.route(upload_key(up)));
     served_by[r.workspace_id] = r.server_id;
     ++per_server[r.server_id];
@@ -775,8 +775,8 @@ TEST(ServiceSharedMemory, KilledAndStoppedServersLeaveNoFilesInDevShm) {
       Client client(client_options());
       ASSERT_TRUE(client.connect(20.0)) << client.last_error();
       auto ws = client.load_workspace(box_upload());  // some traffic through shared memory
-      ASSERT_EQ(ws.status, S::STATUS_OK) << ws.message;
-      ASSERT_EQ(client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}).status, S::STATUS_OK);
+      ASSERT_EQ(ws.status, S::kOk) << ws.message;
+      ASSERT_EQ(client.plan(ws.workspace_id, {kPi / 2, 0}, {{kPi, 0.3}}).status, S::kOk);
       client_files = fastdds_shm_files(::getpid());
       server_files = fastdds_shm_files(server.pid());
       std::size_t segment_bytes = 0;

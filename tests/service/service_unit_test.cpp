@@ -2,14 +2,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "c2g/client/client.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/protocol/content_hash.hpp"
 #include "c2g/protocol/dds.hpp"
+#include "c2g/protocol/wire.hpp"
 #include "c2g/server/config.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/workspace_cache.hpp"
@@ -85,12 +88,44 @@ TEST(ReplyCache, NewInProgressAnsweredAndBounded) {
   EXPECT_EQ(*r, "reply c");
 }
 
-TEST(WireStatus, NamesMatchTheEngine) {
-  for (int i = 0; i <= static_cast<int>(Status::kInternalError); ++i) {
-    auto s = static_cast<Status>(i);
-    EXPECT_STREQ(to_string(s), wire_status_name(server::to_wire_status(s)));
-    EXPECT_EQ(server::to_engine_status(server::to_wire_status(s)), s);
+// The one status list (c2g/params/status.hpp) is docs/contract.md's table, row for row, and each status crosses the
+// wire as itself; a value a newer peer might send reads as internal_error.
+TEST(Statuses, TheContractTableIsTheListAndEveryStatusTravels) {
+  std::ifstream f(std::string(C2G_SOURCE_DIR) + "/docs/contract.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string doc = ss.str();
+  const auto a = doc.find("### Statuses");
+  ASSERT_NE(a, std::string::npos);
+  std::vector<std::pair<std::string, std::string>> rows;  // name, wire enumerator
+  std::istringstream table(doc.substr(a, doc.find("\n\n", doc.find("| name |", a)) - a));
+  for (std::string line; std::getline(table, line);) {
+    const auto n0 = line.find("| `"), n1 = line.find("` |"), w0 = line.find("| `", n1), w1 = line.find("` |", w0 + 3);
+    if (n0 != 0 || n1 == std::string::npos || w0 == std::string::npos || w1 == std::string::npos) continue;
+    rows.emplace_back(line.substr(3, n1 - 3), line.substr(w0 + 3, w1 - w0 - 3));
   }
+  ASSERT_EQ(rows.size(), kStatusCount) << "docs/contract.md's status table has another number of rows";
+  for (std::size_t i = 0; i < kStatusCount; ++i) {
+    const auto s = static_cast<Status>(i);
+    EXPECT_EQ(rows[i].first, to_string(s)) << "row " << i;
+    EXPECT_EQ(
+        rows[i].second, "STATUS_" +
+                            [&] {
+                              std::string up = to_string(s);
+                              for (char& c : up) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+                              return up;
+                            }())
+        << "row " << i;
+    Status back = Status::kOk;
+    ASSERT_TRUE(status_from_string(rows[i].first, &back));
+    EXPECT_EQ(back, s);
+    EXPECT_EQ(wire::from_wire(wire::to_wire(s)), s);
+  }
+  EXPECT_EQ(wire::from_wire(static_cast<msg::Status>(kStatusCount)), Status::kInternalError);
+  EXPECT_STREQ(to_string(static_cast<Status>(kStatusCount)), "internal_error");
+  Status untouched = Status::kBusy;
+  EXPECT_FALSE(status_from_string("OK", &untouched));
+  EXPECT_EQ(untouched, Status::kBusy);
 }
 
 // Known SHA-256 vectors (FIPS 180-2) through OpenSSL.

@@ -42,7 +42,7 @@ TEST(SlowReader, ALateReaderGetsItsReplyAndDelaysNoOneElse) {
   up.data = pgm_image(64, 3, 2, 8);
   up.mpp = 1.0 / 64;
   const auto ws = fast.load_workspace(up);
-  ASSERT_EQ(ws.status, WireStatus::STATUS_OK) << ws.message;
+  ASSERT_EQ(ws.status, Status::kOk) << ws.message;
 
   // The late client: a participant that sends a plan request and has no reply reader yet.
   std::string error;
@@ -74,7 +74,7 @@ TEST(SlowReader, ALateReaderGetsItsReplyAndDelaysNoOneElse) {
   int served = 0;
   for (int i = 0; i < 5; ++i) {
     const auto r = fast.plan(ws.workspace_id, {1.57, 0}, {{-1.57, 0.2 * i}}, params);
-    served += r.status == WireStatus::STATUS_OK;
+    served += r.status == Status::kOk;
   }
   EXPECT_EQ(served, 5) << server.log();
 

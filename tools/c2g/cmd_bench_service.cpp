@@ -117,9 +117,9 @@ std::vector<Query> make_queries(const PlanningScene& scene, int count, int goals
 }
 
 std::string status_of(const PlanReply& r) {
-  if (r.status != WireStatus::STATUS_OK) return wire_status_name(r.status);
+  if (r.status != Status::kOk) return to_string(r.status);
   for (const auto& g : r.results)
-    if (g.status != WireStatus::STATUS_OK || !g.verified) return wire_status_name(g.status);
+    if (g.status != Status::kOk || !g.verified) return to_string(g.status);
   return "ok";
 }
 
@@ -180,7 +180,7 @@ class Bench {
       Client client(co_);
       if (!client.connect(60.0)) throw InputError("no server answered: " + client.last_error());
       const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
-      if (ws.status != WireStatus::STATUS_OK) throw InputError("workspace upload failed: " + ws.message);
+      if (ws.status != Status::kOk) throw InputError("workspace upload failed: " + ws.message);
       ws_id_ = ws.workspace_id;
       scene_ = local_scene(main_);
 
@@ -364,16 +364,15 @@ class Bench {
       const LoadReply l = client.load_workspace(upload_of(im, robot_name_));
       const double upload_ms = t.ms();
       PlanReply r;
-      if (l.status == WireStatus::STATUS_OK)
-        r = client.plan(l.workspace_id, to_vec(q.start), {to_vec(q.goals[0])}, params());
-      const std::string st = l.status == WireStatus::STATUS_OK ? status_of(r) : wire_status_name(l.status);
+      if (l.status == Status::kOk) r = client.plan(l.workspace_id, to_vec(q.start), {to_vec(q.goals[0])}, params());
+      const std::string st = l.status == Status::kOk ? status_of(r) : to_string(l.status);
       if (rep >= 0) {  // rep -1 is the untimed warm-up of this size
         rows_.push_back(local);
         rows_.push_back({"cold", name, "service", rep, st, upload_ms + r.round_trip_ms, l.server_ms + r.server_ms});
-        rows_.push_back({"cold-load", name, "service", rep, wire_status_name(l.status), upload_ms, l.server_ms});
+        rows_.push_back({"cold-load", name, "service", rep, to_string(l.status), upload_ms, l.server_ms});
         rows_.push_back({"cold-load", name, "in-process", rep, "ok", load_ms, 0});
       }
-      if (l.status == WireStatus::STATUS_OK) client.drop_workspace(l.workspace_id);
+      if (l.status == Status::kOk) client.drop_workspace(l.workspace_id);
       bar.update(static_cast<std::size_t>(rep + 2));
     }
     bar.finish();

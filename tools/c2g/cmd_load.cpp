@@ -22,25 +22,22 @@ void register_load(CLI::App& app, Registry& reg) {
                    try {
                      remote_load(*client, *so, *ro, &r);
                    } catch (const InputError& e) {
-                     if (r.status == WireStatus::STATUS_INTERNAL_ERROR && r.message.empty()) throw;
+                     if (r.status == Status::kInternalError && r.message.empty()) throw;
                    }
                    if (*json) {
-                     nlohmann::json j{{"status", wire_status_name(r.status)},
-                                      {"workspace_id", r.workspace_id},
-                                      {"server_id", r.server_id},
-                                      {"cache_hit", r.cache_hit},
-                                      {"load_ms", r.load_ms},
-                                      {"round_trip_ms", r.round_trip_ms}};
+                     nlohmann::json j{{"status", to_string(r.status)}, {"workspace_id", r.workspace_id},
+                                      {"server_id", r.server_id},      {"cache_hit", r.cache_hit},
+                                      {"load_ms", r.load_ms},          {"round_trip_ms", r.round_trip_ms}};
                      if (!r.message.empty()) j["message"] = r.message;
                      std::cout << j.dump() << std::endl;
-                   } else if (r.status == WireStatus::STATUS_OK) {
+                   } else if (r.status == Status::kOk) {
                      std::cout << r.workspace_id << "\n";
                      std::cerr << "loaded on " << r.server_id << (r.cache_hit ? " (cached)" : "") << " in "
                                << r.round_trip_ms << " ms\n";
                    } else {
-                     std::cerr << wire_status_name(r.status) << ": " << r.message << "\n";
+                     std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
-                   return r.status == WireStatus::STATUS_OK ? 0 : 1;
+                   return r.status == Status::kOk ? 0 : 1;
                  }});
 }
 

@@ -113,8 +113,8 @@ inline WorkspaceUpload make_upload(SceneOptions& so, bool send_path) {
 inline std::string remote_load(Client& client, SceneOptions& so, const RemoteOptions& ro, LoadReply* out = nullptr) {
   LoadReply r = client.load_workspace(make_upload(so, ro.send_path), ro.call_timeout_s);
   if (out) *out = r;
-  if (r.status != WireStatus::STATUS_OK) {
-    throw InputError(std::string("load failed: ") + wire_status_name(r.status) + ": " + r.message);
+  if (r.status != Status::kOk) {
+    throw InputError(std::string("load failed: ") + to_string(r.status) + ": " + r.message);
   }
   return r.workspace_id;
 }
@@ -125,7 +125,7 @@ inline PlanResult to_plan_result(const PlanReply& r, const std::string& planner)
   if (!r.results.empty()) {
     out = server::to_plan_result(r.results[0]);
   } else {
-    out.status = server::to_engine_status(r.status);
+    out.status = r.status;
     out.message = r.message;
   }
   if (out.planner.empty()) out.planner = planner;
@@ -152,8 +152,8 @@ inline PlanResult remote_plan(Client& client, SceneOptions& so, const RemoteOpti
 inline CMap remote_cmap(Client& client, SceneOptions& so, const RemoteOptions& ro) {
   std::string ws = remote_load(client, so, ro);
   CMapReply r = client.cmap(ws, ro.call_timeout_s);
-  if (r.status != WireStatus::STATUS_OK) {
-    throw InputError(std::string("cmap failed: ") + wire_status_name(r.status) + ": " + r.message);
+  if (r.status != Status::kOk) {
+    throw InputError(std::string("cmap failed: ") + to_string(r.status) + ": " + r.message);
   }
   CMap m;
   m.n = r.shape;

@@ -37,7 +37,7 @@ struct ClientOptions {
   double first_resend_s = 0.15;
   double resend_interval_s = 2.0;
   bool keep_uploads = true;  // keep uploads to re-send them after a server restart
-  // A STATUS_BUSY reply (the server's queue was full) is returned at once when 0; otherwise the request is sent
+  // A busy reply (the server's queue was full) is returned at once when 0; otherwise the request is sent
   // again after 50 ms, then twice as long each time up to 1 s apart, for up to this many seconds (within the
   // call's timeout). Each wait is drawn between half and all of its length so that clients refused together do
   // not come back together.
@@ -45,7 +45,7 @@ struct ClientOptions {
 };
 
 struct LoadReply {
-  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
+  Status status = Status::kInternalError;
   std::string message;
   std::string workspace_id;
   std::string server_id;
@@ -57,14 +57,14 @@ struct PlanParams {
   std::string planner;   // "" = the server's default (astar unless configured)
   double timeout_s = 0;  // planner budget per goal (0 = server default)
   bool smooth = true;
-  unsigned seed = 1;          // of every random step (0 = random each call)
-  TimingParams timing;        // off by default; results then carry `timed`
+  unsigned seed = 1;                       // of every random step (0 = random each call)
+  TimingParams timing;                     // off by default; results then carry `timed`
   std::map<std::string, double> settings;  // the planner's settings over its defaults (docs/contract.md)
-  double call_timeout_s = 0;  // whole call (0 = ClientOptions::request_timeout_s)
+  double call_timeout_s = 0;               // whole call (0 = ClientOptions::request_timeout_s)
 };
 
 struct PlanReply {
-  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
+  Status status = Status::kInternalError;
   std::string message;
   std::string server_id;
   bool cache_hit = false;
@@ -74,7 +74,7 @@ struct PlanReply {
 };
 
 struct CMapReply {
-  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
+  Status status = Status::kInternalError;
   std::string message;
   std::vector<int> shape;      // cells per joint
   std::vector<uint8_t> cells;  // 1 = collision, joint 0 slowest (C order)

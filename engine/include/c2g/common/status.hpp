@@ -1,28 +1,11 @@
 #pragma once
-// Outcome of a planning call. The names are the contract of docs/contract.md (CLI JSON and wire enum).
+// Outcome of a planning call: the one Status of every layer (c2g/params/status.hpp), and the error of bad input.
 #include <stdexcept>
 #include <string>
 
+#include "c2g/params/status.hpp"
+
 namespace c2g {
-
-enum class Status {
-  kOk = 0,
-  kStartInCollision,
-  kGoalInCollision,
-  kOutOfLimits,
-  kUnreachable,
-  kNoSolution,
-  kBadRequest,
-  kUnknownWorkspace,
-  kTimeout,
-  kInternalError,
-  kBusy,  // service only: the server's queue was full and the request was not run
-};
-
-// "ok", "start_in_collision", ... as in the contract.
-const char* to_string(Status s);
-// Inverse of to_string; returns false for an unknown name.
-bool status_from_string(const std::string& name, Status* out);
 
 // Thrown at the edges (file loading, argument parsing) and turned into a Status by callers.
 class InputError : public std::runtime_error {

@@ -13,6 +13,7 @@
 
 #include "c2g/common/status.hpp"
 #include "c2g/common/types.hpp"
+#include "c2g/params/plan_result.hpp"
 #include "c2g/trajectory/time_parameterization.hpp"
 
 namespace c2g {
@@ -64,19 +65,9 @@ class Termination {
   const std::atomic<bool>* cancel_ = nullptr;
 };
 
-// The outcome of one plan: the engine's one result type (the tool's JSON, the service's wire result and the Python
-// result are conversions of it; docs/contract.md).
-struct PlanResult {
-  Status status = Status::kInternalError;
-  std::string message;
-  std::string planner;
-  Path trajectory;  // start ... goal (exact) when ok
-  double length = 0;
-  bool verified = false;  // every segment passed the scene's checker (set by a planner that checked as it went)
-  bool repaired = false;  // the learned path was completed by another search
-  std::map<std::string, double> time_ms;  // "total" and phases
-  std::optional<TimedTrajectory> timed;   // when timing was asked for and the plan is ok
-};
+// The outcome of one plan: the result type the engine shares with the protocol (c2g/params/plan_result.hpp), with
+// Eigen arrays; the tool's JSON, the wire result and the Python result are made from it (docs/contract.md).
+using PlanResult = BasicPlanResult<Path, SampleRows>;
 
 struct PlanQuery {
   const Config& start;

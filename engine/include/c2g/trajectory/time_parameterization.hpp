@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "c2g/common/types.hpp"
+#include "c2g/params/plan_result.hpp"
 #include "c2g/params/timing_params.hpp"
 #include "c2g/trajectory/blended_path.hpp"
 
@@ -23,11 +24,7 @@ namespace c2g {
 // One row per sample, one column per joint (row-major, as the JSON and numpy forms are).
 using SampleRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-struct TimedTrajectory {
-  double duration = 0;    // seconds
-  std::vector<double> t;  // 0, period, 2 period, ..., duration (the last step may be shorter)
-  SampleRows q, qd, qdd;  // radians, rad/s, rad/s^2 at each t
-};
+using TimedTrajectory = BasicTimed<SampleRows>;  // c2g/params/plan_result.hpp
 
 // Joint limits of the timing, per joint (rad/s, rad/s^2), already scaled.
 struct JointRates {

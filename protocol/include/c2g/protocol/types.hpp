@@ -1,8 +1,8 @@
 #pragma once
-// Plain types of the c2g service protocol, with no DDS in them: the status of a reply, a workspace upload and its
-// parameters, one goal's result, a server's status. The client's public API and the server both speak these;
-// c2g/protocol/wire.hpp converts them to and from the IDL types (idl/c2g.idl). docs/service.md gives the meaning
-// of every field, docs/contract.md the statuses.
+// Plain types of the c2g service protocol, with no DDS in them: a workspace upload and its parameters, one goal's
+// result, a server's status; the status of a reply is c2g/params/status.hpp's. The client's public API and the server
+// both speak these; c2g/protocol/wire.hpp converts them to and from the IDL types (idl/c2g.idl). docs/service.md gives
+// the meaning of every field, docs/contract.md the statuses.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -10,30 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "c2g/params/plan_result.hpp"
+#include "c2g/params/status.hpp"
 #include "c2g/params/timing_params.hpp"
 #include "c2g/params/workspace_params.hpp"
 
 namespace c2g {
-
-// The contract's statuses, in the order of idl/c2g.idl's `Status` (the wire value is the enumerator's index).
-enum class WireStatus {
-  STATUS_OK,
-  STATUS_START_IN_COLLISION,
-  STATUS_GOAL_IN_COLLISION,
-  STATUS_OUT_OF_LIMITS,
-  STATUS_UNREACHABLE,
-  STATUS_NO_SOLUTION,
-  STATUS_BAD_REQUEST,
-  STATUS_UNKNOWN_WORKSPACE,
-  STATUS_TIMEOUT,
-  STATUS_INTERNAL_ERROR,
-  STATUS_BUSY,  // the server's queue for this kind of request was full; nothing was done: retry later
-};
-
-// "ok", "start_in_collision", ... (docs/contract.md); "internal_error" for a value outside the enum.
-const char* wire_status_name(WireStatus s);
-// Inverse of wire_status_name; false for an unknown name.
-bool wire_status_from_name(const std::string& name, WireStatus* out);
 
 // How the workspace bytes become a workspace: the fields of idl/c2g.idl's WorkspaceSource other than the bytes. The
 // source's parameters and their defaults are the rows of c2g/params/workspace_params.hpp; on the wire a zero in a
@@ -70,24 +52,11 @@ struct TimingParams : TimingOptions {
   bool enabled = false;
 };
 
-// The timed trajectory: one row per sample time t (seconds; radians, rad/s, rad/s^2).
-struct TimedSamples {
-  double duration = 0;
-  std::vector<double> t;
-  std::vector<std::vector<double>> q, qd, qdd;
-};
-
-// The result of planning one goal.
-struct GoalResult {
-  WireStatus status = WireStatus::STATUS_INTERNAL_ERROR;
-  std::string message;
-  std::string planner;
-  std::vector<std::vector<double>> trajectory;  // start ... goal, exactly
-  double length = 0;                            // radians
-  bool verified = false, repaired = false;
-  std::map<std::string, double> time_ms;  // "total" and phases
-  std::optional<TimedSamples> timed;      // when timing was asked for and the plan is ok
-};
+// The result of planning one goal (c2g/params/plan_result.hpp), with its arrays as rows: the trajectory one row
+// per configuration (start ... goal, exactly), the timed samples one row per sample time.
+using Rows = std::vector<std::vector<double>>;
+using TimedSamples = BasicTimed<Rows>;
+using GoalResult = BasicPlanResult<Rows, Rows>;
 
 // One server's announcement on the status topic.
 struct ServerStatus {

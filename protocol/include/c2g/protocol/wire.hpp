@@ -8,9 +8,9 @@
 
 namespace c2g::wire {
 
-msg::Status to_wire(WireStatus s);
-// A value outside the enum (a newer peer) reads as STATUS_INTERNAL_ERROR.
-WireStatus from_wire(msg::Status s);
+msg::Status to_wire(Status s);
+// A value outside the enum (a newer peer) reads as internal_error.
+Status from_wire(msg::Status s);
 
 // robot, robot_yaml and source of a KIND_LOAD_WORKSPACE request; upload_of moves the bytes out of `req`.
 void put_upload(const WorkspaceUpload& up, msg::Request* req);

@@ -15,7 +15,7 @@ struct ServerConfig : ServiceOptions {
   dds::ParticipantOptions dds;  // domain, loopback-only switch, Fast DDS profile, buffers
   int workers = 0;              // plan/cmap threads; 0 = max(2, hardware threads)
   int load_workers = 1;         // workspace loads run apart so they never stall warm queries
-  // Requests waiting for a worker, per kind; one more is answered STATUS_BUSY at once (0 = no bound). A queued
+  // Requests waiting for a worker, per kind; one more is answered busy at once (0 = no bound). A queued
   // load holds its upload's bytes (up to 256 MB), so loads get the smaller bound.
   std::size_t max_queued_plans = 1024;  // plan, C-map and drop requests
   std::size_t max_queued_loads = 16;

@@ -8,13 +8,10 @@
 
 namespace c2g::server {
 
-// By name (docs/contract.md), so that reordering either enum cannot change what clients read.
-WireStatus to_wire_status(Status s);
-Status to_engine_status(WireStatus s);
-
 TimingOptions to_timing_options(const TimingParams& t);
 TimingParams to_timing_params(const TimingOptions& t, bool enabled);
 
+// One result type with two kinds of arrays (c2g/params/plan_result.hpp): Eigen here, rows there.
 GoalResult to_goal_result(const PlanResult& r);
 PlanResult to_plan_result(const GoalResult& g);
 
