@@ -57,6 +57,28 @@ if(TARGET c2g)
   set_tests_properties(service_network_namespaces PROPERTIES TIMEOUT 900 LABELS service SKIP_RETURN_CODE 77)
 endif()
 
+# A peer of protocol version 2, built from that version's frozen IDL (old_protocol/c2g_v2.idl) and the hello type
+# alone: none of today's protocol library, so that its types are really the old ones. service_test's
+# ServiceVersions tests run it against today's server and client.
+set(C2G_OLD_OUT ${CMAKE_CURRENT_BINARY_DIR}/old_protocol/include/c2g)
+add_custom_command(
+  OUTPUT ${C2G_OLD_OUT}/msg/c2g_v2.cxx ${C2G_OLD_OUT}/msg/c2g_v2PubSubTypes.cxx ${C2G_OLD_OUT}/hello/c2g_hello.cxx
+         ${C2G_OLD_OUT}/hello/c2g_helloPubSubTypes.cxx
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${C2G_OLD_OUT}/msg ${C2G_OLD_OUT}/hello
+  COMMAND ${FASTDDSGEN} -replace -d ${C2G_OLD_OUT}/msg ${CMAKE_CURRENT_SOURCE_DIR}/old_protocol/c2g_v2.idl
+  COMMAND ${FASTDDSGEN} -replace -d ${C2G_OLD_OUT}/hello ${PROJECT_SOURCE_DIR}/idl/c2g_hello.idl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/old_protocol/c2g_v2.idl ${PROJECT_SOURCE_DIR}/idl/c2g_hello.idl
+  COMMENT "fastddsgen: protocol 2's frozen IDL for the old peer"
+  VERBATIM)
+add_executable(c2g_old_peer_v2 old_protocol/old_peer.cpp ${C2G_OLD_OUT}/msg/c2g_v2.cxx
+                               ${C2G_OLD_OUT}/msg/c2g_v2PubSubTypes.cxx ${C2G_OLD_OUT}/hello/c2g_hello.cxx
+                               ${C2G_OLD_OUT}/hello/c2g_helloPubSubTypes.cxx)
+target_include_directories(c2g_old_peer_v2 PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/old_protocol/include)
+target_link_libraries(c2g_old_peer_v2 PRIVATE fastrtps fastcdr)
+set_source_files_properties(old_protocol/old_peer.cpp PROPERTIES COMPILE_OPTIONS "${C2G_WARNINGS}")
+target_compile_definitions(service_test PRIVATE C2G_OLD_PEER_BIN="$<TARGET_FILE:c2g_old_peer_v2>")
+add_dependencies(service_test c2g_old_peer_v2)
+
 # A malformed request sample (fuzz/corpus/request/regress_bad_bool) is dropped; the server keeps serving.
 c2g_service_test(malformed_sample_test LIBS c2g_client c2g_protocol c2g_server_process TIMEOUT 120)
 

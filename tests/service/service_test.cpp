@@ -5,8 +5,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -16,7 +14,6 @@
 #include <sstream>
 #include <thread>
 
-#include "c2g/hello/c2g_hello.h"
 #include "c2g/protocol/dds.hpp"
 #include "service_test_util.hpp"
 
@@ -439,9 +436,8 @@ TEST_F(Service, PlannerSettingsTravelAndABadOneIsNamed) {
   EXPECT_NE(r.results[0].message.find("'bogus'"), std::string::npos) << r.results[0].message;
 }
 
-// Protocol versions: a server says its own in its status; a client that finds only a server of another version
-// (here a participant announcing protocol 1 on the hello topic, the way every server does) names it instead of
-// reporting silence.
+// Protocol versions: a server says its own in its status (and the ServiceVersions tests below meet peers built from
+// an older IDL).
 TEST_F(Service, StatusCarriesTheProtocolVersion) {
   auto servers = client_->servers();
   ASSERT_EQ(servers.size(), 1u);
@@ -460,28 +456,58 @@ TEST(ServiceStatus, AServerAnnouncesItsTimeBudgets) {
   EXPECT_EQ(servers[0].status.max_timeout_s, 4.0);
 }
 
-TEST(ServiceVersions, AClientThatFindsOnlyAnotherVersionNamesIt) {
-  ClientOptions o = client_options();
-  dds::ParticipantOptions po = o.dds;
-  po.name = "c2g-old-server";
-  std::string why;
-  auto* p = dds::create_participant(po, &why);
-  ASSERT_NE(p, nullptr) << why;
-  const dds::Topics topics = dds::create_topics(p);
-  ASSERT_TRUE(topics.ok());
-  auto* pub = p->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
-  auto* w = pub->create_datawriter(topics.hello, dds::status_writer_qos());
-  ASSERT_NE(w, nullptr);
-  hello::Hello h;
-  h.server_id("old-1");
-  h.protocol(1);
-  h.version("0.9.0");
-  ASSERT_TRUE(w->write(&h));
-  Client c(o);
+// A peer of protocol 2, built from that version's frozen IDL (old_protocol/): run for `seconds`, its output.
+std::string run_old_peer(const char* role, double seconds) {
+  const std::string cmd = std::string(C2G_OLD_PEER_BIN) + " " + role + " " + std::to_string(test_domain()) + " " +
+                          std::to_string(seconds) + " 2>&1";
+  std::string out;
+  if (FILE* f = ::popen(cmd.c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, f)) out += buf;
+    out += "exit " + std::to_string(::pclose(f));
+  }
+  return out;
+}
+
+// Today's client finds only a server built from protocol 2's IDL: it names it (from the hello topic) instead of
+// reporting silence, and it does not take the old server's status (a type of another version) for a server.
+TEST(ServiceVersions, AClientThatFindsOnlyAnOlderServerNamesIt) {
+  auto old_server = std::async(std::launch::async, [] { return run_old_peer("server", 15); });
+  Client c(client_options());
   EXPECT_FALSE(c.connect(10.0));  // room for discovery under the load of other tests
-  EXPECT_NE(c.last_error().find("old-1 (protocol 1, version 0.9.0)"), std::string::npos) << c.last_error();
-  EXPECT_NE(c.last_error().find("speaks protocol " + std::to_string(dds::kProtocolVersion)), std::string::npos);
-  dds::delete_participant(p);
+  EXPECT_TRUE(c.servers().empty());
+  EXPECT_NE(c.last_error().find("v2-server (protocol 2, version 0.0.2-old)"), std::string::npos) << c.last_error();
+  EXPECT_NE(c.last_error().find("speaks protocol " + std::to_string(dds::kProtocolVersion)), std::string::npos)
+      << c.last_error();
+  const std::string out = old_server.get();
+  EXPECT_NE(out.find("announced v2-server (protocol 2)"), std::string::npos) << out;
+  EXPECT_NE(out.find("exit 0"), std::string::npos) << out;
+}
+
+// A client built from protocol 2's IDL against today's server: its requests on the v2 topic reach no one (the
+// server neither misreads nor answers them), and the version-free hello topic tells it which protocol the server
+// speaks, which is what it needs for its error.
+TEST(ServiceVersions, AnOlderClientIsNotAnsweredAndLearnsTheServersVersion) {
+  ServerProcess server;
+  server.start();
+  Client c(client_options());
+  ASSERT_TRUE(c.connect(20.0)) << c.last_error();
+  const std::string id = c.servers().at(0).status.server_id;
+  const std::string out = run_old_peer("client", 8);
+  EXPECT_NE(out.find("hello " + id + " protocol " + std::to_string(dds::kProtocolVersion)), std::string::npos) << out;
+  EXPECT_NE(out.find("requests sent 20"), std::string::npos) << out;
+  EXPECT_NE(out.find("v2 status samples 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("v2 replies 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("verdict: no server speaks protocol 2; found " + id + " (protocol " +
+                     std::to_string(dds::kProtocolVersion) + ")"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("exit 0"), std::string::npos) << out;
+  // The server took none of them: its counters have no request and no foreign sample.
+  const auto servers = c.servers();
+  ASSERT_EQ(servers.size(), 1u);
+  EXPECT_EQ(servers[0].status.requests, 0u);
+  EXPECT_EQ(servers[0].status.foreign, 0u);
 }
 
 // The learned planners through the service: the server attaches models/planar2/ to planar2 workspaces. c2g plans
