@@ -42,10 +42,15 @@ else
   wanted=("${BUILD_PACKAGES[@]}")
 fi
 
-missing=()
-for p in "${wanted[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
+# The packages of "$@" that are not installed, one per line.
+not_installed() {
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+
+mapfile -t missing < <(not_installed "${wanted[@]}")
 if ((${#missing[@]})); then
   echo "c2g: installing ${#missing[@]} Debian packages: ${missing[*]}"
   apt-get update -qq
@@ -53,13 +58,7 @@ if ((${#missing[@]})); then
 else
   echo "c2g: all ${#wanted[@]} Debian packages already installed"
 fi
-if [[ "${1:-}" == "--runtime" ]]; then
-  missing=()
-  for p in "${RUNTIME_NO_GLX_VENDOR[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  if ((${#missing[@]})); then
-    echo "c2g: installing ${RUNTIME_NO_GLX_VENDOR[*]} without Mesa's GLX vendor"
-    install_without_glx_vendor
-  fi
+if [[ "${1:-}" == "--runtime" ]] && [[ -n "$(not_installed "${RUNTIME_NO_GLX_VENDOR[@]}")" ]]; then
+  echo "c2g: installing ${RUNTIME_NO_GLX_VENDOR[*]} without Mesa's GLX vendor"
+  install_without_glx_vendor
 fi

@@ -209,7 +209,7 @@ say "runs as uid $uid; no compiler in the runtime image"
 # Nor Mesa's GLX vendor, DRI drivers or LLVM (scripts/install_deps.sh: OpenCV's core needs only libglvnd's GLX
 # dispatcher), and every library the binaries need resolves.
 libs=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for b in /opt/c2g/bin/c2g /opt/c2g/bin/c2g-server /opt/c2g/bin/c2g-discovery;
-  do ldd $b; done; ls /usr/lib/x86_64-linux-gnu /usr/lib/x86_64-linux-gnu/dri 2>/dev/null') || fail "ldd in the image"
+  do ldd $b; done; ls /usr/lib/x86_64-linux-gnu; ls /usr/lib/x86_64-linux-gnu/dri 2>/dev/null; true') || fail "ldd in the image"
 unresolved=$(grep 'not found' <<<"$libs" | sort -u || true)
 [ -z "$unresolved" ] || fail "libraries of the binaries not found in the runtime image: $unresolved"
 heavy=$(grep -E 'libtorch|libc10|libdnnl|libopenblas|libopencv_imgcodecs|libgdal|libLLVM|libGLX_mesa|_dri\.so|libz3' \
