@@ -69,23 +69,28 @@ bool ends_with(const std::string& name, const char* suffix) {
   return true;
 }
 
-// tag, robot, kind, the numbers of the source fields in IDL order (c2g/params/workspace_params.hpp), has_base, base,
-// data, path: docs/service.md writes this out.
+// tag, robot, kind, the numbers of the source fields in IDL order (c2g/params/workspace_params.hpp), those of the
+// robot source's (robot_params.hpp: has_base, base), data, path: docs/service.md writes this out.
 std::string content_hash(const char* tag, const std::string& robot, const WorkspaceParams& c, const uint8_t* data,
                          std::size_t n, const std::string& path) {
   Digest d;
   d.bytes(tag, std::strlen(tag));
   d.str(robot);
   d.str(c.kind);
-  for_each_field(static_cast<const SourceParams&>(c), [&d](const FieldInfo&, const auto& value, const auto&) {
-    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+  // A number as itself, a vector as its numbers, an optional vector as 1 or 0 and its numbers (zeros when unset).
+  auto digest = [&d](const FieldInfo&, const auto& value, const auto&) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_arithmetic_v<T>) {
       d.f64(static_cast<double>(value));
+    } else if constexpr (is_optional_field<T>::value) {
+      d.f64(value ? 1.0 : 0.0);
+      for (double v : value.value_or(typename T::value_type{})) d.f64(v);
     } else {
       for (double v : value) d.f64(v);
     }
-  });
-  d.f64(c.has_base ? 1.0 : 0.0);
-  for (double v : c.base) d.f64(v);
+  };
+  for_each_field(static_cast<const SourceParams&>(c), digest);
+  for_each_field(static_cast<const RobotSourceParams&>(c), digest);
   d.str(data, n);
   d.str(path);
   return d.hex32();
@@ -116,7 +121,10 @@ WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& na
       for (double& v : value) v = used_by_kind(f, c.kind) ? v + 0.0 : 0.0;
     }
   });
-  for (double& v : c.base) v = c.has_base ? v + 0.0 : 0.0;
+  for_each_field(static_cast<RobotSourceParams&>(c), [](const FieldInfo&, auto& value, const auto&) {
+    if (value)
+      for (double& v : *value) v += 0.0;
+  });
   return c;
 }
 

@@ -42,8 +42,12 @@ void put_upload(const WorkspaceUpload& up, msg::Request* req) {
 #define C2G_PUT(type, name, ...) s.name(up.name);
   C2G_WORKSPACE_SOURCE_FIELDS(C2G_PUT)
 #undef C2G_PUT
-  s.has_base(up.has_base);
-  s.base(up.base);
+  // Optional vectors: has_<name> and <name> (zeros when unset).
+#define C2G_PUT(type, name, ...)     \
+  s.has_##name(up.name.has_value()); \
+  s.name(up.name.value_or(::c2g::Vec3{}));
+  C2G_ROBOT_SOURCE_FIELDS(C2G_PUT)
+#undef C2G_PUT
 }
 
 WorkspaceUpload upload_of(msg::Request&& req) {
@@ -60,8 +64,10 @@ WorkspaceUpload upload_of(msg::Request&& req) {
   C2G_WORKSPACE_SOURCE_FIELDS(C2G_GET)
 #undef C2G_GET
   zeros_to_defaults(static_cast<SourceParams*>(&up));
-  up.has_base = s.has_base();
-  up.base = s.base();
+#define C2G_GET(type, name, ...) \
+  if (s.has_##name()) up.name = s.name();
+  C2G_ROBOT_SOURCE_FIELDS(C2G_GET)
+#undef C2G_GET
   return up;
 }
 

@@ -70,8 +70,9 @@ Result to_result(const PlanResultT& r, int dof, RowsFn rows) {
 }
 // A configuration from a Python sequence or 1-D array; throws InputError naming `what` otherwise.
 std::vector<double> config_from(const py::handle& obj, const char* what);
-// The `base=` keyword: x, y[, z] (metres; z 0 when left out); throws InputError otherwise.
-std::array<double, 3> base_from(const py::handle& obj);
+// An optional vector keyword such as `base=`: x, y[, z] (metres; z 0 when left out); throws InputError naming it
+// otherwise.
+std::array<double, 3> xy_or_xyz(const py::handle& obj, const char* what);
 // A C-map as an array of shape (n0, n1[, n2]) (a copy).
 py::array_t<uint8_t> cmap_array(const std::vector<int>& shape, const std::vector<uint8_t>& cells);
 

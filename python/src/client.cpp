@@ -74,8 +74,7 @@ class PyClient {
   }
 
   std::string load_workspace(const std::string& robot, const py::object& workspace, const std::string& kind,
-                             const py::object& base, const std::string& name, bool send_path,
-                             const py::kwargs& params) {
+                             const std::string& name, bool send_path, const py::kwargs& params) {
     WorkspaceUpload up;
     std::error_code ec;
     if (std::filesystem::is_regular_file(robot, ec)) {
@@ -86,11 +85,7 @@ class PyClient {
       up.robot = robot;  // a robot the server has (c2g serve --robots-dir)
     }
     up.kind = kind;
-    set_fields(static_cast<SourceParams*>(&up), params, "load_workspace");
-    if (!base.is_none()) {
-      up.has_base = true;
-      up.base = base_from(base);
-    }
+    set_fields(params, "load_workspace", static_cast<SourceParams*>(&up), static_cast<RobotSourceParams*>(&up));
     up.name = name;
     if (py::isinstance<py::array>(workspace)) {
       up.data = encode_array(py::reinterpret_borrow<py::array>(workspace), &up.kind);
@@ -221,9 +216,9 @@ void bind_client(py::module_& m) {
   static const std::string load_doc =
       "Loads a workspace on a server and returns its id. robot: a server robot's name or a robot file (sent with the "
       "files it names); workspace: a path, the file's bytes or a 2-D numpy array (as c2g.Scene); send_path: let the "
-      "server read the path itself. The workspace source's parameters, by keyword (the server applies the same "
-      "defaults):\n" +
-      fields_doc<SourceParams>();
+      "server read the path itself. The robot source's and the workspace source's parameters, by keyword (the server "
+      "applies the same defaults):\n" +
+      fields_doc<RobotSourceParams>() + fields_doc<SourceParams>();
   py::class_<PyClient>(m, "Client", R"(The c2g planning service over DDS (a running `c2g serve`).
 
 Connects on construction (raises c2g.ConnectError when no server answers within connect_timeout). domain: the DDS
@@ -239,12 +234,12 @@ c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c
       .def(
           "load_workspace",
           [](PyClient& c, const std::string& robot, const py::object& ws, const std::string& kind,
-             const py::object& base, const std::string& name, bool send_path, const py::kwargs& params) {
+             const std::string& name, bool send_path, const py::kwargs& params) {
             c.get();
-            return c.load_workspace(robot, ws, kind, base, name, send_path, params);
+            return c.load_workspace(robot, ws, kind, name, send_path, params);
           },
-          py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("base") = py::none(),
-          py::arg("name") = "", py::arg("send_path") = false, load_doc.c_str())
+          py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("name") = "",
+          py::arg("send_path") = false, load_doc.c_str())
       .def(
           "plan",
           [](PyClient& c, const std::string& ws, const py::object& start, const py::object& goals,
@@ -253,7 +248,7 @@ c2g.TimeoutError. Per-goal planning outcomes are Result.status values, as with c
             c.get();
             TimingParams t;
             t.enabled = timing;
-            set_fields(static_cast<TimingOptions*>(&t), timing_options, "plan");
+            set_fields(timing_options, "plan", static_cast<TimingOptions*>(&t));
             return c.plan(ws, start, goals, planner, timeout, smooth, seed, t, settings, call_timeout);
           },
           py::arg("workspace_id"), py::arg("start"), py::arg("goals"), py::kw_only(), py::arg("planner") = "",

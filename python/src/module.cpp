@@ -51,9 +51,9 @@ std::vector<double> config_from(const py::handle& obj, const char* what) {
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
-std::array<double, 3> base_from(const py::handle& obj) {
-  const auto b = config_from(obj, "base");
-  if (b.size() != 2 && b.size() != 3) throw InputError("base: expected x, y[, z] (metres)");
+std::array<double, 3> xy_or_xyz(const py::handle& obj, const char* what) {
+  const auto b = config_from(obj, what);
+  if (b.size() != 2 && b.size() != 3) throw InputError(std::string(what) + ": expected x, y[, z] (metres)");
   return {b[0], b[1], b.size() == 3 ? b[2] : 0.0};
 }
 

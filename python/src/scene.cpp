@@ -33,18 +33,13 @@ std::shared_ptr<CMapTables> module_tables() {
 
 class Scene {
  public:
-  Scene(const std::string& robot, const py::object& workspace, const std::string& kind, const py::object& base,
-        const py::object& model, const std::string& name, const py::kwargs& params) {
+  Scene(const std::string& robot, const py::object& workspace, const std::string& kind, const py::object& model,
+        const std::string& name, const py::kwargs& params) {
     robot_file_ = resolve_robot_file(robot);
     auto robot_model = load_robot(robot_file_);
     WorkspaceSpec spec;
     spec.kind = kind;
-    set_fields(&spec.params, params, "Scene");
-    if (!base.is_none()) {
-      const auto b = base_from(base);
-      spec.has_base = true;
-      spec.base = Eigen::Vector3d(b[0], b[1], b[2]);
-    }
+    set_fields(params, "Scene", &spec.params, &spec.robot);
     scene_ = std::make_shared<const PlanningScene>(load(workspace, name, robot_model, &spec), module_tables());
     // model: None = the robot's shipped model (loaded on the first learned plan), False = none, else a folder.
     if (model.is_none()) {
@@ -69,7 +64,7 @@ class Scene {
     req.options.smooth = smooth;
     req.options.seed = seed;
     req.options.timing = timing;
-    set_fields(&req.options.timing_options, timing_options, "plan");
+    set_fields(timing_options, "plan", &req.options.timing_options);
     PlanResult r;
     std::shared_ptr<const LearnedContext> learned;
     {
@@ -205,20 +200,20 @@ void bind_scene(py::module_& m) {
 robot: a robot file or a shipped robot's name ('planar2', 'arm3').
 workspace: a file path (overhead image, 16-bit depth PNG, OctoMap .bt/.ot), the file's bytes (with kind= or
 name=), or a 2-D numpy array: uint8 grey image (below threshold = obstacle), bool (True = obstacle) or uint16
-depth in millimetres. kind: 'image' | 'depth' | 'octomap' (default: from the file name). base: the robot's base
-(x, y[, z], metres; default: the robot file). model: None = the robot's shipped model (loaded on the first learned
-plan), a folder, or False for none. The workspace source's parameters, by keyword (the c2g tool's flags):
-)" + fields_doc<SourceParams>();
+depth in millimetres. kind: 'image' | 'depth' | 'octomap' (default: from the file name). model: None = the robot's
+shipped model (loaded on the first learned plan), a folder, or False for none. The robot source's and the workspace
+source's parameters, by keyword (the c2g tool's flags):
+)" + fields_doc<RobotSourceParams>() + fields_doc<SourceParams>();
   static const std::string plan_doc =
       "Plans from start to goal (radians); never raises for planning outcomes: see Result.status. settings: the "
       "planner's settings by name over its defaults (docs/contract.md), e.g. {'max_lazy_rounds': 50}. timing=True "
       "also times the path under the robot's joint limits (Result.timed), with these options by keyword:\n" +
       fields_doc<TimingOptions>();
   py::class_<Scene>(m, "Scene", scene_doc.c_str())
-      .def(py::init<const std::string&, const py::object&, const std::string&, const py::object&, const py::object&,
-                    const std::string&, const py::kwargs&>(),
-           py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("base") = py::none(),
-           py::arg("model") = py::none(), py::arg("name") = "")
+      .def(py::init<const std::string&, const py::object&, const std::string&, const py::object&, const std::string&,
+                    const py::kwargs&>(),
+           py::arg("robot"), py::arg("workspace"), py::kw_only(), py::arg("kind") = "", py::arg("model") = py::none(),
+           py::arg("name") = "")
       .def("plan", &Scene::plan, py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = kDefaultPlanner,
            py::arg("timeout") = kDefaultTimeoutS, py::arg("smooth") = true, py::arg("seed") = 1u,
            py::arg("timing") = false, py::arg("settings") = std::map<std::string, double>{}, plan_doc.c_str())

@@ -44,8 +44,7 @@ WorkspaceSpec to_spec(const WorkspaceParams& p, const std::string& name) {
   s.name = name;
   s.params = p;
   zeros_to_defaults(&s.params);
-  s.has_base = p.has_base;
-  s.base = Eigen::Vector3d(p.base[0], p.base[1], p.base[2]);
+  s.robot = p;
   return s;
 }
 
@@ -53,8 +52,7 @@ WorkspaceParams to_params(const WorkspaceSpec& s) {
   WorkspaceParams p;
   static_cast<SourceParams&>(p) = s.params;
   p.kind = s.kind;
-  p.has_base = s.has_base;
-  p.base = {s.base[0], s.base[1], s.base[2]};
+  static_cast<RobotSourceParams&>(p) = s.robot;
   return p;
 }
 

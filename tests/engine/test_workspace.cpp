@@ -180,19 +180,18 @@ TEST(LoadWorkspace, TheBaseTravelsWithTheWorkspace) {
   WorkspaceSpec spec;
   spec.kind = "image";
   spec.name = "white.png";
-  spec.has_base = true;
-  spec.base = Eigen::Vector3d(0.3, 0.6, 0);
+  spec.robot.base = Vec3{0.3, 0.6, 0};
+  const Eigen::Vector3d at(0.3, 0.6, 0);
   const auto bytes = png_of(cv::Mat(256, 256, CV_8UC1, cv::Scalar(255)));
   const PlacedWorkspace placed = load_workspace(bytes, robot, spec);
   EXPECT_EQ(robot->base(), home);
-  EXPECT_EQ(placed.robot->base(), spec.base);
-  EXPECT_EQ(placed.robot->bodies(Config::Zero(2))[0].a, spec.base);
-  spec.has_base = false;
+  EXPECT_EQ(placed.robot->base(), at);
+  EXPECT_EQ(placed.robot->bodies(Config::Zero(2))[0].a, at);
+  spec.robot.base.reset();
   EXPECT_EQ(load_workspace(bytes, robot, spec).robot, robot) << "no base: the robot itself";
   // A base from a request is checked as a robot file's is (fuzzing: a NaN base gave NaN capsules).
-  spec.has_base = true;
   for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), 2 * kMaxCoordinate}) {
-    spec.base = Eigen::Vector3d(0.3, bad, 0);
+    spec.robot.base = Vec3{0.3, bad, 0};
     try {
       load_workspace(bytes, robot, spec);
       ADD_FAILURE() << "accepted a base y of " << bad;

@@ -107,6 +107,20 @@ def test_workspace_keywords_are_the_field_list(image_file):
     assert "max_range = 5 (m): depth:" in c2g.Scene.__doc__
 
 
+def test_the_robot_keywords_are_the_robot_list(image_file):
+    # base= is the row of params/include/c2g/params/robot_params.hpp: x, y[, z], checked as a robot file's base.
+    # q = 0 points link 1 into the block from the file's base, and past it from y = 0.9 m.
+    assert c2g.Scene("planar2", str(image_file)).plan([0.0, 0.0], GOAL, planner="astar").status == "start_in_collision"
+    moved = c2g.Scene("planar2", str(image_file), base=(0.5, 0.9))
+    assert moved.plan([0.0, 0.0], GOAL, planner="astar").ok
+    assert (moved.cmap() != c2g.Scene("planar2", str(image_file), base=(0.5, 0.9, 0.0)).cmap()).sum() == 0
+    with pytest.raises(c2g.InputError, match=r"base: expected x, y\[, z\]"):
+        c2g.Scene("planar2", str(image_file), base=[1.0])
+    with pytest.raises(c2g.InputError, match="the robot base's y = nan"):
+        c2g.Scene("planar2", str(image_file), base=(0.5, float("nan")))
+    assert "base = None (m):" in c2g.Scene.__doc__
+
+
 def test_without_a_model_the_learned_planner_says_how_to_give_one(image_file):
     bare = c2g.Scene("planar2", str(image_file), model=False)
     assert bare.model_dir == ""

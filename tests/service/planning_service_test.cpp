@@ -169,9 +169,9 @@ TEST(PlanningService, OneImageOneIdFromEveryClient) {
   depth_fields.max_range = 2;
   EXPECT_EQ(svc.load(depth_fields).workspace_id, a.workspace_id);
   WorkspaceUpload based = client;
-  based.base = {0.1, 0.2, 0};  // ignored without has_base
-  EXPECT_EQ(svc.load(based).workspace_id, a.workspace_id);
-  based.has_base = true;
+  based.base = Vec3{0.1, 0.2, 0};
+  EXPECT_NE(svc.load(based).workspace_id, a.workspace_id);
+  based.base = Vec3{0, 0, 0};  // a base at the origin is a base, not "the robot file's"
   EXPECT_NE(svc.load(based).workspace_id, a.workspace_id);
 }
 
@@ -411,10 +411,61 @@ TEST(Protocol, EveryFieldTravelsAndCountsWhereItsKindReadsIt) {
   }
 }
 
+// Every row of the robot source's list (c2g/params/robot_params.hpp) travels over the wire both ways, set or unset,
+// reaches the engine's spec through the server's conversion, and counts in the routing key for every kind; -0.0 is
+// 0.0 there.
+TEST(Protocol, EveryRobotFieldTravelsAndCountsInTheKey) {
+  std::size_t n = 0;
+  for_each_field(RobotSourceParams{}, [&n](const FieldInfo&, const auto&, const auto&) { ++n; });
+  ASSERT_GE(n, 1u);
+  auto over_wire = [](const WorkspaceUpload& up) {
+    msg::Request req;
+    wire::put_upload(up, &req);
+    return wire::upload_of(std::move(req));
+  };
+  const WorkspaceUpload plain = box_upload();
+  for (std::size_t i = 0; i < n; ++i) {
+    WorkspaceUpload set = plain, negative_zero = plain, zero = plain;
+    std::string name;
+    std::size_t k = 0;
+    auto on_row = [&](WorkspaceUpload* up, const Vec3& v) {
+      k = 0;
+      for_each_field(static_cast<RobotSourceParams&>(*up), [&](const FieldInfo& f, auto& value, const auto&) {
+        if (k++ != i) return;
+        name = f.name;
+        value = v;
+      });
+    };
+    on_row(&set, Vec3{0.25, -0.5, 0.125});
+    on_row(&zero, Vec3{0, 0, 0});
+    on_row(&negative_zero, Vec3{-0.0, 0, -0.0});
+    SCOPED_TRACE(name);
+    auto row = [&](const auto& up) {
+      std::optional<Vec3> out;
+      k = 0;
+      for_each_field(static_cast<const RobotSourceParams&>(up), [&](const FieldInfo&, const auto& value, const auto&) {
+        if (k++ == i) out = value;
+      });
+      return out;
+    };
+    EXPECT_EQ(row(over_wire(set)), row(set));
+    EXPECT_FALSE(row(over_wire(plain)).has_value()) << "unset stays unset";
+    EXPECT_EQ(row(over_wire(zero)), row(zero)) << "set to zeros is set";
+    EXPECT_EQ(row(server::to_spec(over_wire(set), "x").robot), row(set));
+    for (const std::string kind : {"image", "depth", "octomap"}) {
+      WorkspaceUpload a = plain, b = set, z = zero, nz = negative_zero;
+      a.kind = b.kind = z.kind = nz.kind = kind;
+      EXPECT_NE(upload_key(a), upload_key(b)) << kind;
+      EXPECT_NE(upload_key(a), upload_key(z)) << kind << ": a base at the origin is not the robot file's";
+      EXPECT_EQ(upload_key(z), upload_key(nz)) << kind;
+    }
+  }
+}
+
 // The routing key is docs/service.md's recipe: the golden keys were computed from that text alone, with Python's
-// hashlib (SHA-256 over the tag, str(robot), str(kind), the 15 source numbers in list order, has_base and base as
-// little-endian doubles, str(data), str(path)). A field list in another order, or a row added without a new tag,
-// fails here.
+// hashlib (SHA-256 over the tag, str(robot), str(kind), the 15 source numbers in list order, the robot rows' numbers
+// (has_base and base) as little-endian doubles, str(data), str(path)). A field list in another order, or a row added
+// without a new tag, fails here.
 TEST(Protocol, WorkspaceIdsAreTheDocumentedHash) {
   WorkspaceUpload image;
   image.robot = "planar2";
@@ -436,8 +487,7 @@ TEST(Protocol, WorkspaceIdsAreTheDocumentedHash) {
   depth.cam_pos = {0.5, 0.5, 1.0};
   depth.depth_resolution = 0;  // the default, 0.02
   depth.max_range = 2;
-  depth.has_base = true;
-  depth.base = {0.1, 0.2, 0};
+  depth.base = Vec3{0.1, 0.2, 0};
   EXPECT_EQ(upload_key(depth), "up-0c10fe1d1a18bfeedc2b61df327c6500");
 }
 

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "c2g/common/npy.hpp"
+#include "c2g/params/robot_params.hpp"
 #include "c2g/params/timing_params.hpp"
 #include "c2g/params/workspace_params.hpp"
 #include "test_support.hpp"
@@ -462,8 +463,11 @@ std::string fields_table() {
   P p;
   for_each_field(p, [&t](const FieldInfo& f, const auto&, const auto& def) {
     std::ostringstream d;
-    if constexpr (std::is_arithmetic_v<std::decay_t<decltype(def)>>) {
+    using T = std::decay_t<decltype(def)>;
+    if constexpr (std::is_arithmetic_v<T>) {
       d << def;
+    } else if constexpr (is_optional_field<T>::value) {
+      d << "unset";
     } else {
       d << def[0] << "," << def[1] << "," << def[2];
     }
@@ -493,6 +497,9 @@ TEST(FieldLists, TheDocsTablesAreTheLists) {
   EXPECT_EQ(docs_table("timing"), fields_table<TimingOptions>())
       << "docs/contract.md's timing table is not c2g/params/timing_params.hpp's list; it should read:\n"
       << fields_table<TimingOptions>();
+  EXPECT_EQ(docs_table("robot"), fields_table<RobotSourceParams>())
+      << "docs/contract.md's robot table is not c2g/params/robot_params.hpp's list; it should read:\n"
+      << fields_table<RobotSourceParams>();
 }
 
 TEST(FieldLists, EveryFieldIsAFlagOfPlanWithItsDefault) {
@@ -512,6 +519,8 @@ TEST(FieldLists, EveryFieldIsAFlagOfPlanWithItsDefault) {
   for_each_field(s, check);
   TimingOptions t;
   for_each_field(t, check);
+  RobotSourceParams r;
+  for_each_field(r, check);
 }
 
 TEST_F(Tool, AFieldOfTheListReachesTheEngineAndItsMessageNamesTheFlag) {
@@ -534,6 +543,27 @@ TEST_F(Tool, AFieldOfTheListReachesTheEngineAndItsMessageNamesTheFlag) {
   ASSERT_EQ(a.status, 0);
   ASSERT_EQ(b.status, 0);
   EXPECT_EQ(nlohmann::json::parse(a.out)["trajectory"], nlohmann::json::parse(b.out)["trajectory"]);
+}
+
+// The robot source's rows (c2g/params/robot_params.hpp) are flags too: --base stands the robot elsewhere (q = 0 points
+// link 1 into the block from the file's base, and past it from y = 0.9 m), a bad base is named with its flag, and
+// the flag takes 2 or 3 numbers.
+TEST_F(Tool, ARobotFieldOfTheListReachesTheEngineAndItsMessageNamesTheFlag) {
+  const std::string plan =
+      "plan --local --robot " + robot_ + " --workspace " + image_ + " --start 0,0 --goal 1,1 --planner astar --json";
+  const ToolRun at_file = run(plan, true);
+  EXPECT_EQ(nlohmann::json::parse(at_file.out)["status"], "start_in_collision") << at_file.out;
+  const ToolRun moved = run(plan + " --base 0.5,0.9", true);
+  ASSERT_EQ(moved.status, 0) << moved.out;
+  EXPECT_EQ(nlohmann::json::parse(moved.out)["status"], "ok") << moved.out;
+  const ToolRun nan_base = run(plan + " --base 0.5,nan", true);
+  EXPECT_NE(nan_base.status, 0);
+  EXPECT_NE(nan_base.out.find("the robot base's y = nan"), std::string::npos) << nan_base.out;
+  EXPECT_NE(nan_base.out.find("(set with --base)"), std::string::npos) << nan_base.out;
+  const ToolRun four = run(plan + " --base 1,2,3,4", true);
+  EXPECT_NE(four.status, 0);
+  EXPECT_NE(four.out.find("--base"), std::string::npos) << four.out;
+  EXPECT_NE(four.out.find("2 or 3 numbers"), std::string::npos) << four.out;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // CLI flags made from a field list (c2g/params/field.hpp): one option per field, named after it, with its help,
-// unit and default. A Vec3 field takes "x,y,z".
+// unit and default. A Vec3 field takes "x,y,z", an optional one "x,y[,z]" (z = 0 when left out).
 #include <CLI/CLI.hpp>
 #include <sstream>
 #include <string>
@@ -22,6 +22,16 @@ void add_field_options(CLI::App* app, P* params) {
     using T = std::decay_t<decltype(value)>;
     if constexpr (std::is_arithmetic_v<T>) {
       app->add_option(cli_flag(f), value, field_help(f))->capture_default_str();
+    } else if constexpr (is_optional_field<T>::value) {
+      const std::string flag = cli_flag(f);
+      app->add_option_function<std::vector<double>>(
+             flag,
+             [&value, flag](const std::vector<double>& v) {
+               if (v.size() != 2 && v.size() != 3) throw CLI::ValidationError(flag, "needs 2 or 3 numbers x,y[,z]");
+               value = Vec3{v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+             },
+             field_help(f))
+          ->delimiter(',');
     } else {
       std::ostringstream d;
       d << def[0] << ',' << def[1] << ',' << def[2];

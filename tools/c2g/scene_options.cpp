@@ -19,7 +19,9 @@ namespace {
 
 // Engine messages name the fields; on the command line, also name the flag that sets each.
 std::string with_flags(const std::string& message) {
-  const std::string flags = flags_named_in<SourceParams>(message);
+  std::string flags = flags_named_in<SourceParams>(message);
+  const std::string robot_flags = flags_named_in<RobotSourceParams>(message);
+  if (!robot_flags.empty()) flags += (flags.empty() ? "" : ", ") + robot_flags;
   return flags.empty() ? message : message + " (set with " + flags + ")";
 }
 
@@ -45,8 +47,7 @@ void SceneOptions::add(CLI::App* app, bool with_model) {
                   "workspace file: overhead image, depth image (16-bit PNG) or OctoMap .bt/.ot")
       ->required();
   app->add_option("--kind", kind, "workspace kind: image | depth | octomap (default: from the file name)");
-  app->add_option("--base", base, "robot base position in the workspace frame (x,y[,z]; default: robot file)")
-      ->delimiter(',');
+  add_field_options(app, &spec.robot);
   add_field_options(app, &spec.params);
   if (with_model)
     model_opt_ = app->add_option("--model", model,
@@ -65,11 +66,6 @@ WorkspaceSpec SceneOptions::resolved_spec() {
   WorkspaceSpec s = spec;
   s.kind = kind;
   s.name = workspace;
-  if (!base.empty()) {
-    if (base.size() != 2 && base.size() != 3) throw InputError("--base needs 2 or 3 numbers");
-    s.has_base = true;
-    s.base = Eigen::Vector3d(base[0], base[1], base.size() == 3 ? base[2] : 0.0);
-  }
   return s;
 }
 

@@ -26,8 +26,7 @@ void use_package_paths(std::vector<std::string>* folders);
 
 struct SceneOptions {
   std::string robot, workspace, kind, model;
-  WorkspaceSpec spec;
-  std::vector<double> base;
+  WorkspaceSpec spec;                      // its source and robot fields are flags (c2g/params)
   std::vector<std::string> package_paths;  // --package-path: folders that hold the URDF's package:// packages
   // Without --model, load() attaches the robot's shipped model when this is set (plan sets it for the learned
   // planners only: loading a model costs about 0.4 s).

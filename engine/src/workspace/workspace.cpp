@@ -58,17 +58,19 @@ std::string guess_workspace_kind(const std::string& name) {
 }
 
 std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> robot, const WorkspaceSpec& spec) {
-  if (!spec.has_base) return robot;
+  if (!spec.robot.base) return robot;
+  const Vec3& base = *spec.robot.base;
   // As a robot file's base is checked (a NaN base from a request made NaN capsules: fuzzing).
   for (int a = 0; a < 3; ++a) {
-    if (!(std::abs(spec.base[a]) <= kMaxCoordinate)) {
+    if (!(std::abs(base[static_cast<std::size_t>(a)]) <= kMaxCoordinate)) {
       std::ostringstream os;
       os << "the robot base's "
-         << "xyz"[a] << " = " << spec.base[a] << " m is not a number within " << kMaxCoordinate << " m of the origin";
+         << "xyz"[a] << " = " << base[static_cast<std::size_t>(a)] << " m is not a number within " << kMaxCoordinate
+         << " m of the origin";
       throw InputError(os.str());
     }
   }
-  return robot->at_base(spec.base);
+  return robot->at_base(Eigen::Vector3d(base[0], base[1], base[2]));
 }
 
 namespace {

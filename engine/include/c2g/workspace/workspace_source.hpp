@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "c2g/params/robot_params.hpp"
 #include "c2g/params/workspace_params.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/workspace/workspace.hpp"
@@ -44,12 +45,11 @@ struct WorkspaceSpec {
   std::string kind;  // image | depth | octomap | "" (guess from name)
   std::string name;  // file name (for guessing and messages)
   SourceParams params;
-  bool has_base = false;
-  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // robot base override
+  RobotSourceParams robot;  // where the robot stands (c2g/params/robot_params.hpp)
 };
 std::string guess_workspace_kind(const std::string& name);
 
-// The robot standing where `spec` puts it: a copy at spec.base when has_base, else `robot` itself (never changed).
+// The robot standing where `spec` puts it: a copy at spec.robot.base when set, else `robot` itself (never changed).
 std::shared_ptr<const RobotModel> place_robot(std::shared_ptr<const RobotModel> robot, const WorkspaceSpec& spec);
 
 // A workspace and the robot placed in it: the base travels with the workspace into the scene.

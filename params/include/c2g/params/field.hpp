@@ -9,6 +9,7 @@
 // (protocol/src/content_hash.cpp, docs/service.md); Protocol.WorkspaceIdsAreTheDocumentedHash holds the hash to the
 // documented recipe.
 #include <array>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -37,6 +38,12 @@ inline std::string cli_flag(const FieldInfo& f) {
 inline bool used_by_kind(const FieldInfo& f, const std::string& kind) {
   return *f.used_by == '\0' || kind == f.used_by;
 }
+
+// True for an optional row (robot_params.hpp's OptionalVec3): unset means "not given".
+template <class T>
+struct is_optional_field : std::false_type {};
+template <class T>
+struct is_optional_field<std::optional<T>> : std::true_type {};
 
 // A zero in a field whose zero is not valid becomes that field's default (what a peer that left it unset meant).
 // (for_each_field of P is found by argument-dependent lookup.)

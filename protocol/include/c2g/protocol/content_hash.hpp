@@ -16,7 +16,7 @@ std::string resolve_workspace_kind(const std::string& kind, const std::string& n
 
 // What determines the workspace: the kind resolved, zeros replaced by their defaults where zero is not valid, the
 // fields the kind does not use set to zero (each field's used_by, c2g/params/workspace_params.hpp: image: mpp,
-// threshold, extrude; depth: fx ... max_range; octomap: none), the base zero unless has_base, and -0.0 as 0.0.
+// threshold, extrude; depth: fx ... max_range; octomap: none), and -0.0 as 0.0 (an unset base hashes as zeros).
 WorkspaceParams canonical_params(const WorkspaceParams& p, const std::string& name);
 
 // "ws-" + 32 hex digits: the id of the workspace that `robot_text` (the robot file's text) and `bytes` make with

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "c2g/params/plan_result.hpp"
+#include "c2g/params/robot_params.hpp"
 #include "c2g/params/status.hpp"
 #include "c2g/params/timing_params.hpp"
 #include "c2g/params/workspace_params.hpp"
@@ -21,10 +22,9 @@ namespace c2g {
 // source's parameters and their defaults are the rows of c2g/params/workspace_params.hpp; on the wire a zero in a
 // field whose zero is not valid (mpp, threshold, depth_resolution, max_range) means its default, and a field the
 // kind does not use is ignored (docs/service.md, "Workspace ids").
-struct WorkspaceParams : SourceParams {
-  std::string kind;       // image | depth | octomap | "" (guessed from the file name)
-  bool has_base = false;  // override of the robot file's base
-  Vec3 base{0, 0, 0};
+// The robot source's rows (c2g/params/robot_params.hpp: the base) come with them.
+struct WorkspaceParams : SourceParams, RobotSourceParams {
+  std::string kind;  // image | depth | octomap | "" (guessed from the file name)
 };
 
 // What to load: a robot (by name on the server, or its file's text) and a workspace (inline bytes, or a path the
