@@ -7,8 +7,9 @@ target_include_directories(c2g_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
                                              $<INSTALL_INTERFACE:include>)
 target_link_libraries(c2g_client PUBLIC c2g_protocol Threads::Threads)
 target_compile_options(c2g_client PRIVATE ${C2G_WARNINGS})
+# INSTALL_RPATH: the installed library finds the protocol library beside it, whatever the program's own run path.
 set_target_properties(c2g_client PROPERTIES EXPORT_NAME client VERSION ${PROJECT_VERSION}
-                                            SOVERSION ${PROJECT_VERSION_MAJOR})
+                                            SOVERSION ${PROJECT_VERSION_MAJOR} INSTALL_RPATH "$ORIGIN")
 
 include(CMakePackageConfigHelpers)
 install(TARGETS c2g_client EXPORT c2gTargets LIBRARY DESTINATION lib COMPONENT c2g_client

@@ -26,3 +26,9 @@ run("build of the example" ${CMAKE_COMMAND} --build ${WORK_DIR}/example)
 if(NOT EXISTS ${WORK_DIR}/example/plan_remote)
   message(FATAL_ERROR "no plan_remote binary")
 endif()
+# Every library the installed program needs resolves from the prefix alone (the client library finds the protocol
+# library beside it: a program that calls nothing of the protocol directly does not link it itself).
+execute_process(COMMAND ldd ${WORK_DIR}/example/plan_remote OUTPUT_VARIABLE libs ERROR_VARIABLE libs)
+if(libs MATCHES "not found")
+  message(FATAL_ERROR "plan_remote's libraries do not all resolve from the install prefix:\n${libs}")
+endif()
