@@ -13,31 +13,41 @@ BUILD_PACKAGES=(
   iproute2 nftables libpng-dev libjpeg62-turbo-dev
 )
 # The query path's libraries: no LibTorch (training only) and no OpenCV imgcodecs (images go through libpng and
-# libjpeg-turbo); OpenCV's core gets Debian's reference BLAS (libblas3), not OpenBLAS. OpenCV's core and imgproc come
-# after the others (below), for their GLX dependency.
+# libjpeg-turbo); OpenCV's core gets Debian's reference BLAS (libblas3), not OpenBLAS.
 RUNTIME_PACKAGES=(
-  libfastrtps2.9 libfastcdr1 libfcl0.7 libccd2 liboctomap1.9 libblas3 liblapack3 libtbb12 libglvnd0 libx11-6
-  libpng16-16 libjpeg62-turbo libompl16 libyaml-cpp0.7 libspdlog1.10 libfmt9 libboost-serialization1.74.0
+  libfastrtps2.9 libfastcdr1 libfcl0.7 libccd2 liboctomap1.9 libopencv-core406 libopencv-imgproc406 libblas3
+  liblapack3 libpng16-16 libjpeg62-turbo libompl16 libyaml-cpp0.7 libspdlog1.10 libfmt9 libboost-serialization1.74.0
   libboost-filesystem1.74.0 libboost-system1.74.0 liburdfdom-model3.0 libassimp5 tini
 )
+
 # libopencv_core links libGLX.so.0 (libglvnd's GLX dispatcher, package libglx0) for OpenGL interop, which c2g never
 # calls. libglx0 depends on Mesa's GLX vendor, which pulls the DRI drivers, LLVM and Z3: about 170 MB that nothing
-# loads (the dispatcher loads a vendor only when a GLX context is made). The runtime image therefore installs
-# libglx0 and OpenCV's two modules with dpkg, ignoring that one dependency; every other dependency is checked, and
-# scripts/test_container.sh checks that every library of the binaries resolves and that no Mesa or LLVM is there.
-RUNTIME_NO_GLX_VENDOR=(libglx0 libopencv-core406 libopencv-imgproc406)
-
-install_without_glx_vendor() {
+# loads (the dispatcher loads a vendor only when a GLX context is made). The runtime image first installs an empty
+# package that provides libglx-mesa0, so that apt installs the dispatcher alone and its package database stays
+# consistent; scripts/test_container.sh checks that every library of the binaries resolves and that no Mesa or LLVM
+# is there.
+install_glx_vendor_stand_in() {
   local d
   d=$(mktemp -d)
-  chmod 755 "$d"
-  (cd "$d" && apt-get download -qq "${RUNTIME_NO_GLX_VENDOR[@]}")
-  dpkg --ignore-depends=libglx-mesa0 -i "$d"/*.deb >/dev/null
+  mkdir -p "$d/pkg/DEBIAN"
+  cat >"$d/pkg/DEBIAN/control" <<'CONTROL'
+Package: c2g-no-glx-vendor
+Version: 1.0
+Architecture: all
+Maintainer: c2g <c2g@localhost>
+Provides: libglx-mesa0
+Description: stands in for Mesa's GLX vendor in the c2g runtime image
+ OpenCV's core needs libglvnd's GLX dispatcher only; c2g makes no GLX context.
+CONTROL
+  dpkg-deb --build "$d/pkg" "$d/c2g-no-glx-vendor.deb" >/dev/null
+  dpkg -i "$d/c2g-no-glx-vendor.deb" >/dev/null
   rm -rf "$d"
 }
 
 if [[ "${1:-}" == "--runtime" ]]; then
   wanted=("${RUNTIME_PACKAGES[@]}")
+  dpkg-query -W -f='${Status}' c2g-no-glx-vendor 2>/dev/null | grep -q "install ok installed" ||
+    install_glx_vendor_stand_in
 else
   wanted=("${BUILD_PACKAGES[@]}")
 fi
@@ -57,8 +67,4 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "c2g: all ${#wanted[@]} Debian packages already installed"
-fi
-if [[ "${1:-}" == "--runtime" ]] && [[ -n "$(not_installed "${RUNTIME_NO_GLX_VENDOR[@]}")" ]]; then
-  echo "c2g: installing ${RUNTIME_NO_GLX_VENDOR[*]} without Mesa's GLX vendor"
-  install_without_glx_vendor
 fi

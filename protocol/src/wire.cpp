@@ -3,7 +3,8 @@
 namespace c2g::wire {
 
 // Every status of c2g/params/status.hpp has the value of the IDL enumerator its row names, so that the wire value is
-// the enumerator's index both ways; a status added to one list and not the other fails to compile.
+// the enumerator's index both ways: a row without its IDL enumerator fails to compile; an IDL enumerator without a
+// row (a newer peer's) reads as internal_error (from_wire).
 #define C2G_SAME_STATUS(e, name, idl)                                              \
   static_assert(static_cast<int>(msg::Status::idl) == static_cast<int>(Status::e), \
                 "status '" name "' differs from idl/c2g.idl's " #idl);

@@ -46,7 +46,8 @@ void set_fields(const py::kwargs& kwargs, const char* what, P*... params) {
   for (const auto& [key, obj] : kwargs) {
     const std::string name = py::str(key);
     std::string known;
-    const bool found = (set_field(params, name, obj, &known) | ...);
+    bool found = false;
+    ((found = set_field(params, name, obj, &known) || found), ...);  // every list in order, for `known`
     if (!found) throw InputError(std::string(what) + ": unknown keyword '" + name + "' (known: " + known + ")");
   }
 }

@@ -493,6 +493,7 @@ TEST(ServiceVersions, AnOlderClientIsNotAnsweredAndLearnsTheServersVersion) {
   Client c(client_options());
   ASSERT_TRUE(c.connect(20.0)) << c.last_error();
   const std::string id = c.servers().at(0).status.server_id;
+  const double before = c.servers().at(0).status.uptime_s;
   const std::string out = run_old_peer("client", 8);
   EXPECT_NE(out.find("hello " + id + " protocol " + std::to_string(dds::kProtocolVersion)), std::string::npos) << out;
   EXPECT_NE(out.find("requests sent 20"), std::string::npos) << out;
@@ -503,9 +504,16 @@ TEST(ServiceVersions, AnOlderClientIsNotAnsweredAndLearnsTheServersVersion) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("exit 0"), std::string::npos) << out;
-  // The server took none of them: its counters have no request and no foreign sample.
-  const auto servers = c.servers();
+  // The server took none of them: a status published after the old client's 8 s has no request and no foreign
+  // sample.
+  std::vector<ServerInfo> servers;
+  for (int i = 0; i < 100; ++i) {
+    servers = c.servers();
+    if (servers.size() == 1 && servers[0].status.uptime_s >= before + 8) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   ASSERT_EQ(servers.size(), 1u);
+  ASSERT_GE(servers[0].status.uptime_s, before + 8) << "no status published after the old client ran";
   EXPECT_EQ(servers[0].status.requests, 0u);
   EXPECT_EQ(servers[0].status.foreign, 0u);
 }

@@ -3,6 +3,8 @@
 // or a robot file's text with the URDF and meshes it names) is the payload, as a workspace's bytes are; these rows
 // are what a request sets beside it, in the order of idl/c2g.idl's WorkspaceSource after the workspace fields (which
 // the content hash follows, docs/service.md). An optional vector row travels as `has_<name>` and `<name>` on the wire.
+// A new row changes every workspace id and routing key, as a workspace-source row does: bump the content-hash tags
+// with it (c2g/params/field.hpp).
 #include <optional>
 
 #include "c2g/params/field.hpp"
