@@ -96,6 +96,7 @@ struct Client::Impl {
     void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
       std::lock_guard<std::mutex> lk(impl->mu);
       impl->writer_matched = s.current_count;
+      impl->last_match_change = Clock::now();
       impl->cv.notify_all();
     }
   } writer_listener;
@@ -119,6 +120,7 @@ struct Client::Impl {
   std::minstd_rand jitter{std::random_device{}()};  // busy-retry waits; guarded by mu
   int writer_matched = 0;
   int reader_matched = 0;
+  Clock::time_point last_match_change = Clock::now();  // a match count changed, or a server came or went
   uint64_t next_request = 1;
   std::atomic<uint64_t> foreign{0};
   std::map<uint64_t, std::optional<Reply>> pending;
@@ -134,6 +136,7 @@ struct Client::Impl {
     void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus& s) override {
       std::lock_guard<std::mutex> lk(impl->mu);
       impl->reader_matched = s.current_count;
+      impl->last_match_change = Clock::now();
       impl->cv.notify_all();
     }
     void on_data_available(fdds::DataReader* r) override { impl->take_replies(r); }
@@ -168,11 +171,12 @@ struct Client::Impl {
       std::lock_guard<std::mutex> lk(mu);
       if (info.valid_data && st.accepting()) {
         server_by_handle[info.instance_handle] = st.server_id();
+        if (servers.count(st.server_id()) == 0) last_match_change = Clock::now();
         servers[st.server_id()] = ServerInfo{wire::from_wire(st), Clock::now()};
       } else {
         // Disposed, writer gone, or shutting down: stop routing to it.
         std::string id = info.valid_data ? st.server_id() : server_by_handle[info.instance_handle];
-        servers.erase(id);
+        if (servers.erase(id) > 0) last_match_change = Clock::now();
       }
       cv.notify_all();
     }
@@ -229,6 +233,27 @@ struct Client::Impl {
       return false;
     }
     return true;
+  }
+
+  // connect()'s second try: deletes the participant with everything in it (the listeners are members of this object
+  // and outlive it), forgets what it had matched and makes a new one. Only before the first request.
+  bool restart_entities(std::string* error) {
+    dds::delete_participant(participant);
+    participant = nullptr;
+    topics = dds::Topics{};
+    pub = nullptr;
+    sub = reply_sub = nullptr;
+    writer = nullptr;
+    reply_reader = status_reader = hello_reader = nullptr;
+    {
+      std::lock_guard<std::mutex> lk(mu);
+      writer_matched = reader_matched = 0;
+      last_match_change = Clock::now();
+      servers.clear();
+      server_by_handle.clear();
+      routed.clear();
+    }
+    return create_entities(error);
   }
 
   // The writer for requests to `server_id` ("" = the default partition, read by every server), waiting (until
@@ -377,11 +402,34 @@ bool Client::connect(double timeout_s) {
     if (opt_.server_id.empty()) return !live.empty();
     return std::find(live.begin(), live.end(), opt_.server_id) != live.end();
   };
-  if (!im.cv.wait_for(lk, std::chrono::duration<double>(timeout_s), ready)) {
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  // Under loss a participant sometimes stays half matched: some of a server's endpoints matched and the rest never
+  // do (seen with DDS Security at 10% loss: the request reader matched, no reply writer within 30 s; Fast DDS 2.9
+  // does not repeat that endpoint's secure handshake). When a half match has not changed for kStallS and nothing
+  // was sent yet, the rest of the wait goes on with a new participant, once.
+  constexpr double kStallS = 8.0;
+  const auto stall = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStallS));
+  bool found = false, restarted = false;
+  while (!(found = ready()) && Clock::now() < deadline) {
+    const bool half_matched = im.writer_matched > 0 || im.reader_matched > 0 || !im.live_servers_locked().empty();
+    const bool may_restart = half_matched && !restarted && im.next_request == 1;
+    if (may_restart && Clock::now() - im.last_match_change >= stall) {
+      lk.unlock();
+      if (!im.restart_entities(&error_)) return false;
+      restarted = true;
+      lk.lock();
+      continue;
+    }
+    // Wake when something changes (the listeners notify), when a stall could be due, or at the deadline.
+    im.cv.wait_until(lk, may_restart ? std::min(deadline, im.last_match_change + stall) : deadline);
+  }
+  if (!found) {
     std::ostringstream os;
     os << "no c2g server on DDS domain " << dds::resolve_domain(opt_.dds.domain) << " within " << timeout_s
        << " s (request readers matched: " << im.writer_matched << ", reply writers matched: " << im.reader_matched
-       << ", servers announced: " << im.live_servers_locked().size() << ")";
+       << ", servers announced: " << im.live_servers_locked().size()
+       << (restarted ? "; a new participant was tried after a half match stalled for 8 s" : "") << ")";
     lk.unlock();
     const std::string others = im.other_versions();
     if (!others.empty())

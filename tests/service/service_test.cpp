@@ -5,6 +5,8 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -516,6 +518,27 @@ TEST(ServiceVersions, AnOlderClientIsNotAnsweredAndLearnsTheServersVersion) {
   ASSERT_GE(servers[0].status.uptime_s, before + 8) << "no status published after the old client ran";
   EXPECT_EQ(servers[0].status.requests, 0u);
   EXPECT_EQ(servers[0].status.foreign, 0u);
+}
+
+// A peer that matches the client's request writer and nothing else (a server half discovered, as under loss with
+// DDS Security): the client sees the half match stall, tries a new participant once, and says so when the wait ends.
+TEST(ServiceConnect, AStalledHalfMatchGetsANewParticipant) {
+  ClientOptions o = client_options();
+  dds::ParticipantOptions po = o.dds;
+  po.name = "c2g-half-server";
+  std::string why;
+  auto* p = dds::create_participant(po, &why);
+  ASSERT_NE(p, nullptr) << why;
+  const dds::Topics topics = dds::create_topics(p);
+  ASSERT_TRUE(topics.ok());
+  auto* sub = p->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  ASSERT_NE(sub->create_datareader(topics.request, dds::rpc_reader_qos()), nullptr);
+  Client c(o);
+  EXPECT_FALSE(c.connect(14.0));  // the stall is called after 8 s without a change; the new participant has 6 s
+  EXPECT_NE(c.last_error().find("request readers matched: 1"), std::string::npos) << c.last_error();
+  EXPECT_NE(c.last_error().find("a new participant was tried after a half match stalled"), std::string::npos)
+      << c.last_error();
+  dds::delete_participant(p);
 }
 
 // The learned planners through the service: the server attaches models/planar2/ to planar2 workspaces. c2g plans
