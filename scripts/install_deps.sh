@@ -20,6 +20,14 @@ RUNTIME_PACKAGES=(
   libboost-filesystem1.74.0 libboost-system1.74.0 liburdfdom-model3.0 libassimp5 tini
 )
 
+# The packages of "$@" that are not installed, one per line.
+not_installed() {
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+
 # libopencv_core links libGLX.so.0 (libglvnd's GLX dispatcher, package libglx0) for OpenGL interop, which c2g never
 # calls. libglx0 depends on Mesa's GLX vendor, which pulls the DRI drivers, LLVM and Z3: about 170 MB that nothing
 # loads (the dispatcher loads a vendor only when a GLX context is made). The runtime image first installs an empty
@@ -46,19 +54,10 @@ CONTROL
 
 if [[ "${1:-}" == "--runtime" ]]; then
   wanted=("${RUNTIME_PACKAGES[@]}")
-  dpkg-query -W -f='${Status}' c2g-no-glx-vendor 2>/dev/null | grep -q "install ok installed" ||
-    install_glx_vendor_stand_in
+  [[ -z "$(not_installed c2g-no-glx-vendor)" ]] || install_glx_vendor_stand_in
 else
   wanted=("${BUILD_PACKAGES[@]}")
 fi
-
-# The packages of "$@" that are not installed, one per line.
-not_installed() {
-  local p
-  for p in "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
-  done
-}
 
 mapfile -t missing < <(not_installed "${wanted[@]}")
 if ((${#missing[@]})); then

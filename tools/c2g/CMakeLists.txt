@@ -8,6 +8,6 @@ target_link_libraries(c2g PRIVATE c2g_engine nlohmann_json::nlohmann_json spdlog
 target_include_directories(c2g SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 if(C2G_BUILD_SERVICE AND TARGET c2g_client)
   target_compile_definitions(c2g PRIVATE C2G_WITH_SERVICE)
-    # c2g_server for `c2g serve` alone; the remote backend's conversions are c2g_engine_protocol's.
+  # c2g_server for `c2g serve` alone; the remote backend's conversions are c2g_engine_protocol's.
   target_link_libraries(c2g PRIVATE c2g_client c2g_engine_protocol c2g_server c2g_server_process)
 endif()

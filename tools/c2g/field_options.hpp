@@ -49,14 +49,14 @@ void add_field_options(CLI::App* app, P* params) {
   });
 }
 
-// The flags of the fields whose label the message names ("... metres per pixel ..." -> "--mpp").
-template <class P>
+// The flags of the fields of the lists P... whose label the message names ("... metres per pixel ..." -> "--mpp").
+template <class... P>
 std::string flags_named_in(const std::string& message) {
   std::string flags;
-  P p;
-  for_each_field(p, [&](const FieldInfo& f, const auto&, const auto&) {
+  auto add = [&](const FieldInfo& f, const auto&, const auto&) {
     if (message.find(f.label) != std::string::npos) flags += (flags.empty() ? "" : ", ") + cli_flag(f);
-  });
+  };
+  (for_each_field(P{}, add), ...);
   return flags;
 }
 

@@ -19,9 +19,7 @@ namespace {
 
 // Engine messages name the fields; on the command line, also name the flag that sets each.
 std::string with_flags(const std::string& message) {
-  std::string flags = flags_named_in<SourceParams>(message);
-  const std::string robot_flags = flags_named_in<RobotSourceParams>(message);
-  if (!robot_flags.empty()) flags += (flags.empty() ? "" : ", ") + robot_flags;
+  const std::string flags = flags_named_in<SourceParams, RobotSourceParams>(message);
   return flags.empty() ? message : message + " (set with " + flags + ")";
 }
 
