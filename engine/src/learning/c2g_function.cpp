@@ -1,15 +1,14 @@
-// Eigen evaluator of the generated cost-to-go MLP, with analytic back-propagation for the gradient. One call costs
-// a few microseconds: the activations live in fixed-size stack buffers, so the query path never allocates here.
+// Evaluator of the generated cost-to-go MLP, with analytic back-propagation for the gradient (kernels.hpp: the AVX2
+// build where the CPU has it). One call costs a microsecond or two: the activations live in stack buffers, so the
+// query path never allocates here.
 #include "c2g/common/status.hpp"
 #include "c2g/learning/learned_model.hpp"
+#include "kernels.hpp"
 
 namespace c2g {
 
-namespace {
-
-using Buffer = Eigen::Matrix<float, Eigen::Dynamic, 1, 0, C2GFunction::kMaxWidth, 1>;
-
-}  // namespace
+static_assert(C2GFunction::kMaxWidth == kMlpMaxWidth && C2GFunction::kMaxLayers == kMlpMaxLayers,
+              "the evaluator's limits are the kernel's");
 
 C2GFunction::C2GFunction(Layer first, std::shared_ptr<const Layers> rest, std::vector<JointLimit> limits, Config goal,
                          float value_scale)
@@ -21,7 +20,7 @@ C2GFunction::C2GFunction(Layer first, std::shared_ptr<const Layers> rest, std::v
   const int d = static_cast<int>(limits_.size());
   if (!rest_ || rest_->empty() || first_.w.cols() != 2 * d || rest_->back().w.rows() != 1)
     throw InputError("c2g MLP shape does not match a robot with " + std::to_string(d) + " joints");
-  if (static_cast<int>(rest_->size()) + 1 > kMaxLayers || first_.w.rows() > kMaxWidth)
+  if (static_cast<int>(rest_->size()) + 1 > kMaxLayers || first_.w.rows() > kMaxWidth || d > kMaxInputs)
     throw InputError("c2g MLP is larger than the evaluator supports");
   long in = first_.w.rows();
   for (const auto& l : *rest_) {
@@ -41,29 +40,23 @@ std::size_t C2GFunction::own_bytes() const {
 template <bool kGradient>
 double C2GFunction::evaluate(const Config& q, Eigen::VectorXd* grad) const {
   const int d = static_cast<int>(limits_.size());
-  Buffer x(2 * d);
+  float x[2 * kMaxInputs], g[2 * kMaxInputs], scratch[kMlpScratch];
   for (int j = 0; j < d; ++j) {
     const float qn = static_cast<float>(2 * (q[j] - limits_[j].min) / (limits_[j].max - limits_[j].min) - 1);
     x[j] = qn;
     x[d + j] = qn - goal_n_[j];
   }
-  const int hidden = static_cast<int>(rest_->size());  // hidden layers: first_ and rest_ except the output
-  Buffer pre[kMaxLayers];
-  pre[0].noalias() = first_.w * x + first_.b;
-  for (int i = 1; i < hidden; ++i) {
-    const Layer& l = (*rest_)[static_cast<std::size_t>(i - 1)];
-    pre[i].noalias() = l.w * pre[i - 1].cwiseMax(0.0f) + l.b;
+  MlpView net;
+  net.in = 2 * d;
+  net.layers = static_cast<int>(rest_->size()) + 1;
+  for (int i = 0; i < net.layers; ++i) {
+    const Layer& l = i == 0 ? first_ : (*rest_)[static_cast<std::size_t>(i - 1)];
+    net.w[i] = l.w.data();
+    net.b[i] = l.b.data();
+    net.out[i] = static_cast<int>(l.w.rows());
   }
-  const Layer& out = rest_->back();
-  const float v = out.w.row(0).dot(pre[hidden - 1].cwiseMax(0.0f)) + out.b[0];
+  const float v = mlp(net, x, kGradient ? g : nullptr, scratch);
   if (kGradient) {
-    Buffer g = out.w.row(0).transpose();
-    for (int i = hidden - 1; i >= 0; --i) {
-      g = g.cwiseProduct((pre[i].array() > 0.0f).cast<float>().matrix());
-      const auto& w = i == 0 ? first_.w : (*rest_)[static_cast<std::size_t>(i - 1)].w;
-      Buffer next = w.transpose() * g;
-      g = next;
-    }
     if (grad->size() != d) grad->resize(d);
     for (int j = 0; j < d; ++j)
       (*grad)[j] = static_cast<double>(g[j] + g[d + j]) * 2.0 / (limits_[j].max - limits_[j].min) * value_scale_;

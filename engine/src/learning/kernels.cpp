@@ -14,6 +14,7 @@ namespace avx2 {  // kernels_avx2.cpp
 void matmul(const float* a, const float* b, float* c, long m, long k, long n);
 void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
                       float* scratch);
+float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
 }  // namespace avx2
 #endif
 
@@ -43,6 +44,13 @@ void conv_one_channel(const float* x, const int* n, const int* taps, const float
   if (use_avx2()) return avx2::conv_one_channel(x, n, taps, w, b, out, y, scratch);
 #endif
   baseline::conv_one_channel(x, n, taps, w, b, out, y, scratch);
+}
+
+float mlp(const MlpView& net, const float* x, float* grad, float* scratch) {
+#ifdef C2G_HAVE_AVX2_KERNELS
+  if (use_avx2()) return avx2::mlp(net, x, grad, scratch);
+#endif
+  return baseline::mlp(net, x, grad, scratch);
 }
 
 const char* kernel_build() { return use_avx2() ? "avx2+fma" : "baseline"; }

@@ -6,8 +6,8 @@ void matmul(const float* a, const float* b, float* c, long m, long k, long n) {
   Eigen::Map<Matrix>(c, m, n).noalias() = Eigen::Map<const Matrix>(a, m, k) * Eigen::Map<const Matrix>(b, k, n);
 }
 
-void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
-                      float* scratch) {
+void conv_dense_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out,
+                        float* y, float* scratch) {
   int p[3];  // the padded grid's extents
   for (int j = 0; j < 3; ++j) p[j] = n[j] + taps[j] - 1;
   float* row_acc = scratch;  // out x n[2]: one output row, channel-first, in L1 over the taps
@@ -36,4 +36,96 @@ void conv_one_channel(const float* x, const int* n, const int* taps, const float
       for (int k = 0; k < n[2]; ++k)
         for (int o = 0; o < out; ++o) yrow[k * out + o] = std::max(row_acc[o * n[2] + k], 0.0f);
     }
+}
+
+// A 0/1 input (a C-map) needs no products: along the last kernel axis the three taps read a 3-bit pattern, and the
+// sum of a kernel row's weights over its set taps is looked up, so each output is the bias plus one table row per
+// kernel row (9 vector adds of `out` floats where the dense loop does 27 multiply-adds).
+constexpr int kBinaryMaxOut = 64;
+
+void conv_binary_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out,
+                         float* y, float* scratch) {
+  int p[3];
+  for (int j = 0; j < 3; ++j) p[j] = n[j] + taps[j] - 1;
+  const int rows = taps[0] * taps[1];  // kernel rows along the last axis
+  float table[9 * 8 * kBinaryMaxOut];  // [row][pattern][out]
+  for (int r = 0; r < rows; ++r)
+    for (int pattern = 0; pattern < 8; ++pattern) {
+      float* t = table + (r * 8 + pattern) * out;
+      std::fill(t, t + out, 0.0f);
+      for (int e = 0; e < 3; ++e)
+        if (pattern >> e & 1)
+          for (int o = 0; o < out; ++o) t[o] += w[static_cast<long>(r * 3 + e) * out + o];
+    }
+  auto* pad = reinterpret_cast<unsigned char*>(scratch);  // the input's bits with a zero border, one byte each
+  std::fill(pad, pad + static_cast<long>(p[0]) * p[1] * p[2], static_cast<unsigned char>(0));
+  const int o0 = taps[0] / 2, o1 = taps[1] / 2;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j) {
+      const float* src = x + (static_cast<long>(i) * n[1] + j) * n[2];
+      unsigned char* dst = pad + (static_cast<long>(i + o0) * p[1] + j + o1) * p[2] + 1;
+      for (int k = 0; k < n[2]; ++k) dst[k] = src[k] != 0.0f;
+    }
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j) {
+      float* yrow = y + (static_cast<long>(i) * n[1] + j) * n[2] * out;
+      for (int k = 0; k < n[2]; ++k) std::copy(b, b + out, yrow + static_cast<long>(k) * out);
+      for (int a = 0; a < taps[0]; ++a)
+        for (int c = 0; c < taps[1]; ++c) {
+          const unsigned char* row = pad + (static_cast<long>(i + a) * p[1] + j + c) * p[2];
+          const float* t = table + (a * taps[1] + c) * 8 * out;
+          for (int k = 0; k < n[2]; ++k) {
+            const float* add = t + (row[k] | row[k + 1] << 1 | row[k + 2] << 2) * out;
+            float* dst = yrow + static_cast<long>(k) * out;
+            for (int o = 0; o < out; ++o) dst[o] += add[o];  // contiguous: vectorised
+          }
+        }
+      for (long k = 0; k < static_cast<long>(n[2]) * out; ++k) yrow[k] = std::max(yrow[k], 0.0f);
+    }
+}
+
+void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
+                      float* scratch) {
+  const long cells = static_cast<long>(n[0]) * n[1] * n[2];
+  const bool binary = std::all_of(x, x + cells, [](float v) { return v == 0.0f || v == 1.0f; });
+  if (binary && taps[2] == 3 && taps[0] * taps[1] <= 9 && out <= kBinaryMaxOut)
+    return conv_binary_channel(x, n, taps, w, b, out, y, scratch);
+  conv_dense_channel(x, n, taps, w, b, out, y, scratch);
+}
+
+float mlp(const MlpView& net, const float* x, float* grad, float* scratch) {
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using Vector = Eigen::Matrix<float, Eigen::Dynamic, 1>;
+  const int last = net.layers - 1;
+  auto weights = [&](int i) {
+    return Eigen::Map<const RowMajor>(net.w[i], net.out[i], i == 0 ? net.in : net.out[i - 1]);
+  };
+  // pre[i]: layer i's pre-activations, one after the other in scratch.
+  float* pre[kMlpMaxLayers];
+  pre[0] = scratch;
+  for (int i = 1; i < net.layers; ++i) pre[i] = pre[i - 1] + net.out[i - 1];
+  float* spare = pre[last] + net.out[last];
+  Eigen::Map<Vector>(pre[0], net.out[0]).noalias() =
+      weights(0) * Eigen::Map<const Vector>(x, net.in) + Eigen::Map<const Vector>(net.b[0], net.out[0]);
+  for (int i = 1; i < net.layers; ++i) {
+    Eigen::Map<Vector> act(spare, net.out[i - 1]);
+    act = Eigen::Map<const Vector>(pre[i - 1], net.out[i - 1]).cwiseMax(0.0f);
+    Eigen::Map<Vector>(pre[i], net.out[i]).noalias() =
+        weights(i) * act + Eigen::Map<const Vector>(net.b[i], net.out[i]);
+  }
+  const float value = pre[last][0];
+  if (!grad) return value;
+  // Back-propagation of the single output through the ReLUs: g <- W_i^T (g .* [pre_i > 0]), from the output layer's
+  // row down to the input.
+  float* g = spare;
+  float* h = spare + kMlpMaxWidth;
+  std::copy(net.w[last], net.w[last] + net.out[last - 1], g);
+  for (int i = last - 1; i >= 0; --i) {
+    const int n = net.out[i];
+    for (int k = 0; k < n; ++k) g[k] = pre[i][k] > 0.0f ? g[k] : 0.0f;
+    const int in = i == 0 ? net.in : net.out[i - 1];
+    Eigen::Map<Vector>(i == 0 ? grad : h, in).noalias() = weights(i).transpose() * Eigen::Map<const Vector>(g, n);
+    std::swap(g, h);
+  }
+  return value;
 }

@@ -27,6 +27,7 @@ class C2GFunction {
   using Layers = std::vector<Layer>;
   static constexpr int kMaxWidth = 256;  // widest hidden layer the stack buffers hold
   static constexpr int kMaxLayers = 8;
+  static constexpr int kMaxInputs = 16;  // planned joints
 
   C2GFunction(Layer first, std::shared_ptr<const Layers> rest, std::vector<JointLimit> limits, Config goal,
               float value_scale);
