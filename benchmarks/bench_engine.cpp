@@ -8,6 +8,7 @@
 
 #include "c2g/cmap/cmap_builder.hpp"
 #include "c2g/cmap/distance_field.hpp"
+#include "c2g/costtogo/dijkstra.hpp"
 #include "c2g/learning/dataset.hpp"
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
@@ -71,6 +72,13 @@ void BM_CMapTableBuild(benchmark::State& state, const std::string& name) {
   const Workspace ws = name == "planar2" ? planar_image(*r) : arm3_octomap(*r);
   for (auto _ : state) benchmark::DoNotOptimize(CMapTable(*r, ws).memory_bytes());
   state.counters["table_MB"] = static_cast<double>(CMapTable(*r, ws).memory_bytes()) / 1e6;
+}
+
+// Connected components of a C-map (part of every scene's first query: they prove `unreachable`).
+void BM_Components(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const CMap cmap = make_sample(*r, DatasetOptions{}, 4242, 0).cmap;
+  for (auto _ : state) benchmark::DoNotOptimize(connected_components(cmap));
 }
 
 // The learned model's per-workspace encoding (the cold cost beyond the C-map): the shipped model on a C-map of
@@ -257,6 +265,8 @@ BENCHMARK_CAPTURE(BM_CMapTableBuild, planar2_256px, std::string("planar2"))
 BENCHMARK_CAPTURE(BM_CMapFast, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CMapReference, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_CMapTableBuild, arm3_octomap, std::string("arm3"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Components, planar2, std::string("planar2"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Components, arm3, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Encode, planar2, std::string("planar2"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Encode, arm3, std::string("arm3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ColdDeadline, planar2_c2g, std::string("planar2"), std::string("c2g"))

@@ -1,7 +1,9 @@
-// Dijkstra against hand-checked grids, connected components, and interpolation.
+// Dijkstra against hand-checked grids, connected components (against a flood fill), and interpolation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "c2g/costtogo/dijkstra.hpp"
 
@@ -57,6 +59,66 @@ TEST(Components, SeparatedRegionsGetDifferentLabels) {
   EXPECT_EQ(label[m.flat({2, 1})], -1);
   const CostField f = dijkstra(m, m.flat({0, 0}));
   EXPECT_TRUE(std::isinf(f.cost[m.flat({4, 0})]));
+}
+
+// Flood fill over all 3^d - 1 neighbours with per-axis bounds checks, labels in the order of each component's first
+// cell: the independent answer for the run-based labelling.
+std::vector<int> flood_fill_labels(const CMap& m) {
+  std::vector<int> label(m.total(), -1);
+  int next = 0;
+  for (std::size_t s = 0; s < m.total(); ++s) {
+    if (m.blocked(s) || label[s] >= 0) continue;
+    std::vector<std::size_t> stack{s};
+    label[s] = next;
+    while (!stack.empty()) {
+      const std::vector<int> c = m.unflat(stack.back());
+      stack.pop_back();
+      const int d = m.dims(), count = d == 2 ? 9 : 27;
+      for (int code = 0; code < count; ++code) {
+        std::vector<int> v = c;
+        bool in = true;
+        for (int j = 0, rest = code; j < d; ++j, rest /= 3) {
+          v[static_cast<std::size_t>(j)] += rest % 3 - 1;
+          in = in && v[static_cast<std::size_t>(j)] >= 0 &&
+               v[static_cast<std::size_t>(j)] < m.n[static_cast<std::size_t>(j)];
+        }
+        if (!in) continue;
+        const std::size_t f = m.flat(v);
+        if (m.blocked(f) || label[f] >= 0) continue;
+        label[f] = next;
+        stack.push_back(f);
+      }
+    }
+    ++next;
+  }
+  return label;
+}
+
+TEST(Components, EqualAFloodFillOnRandomGrids) {
+  std::mt19937_64 rng(23);
+  int grids = 0, many = 0;
+  for (const std::vector<int>& n :
+       {std::vector<int>{1, 1}, std::vector<int>{1, 9}, std::vector<int>{13, 7}, std::vector<int>{40, 33},
+        std::vector<int>{1, 1, 1}, std::vector<int>{2, 9, 1}, std::vector<int>{7, 5, 11}, std::vector<int>{16, 16, 16}})
+    for (double density : {0.0, 0.3, 0.55, 0.7, 1.0})
+      for (int rep = 0; rep < 3; ++rep) {
+        CMap m;
+        m.n = n;
+        std::size_t total = 1;
+        for (int c : n) {
+          m.limits.push_back({0, static_cast<double>(c)});
+          total *= static_cast<std::size_t>(c);
+        }
+        std::bernoulli_distribution occupied(density);
+        m.cells.resize(total);
+        for (auto& c : m.cells) c = occupied(rng) ? 1 : 0;
+        const auto expected = flood_fill_labels(m);
+        EXPECT_EQ(connected_components(m), expected) << n.size() << "-D grid, density " << density;
+        ++grids;
+        many += *std::max_element(expected.begin(), expected.end()) >= 5;
+      }
+  EXPECT_GE(many, 8) << "the grids should split into many components";
+  EXPECT_EQ(grids, 120);
 }
 
 TEST(Interpolation, ExactAtCentresAndLinearBetween) {

@@ -1,5 +1,6 @@
 #include "c2g/costtogo/dijkstra.hpp"
 
+#include <array>
 #include <cmath>
 #include <queue>
 
@@ -58,28 +59,79 @@ CostField dijkstra_weighted(const CMap& m, std::size_t goal, const std::vector<f
   return field;
 }
 
+// Runs of free cells along the last axis, joined by union-find: a run touches a run of one of the rows before it (4
+// rows in 3-D, 1 in 2-D) when their cells overlap or are diagonal neighbours. A component's root is its first run, so
+// the labels number the components in the order of their first cells. A row costs its runs, where a flood fill visits
+// all 26 neighbours of every cell.
 std::vector<int> connected_components(const CMap& m, const StopCheck& stop) {
-  std::vector<int> label(m.total(), -1);
-  const GridNeighbours neighbours(m);
-  int next = 0;
-  std::vector<std::size_t> stack;
-  for (std::size_t s = 0; s < m.total(); ++s) {
-    if ((s & 1023) == 0 && stop && stop()) return {};
-    if (m.blocked(s) || label[s] >= 0) continue;
-    label[s] = next;
-    stack.push_back(s);
-    for (std::size_t popped = 1; !stack.empty(); ++popped) {
-      if ((popped & 1023) == 0 && stop && stop()) return {};
-      const std::size_t u = stack.back();
-      stack.pop_back();
-      neighbours.for_each(u, [&](std::size_t v, float) {
-        if (m.blocked(v) || label[v] >= 0) return;
-        label[v] = next;
-        stack.push_back(v);
-      });
+  const int d = m.dims();
+  std::array<int, 3> n{1, 1, 1};  // the grid as 3-D, missing leading axes of extent 1
+  for (int j = 0; j < d; ++j) n[static_cast<std::size_t>(3 - d + j)] = m.n[static_cast<std::size_t>(j)];
+  const int rows = n[0] * n[1], len = n[2];
+  struct Run {
+    int begin, end;  // cells [begin, end) of the row
+  };
+  std::vector<Run> runs;
+  std::vector<int> first(static_cast<std::size_t>(rows) + 1);  // runs of row r: [first[r], first[r + 1])
+  for (int r = 0; r < rows; ++r) {
+    first[static_cast<std::size_t>(r)] = static_cast<int>(runs.size());
+    const std::size_t base = static_cast<std::size_t>(r) * static_cast<std::size_t>(len);
+    for (int k = 0; k < len;) {
+      if (m.blocked(base + static_cast<std::size_t>(k))) {
+        ++k;
+        continue;
+      }
+      const int begin = k;
+      while (k < len && !m.blocked(base + static_cast<std::size_t>(k))) ++k;
+      runs.push_back({begin, k});
     }
-    ++next;
   }
+  first[static_cast<std::size_t>(rows)] = static_cast<int>(runs.size());
+  std::vector<int> parent(runs.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      const int up = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      parent[static_cast<std::size_t>(x)] = up;  // path halving
+      x = up;
+    }
+    return x;
+  };
+  auto join = [&](int x, int y) {
+    const int a = find(x), b = find(y);
+    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  };
+  for (int i0 = 0; i0 < n[0]; ++i0) {
+    if (stop && stop()) return {};
+    for (int i1 = 0; i1 < n[1]; ++i1) {
+      const int r = i0 * n[1] + i1;
+      for (const auto& [o0, o1] : {std::pair{-1, -1}, std::pair{-1, 0}, std::pair{-1, 1}, std::pair{0, -1}}) {
+        const int u0 = i0 + o0, u1 = i1 + o1;
+        if (u0 < 0 || u1 < 0 || u1 >= n[1]) continue;
+        const int q = u0 * n[1] + u1;
+        // Two sorted lists of runs: advance the one that ends first.
+        int a = first[static_cast<std::size_t>(r)], b = first[static_cast<std::size_t>(q)];
+        while (a < first[static_cast<std::size_t>(r) + 1] && b < first[static_cast<std::size_t>(q) + 1]) {
+          const Run &x = runs[static_cast<std::size_t>(a)], &y = runs[static_cast<std::size_t>(b)];
+          if (y.begin <= x.end && x.begin <= y.end) join(a, b);  // overlapping or diagonal: within one cell
+          if (x.end < y.end)
+            ++a;
+          else
+            ++b;
+        }
+      }
+    }
+  }
+  std::vector<int> label(m.total(), -1), component(runs.size());
+  int next = 0;
+  for (int r = 0; r < rows; ++r)
+    for (int i = first[static_cast<std::size_t>(r)]; i < first[static_cast<std::size_t>(r) + 1]; ++i) {
+      const int root = find(i);
+      component[static_cast<std::size_t>(i)] = root == i ? next++ : component[static_cast<std::size_t>(root)];
+      const Run& x = runs[static_cast<std::size_t>(i)];
+      std::fill(label.begin() + static_cast<long>(r) * len + x.begin,
+                label.begin() + static_cast<long>(r) * len + x.end, component[static_cast<std::size_t>(i)]);
+    }
   return label;
 }
 
