@@ -77,6 +77,12 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     for (int j = 0; j < robot.dof(); ++j) q[j] = std::clamp(q[j], robot.limits()[j].min, robot.limits()[j].max);
     return q;
   };
+  // A step whose end collides cannot be proven free (the certificate keeps kContactTolerance / 2 of clearance all the
+  // way), so the configuration test goes first: where the gradient points into an obstacle, as it does along one, it
+  // costs a field lookup or one FCL query instead of the advancement up to the obstacle, and the path is the same.
+  auto step_free = [&](const Config& a, const Config& b) {
+    return !checker.in_collision(b) && checker.segment_free(a, b);
+  };
   double step = h, stride = 2 * h;
   Config q = start;
   out.path.push_back(q);
@@ -123,7 +129,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       stride = h;
     }
     Config next = clamp_to_limits(q + step * down);
-    if (!checker.segment_free(q, next)) {
+    if (!step_free(q, next)) {
       // Slide: the free turned step with the lowest learned value.
       std::vector<std::pair<double, Config>> options;
       for (const auto& d : turned_directions(down)) {
@@ -131,8 +137,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         options.emplace_back(f.value(c), std::move(c));
       }
       std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      const auto free = std::find_if(options.begin(), options.end(),
-                                     [&](const auto& o) { return checker.segment_free(q, o.second); });
+      const auto free =
+          std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
       if (free == options.end()) {
         out.why = "blocked: every step within 90 degrees of the gradient collides";
         return out;
