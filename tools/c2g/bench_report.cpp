@@ -29,12 +29,12 @@ const std::vector<std::string> kOrder = {"c2g", "c2g-raw", "dijkstra", "astar", 
 
 void write_results_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ofstream out(path);
-  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms,message,straight\n";
+  out << "workspace,query,planner,regime,status,time_ms,length,verified,optimum,network_ms,message,straight,phases\n";
   out.precision(10);
   for (const auto& r : rows)
     out << r.workspace << ',' << r.query << ',' << r.planner << ',' << r.regime << ',' << r.status << ',' << r.time_ms
         << ',' << r.length << ',' << (r.verified ? "true" : "false") << ',' << r.optimum << ',' << r.network_ms << ','
-        << csv_quoted(r.message) << ',' << (r.straight ? "true" : "false") << '\n';
+        << csv_quoted(r.message) << ',' << (r.straight ? "true" : "false") << ',' << r.phases << '\n';
 }
 
 std::string machine_description() {

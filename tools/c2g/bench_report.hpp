@@ -15,6 +15,7 @@ struct BenchRow {
   double network_ms;      // c2g: encoder (cold) and goal head, i.e. what a new goal costs; 0 for other planners
   std::string message;    // why a query failed (empty when ok)
   bool straight = false;  // the straight segment from start to goal is free (no planner needs to search)
+  std::string phases;     // the planner's phase times, "name=ms" separated by spaces (where a query's time goes)
 };
 
 struct BenchInfo {

@@ -22,6 +22,14 @@ namespace c2g::tool {
 
 namespace {
 
+std::string phase_times(const PlanResult& r) {
+  std::ostringstream out;
+  out.precision(4);
+  for (const auto& [name, ms] : r.time_ms)
+    if (name != "total") out << (out.tellp() > 0 ? " " : "") << name << '=' << ms;
+  return out.str();
+}
+
 struct Query {
   Config start, goal;
   double optimum;
@@ -133,7 +141,7 @@ void register_bench(CLI::App& app, Registry& reg) {
                rows.push_back({w, k, p, k == 0 ? "cold" : "warm", to_string(r.status), r.time_ms.at("total"), r.length,
                                verified, queries[static_cast<std::size_t>(k)].optimum,
                                r.time_ms.count("network") ? r.time_ms.at("network") : 0.0, r.message,
-                               queries[static_cast<std::size_t>(k)].straight});
+                               queries[static_cast<std::size_t>(k)].straight, phase_times(r)});
              }
            }
            bar.update(static_cast<std::size_t>(w + 1));
