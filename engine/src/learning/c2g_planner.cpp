@@ -110,7 +110,9 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       out.why = "zero gradient (a flat spot of the learned cost-to-go)";
       return out;
     }
-    if (v < best - 1e-6) {
+    // Progress is a new lowest value by a twentieth of a step (along a shortest path it falls by a whole step): a
+    // descent creeping over a plateau by rounding-sized gains is a local minimum, and the repair is cheaper than it.
+    if (v < best - 0.05 * h) {
       best = v;
       since_best = 0;
     } else if (++since_best > set.stall_steps) {
