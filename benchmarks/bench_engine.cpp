@@ -90,9 +90,8 @@ void BM_Encode(benchmark::State& state, const std::string& name) {
   for (auto _ : state) benchmark::DoNotOptimize(model->encode(cmap));
 }
 
-// The generated cost-to-go MLP, the descent's inner loop: one value, one value with its gradient, and the batched
-// values of the slide's turned steps (6 for 2 joints, 24 for 3), per configuration.
-void BM_C2GFunction(benchmark::State& state, const std::string& name, int what) {
+// The generated cost-to-go MLP, the descent's inner loop: one value, and one value with its gradient.
+void BM_C2GFunction(benchmark::State& state, const std::string& name, bool gradient) {
   auto r = robot(name);
   const auto model = LearnedModel::load(std::string(C2G_SOURCE_DIR) + "/models/" + name, *r);
   std::mt19937_64 rng(5);
@@ -100,15 +99,8 @@ void BM_C2GFunction(benchmark::State& state, const std::string& name, int what) 
   const LearnedContext learned(scene, model);
   const auto f = learned.function(random_free_config(*scene, rng));
   const Config q = random_free_config(*scene, rng);
-  const int batch = r->dof() == 2 ? 6 : 24;
-  Eigen::MatrixXd qs = q.replicate(1, batch);
   Eigen::VectorXd grad;
-  for (auto _ : state) {
-    if (what == 0) benchmark::DoNotOptimize(f->value(q));
-    if (what == 1) benchmark::DoNotOptimize(f->value_and_gradient(q, &grad));
-    if (what == 2) benchmark::DoNotOptimize(f->values(qs));
-  }
-  if (what == 2) state.counters["batch"] = batch;
+  for (auto _ : state) benchmark::DoNotOptimize(gradient ? f->value_and_gradient(q, &grad) : f->value(q));
 }
 
 // A 0.2 ms budget on a new workspace (the scene is made outside the timing; its C-map, components and the network's
@@ -287,12 +279,10 @@ BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_astar, std::string("arm3"), std::string(
 BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_rrtconnect, std::string("arm3"), std::string("rrtconnect"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
-BENCHMARK_CAPTURE(BM_C2GFunction, planar2_value, std::string("planar2"), 0);
-BENCHMARK_CAPTURE(BM_C2GFunction, planar2_gradient, std::string("planar2"), 1);
-BENCHMARK_CAPTURE(BM_C2GFunction, planar2_slide_batch, std::string("planar2"), 2);
-BENCHMARK_CAPTURE(BM_C2GFunction, arm3_value, std::string("arm3"), 0);
-BENCHMARK_CAPTURE(BM_C2GFunction, arm3_gradient, std::string("arm3"), 1);
-BENCHMARK_CAPTURE(BM_C2GFunction, arm3_slide_batch, std::string("arm3"), 2);
+BENCHMARK_CAPTURE(BM_C2GFunction, planar2_value, std::string("planar2"), false);
+BENCHMARK_CAPTURE(BM_C2GFunction, planar2_gradient, std::string("planar2"), true);
+BENCHMARK_CAPTURE(BM_C2GFunction, arm3_value, std::string("arm3"), false);
+BENCHMARK_CAPTURE(BM_C2GFunction, arm3_gradient, std::string("arm3"), true);
 BENCHMARK_CAPTURE(BM_Planner, astar, std::string("astar"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, astar_lazy, std::string("astar-lazy"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Planner, dijkstra, std::string("dijkstra"))->Unit(benchmark::kMillisecond);

@@ -75,10 +75,8 @@ TEST(Evaluator, MatchesLibTorchValueAndAutogradGradient) {
   auto w = net->weights(net->trunk_forward(cm), gn).detach();
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> uni(-3.0, 3.0);
-  Eigen::MatrixXd batch(2, 20);
   for (int k = 0; k < 20; ++k) {
     const Config q = (Config(2) << uni(rng), uni(rng)).finished();
-    batch.col(k) = q;
     std::vector<float> qv{static_cast<float>(q[0]), static_cast<float>(q[1])};
     auto qt = torch::from_blob(qv.data(), {1, 1, 2}, torch::kFloat).clone().requires_grad_();
     auto qn = normalise(spec, qt);
@@ -93,8 +91,6 @@ TEST(Evaluator, MatchesLibTorchValueAndAutogradGradient) {
     EXPECT_NEAR(grad[0], tg[0].item<double>(), 1e-3 * (1 + std::abs(grad[0])));
     EXPECT_NEAR(grad[1], tg[1].item<double>(), 1e-3 * (1 + std::abs(grad[1])));
   }
-  const Eigen::VectorXf vals = fn->values(batch);
-  for (int k = 0; k < 20; ++k) EXPECT_NEAR(vals[k], fn->value(batch.col(k)), 1e-4 * (1 + std::abs(vals[k])));
 }
 
 // Plans each query with c2g-raw and c2g on `scene`. The two share the descent, so c2g needs no repair exactly when

@@ -68,20 +68,4 @@ double C2GFunction::value(const Config& q) const { return evaluate<false>(q, nul
 
 double C2GFunction::value_and_gradient(const Config& q, Eigen::VectorXd* grad) const { return evaluate<true>(q, grad); }
 
-Eigen::VectorXf C2GFunction::values(const Eigen::MatrixXd& qs) const {
-  const int d = static_cast<int>(limits_.size());
-  Eigen::MatrixXf h(2 * d, qs.cols());
-  for (int c = 0; c < qs.cols(); ++c)
-    for (int j = 0; j < d; ++j) {
-      const float qn = static_cast<float>(2 * (qs(j, c) - limits_[j].min) / (limits_[j].max - limits_[j].min) - 1);
-      h(j, c) = qn;
-      h(d + j, c) = qn - goal_n_[j];
-    }
-  h = ((first_.w * h).colwise() + first_.b).cwiseMax(0.0f);
-  for (std::size_t i = 0; i + 1 < rest_->size(); ++i)
-    h = (((*rest_)[i].w * h).colwise() + (*rest_)[i].b).cwiseMax(0.0f);
-  Eigen::MatrixXf out = (rest_->back().w * h).array() + rest_->back().b[0];
-  return out.row(0).transpose() * value_scale_;
-}
-
 }  // namespace c2g

@@ -35,8 +35,6 @@ class C2GFunction {
   double value(const Config& q) const;
   // Value and analytic gradient with respect to q (radians).
   double value_and_gradient(const Config& q, Eigen::VectorXd* grad) const;
-  // Batched values for many configurations (columns of qs).
-  Eigen::VectorXf values(const Eigen::MatrixXd& qs) const;
   const Config& goal() const { return goal_; }
   // Bytes this goal adds beyond the shared layers.
   std::size_t own_bytes() const;
