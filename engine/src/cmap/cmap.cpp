@@ -27,21 +27,11 @@ std::vector<int> CMap::unflat(std::size_t f) const {
   return idx;
 }
 
-int CMap::axis_cell(int j, double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - limits[j].min) / step(j))), 0, n[j] - 1);
-}
-
 std::vector<int> CMap::cell_of(const Config& q) const {
   std::vector<int> idx(n.size());
-  for (int j = 0; j < dims(); ++j) idx[j] = axis_cell(j, q[j]);
-  return idx;
-}
-
-std::size_t CMap::flat_cell_of(const Config& q) const {
-  std::size_t f = 0;
   for (int j = 0; j < dims(); ++j)
-    f = f * static_cast<std::size_t>(n[j]) + static_cast<std::size_t>(axis_cell(j, q[j]));
-  return f;
+    idx[j] = std::clamp(static_cast<int>(std::floor((q[j] - limits[j].min) / step(j))), 0, n[j] - 1);
+  return idx;
 }
 
 double CMap::free_fraction() const {

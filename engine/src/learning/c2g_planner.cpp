@@ -132,28 +132,20 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     }
     Config next = clamp_to_limits(q + step * down);
     if (!step_free(q, next)) {
-      // Slide: the free turned step with the lowest learned value. Steps that end in a cell the C-map marks in
-      // collision come last (their values too): most of them do collide, and finding that out was most of a slide's
-      // cost. Every step taken is still certified, so this only changes which free step is found first.
-      std::vector<std::pair<double, Config>> clear, marked;
+      // Slide: the free turned step with the lowest learned value.
+      std::vector<std::pair<double, Config>> options;
       for (const auto& d : turned_directions(down)) {
         Config c = clamp_to_limits(q + step * d);
-        (m.blocked(m.flat_cell_of(c)) ? marked : clear).emplace_back(0.0, std::move(c));
+        options.emplace_back(f.value(c), std::move(c));
       }
-      auto lowest_free = [&](std::vector<std::pair<double, Config>>& options) -> const Config* {
-        for (auto& o : options) o.first = f.value(o.second);
-        std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (const auto& o : options)
-          if (step_free(q, o.second)) return &o.second;
-        return nullptr;
-      };
-      const Config* free = lowest_free(clear);
-      if (!free) free = lowest_free(marked);
-      if (!free) {
+      std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      const auto free =
+          std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
+      if (free == options.end()) {
         out.why = "blocked: every step within 90 degrees of the gradient collides";
         return out;
       }
-      next = *free;
+      next = free->second;
       stride = h;
     } else {
       stride = std::min(longest, 2 * stride);

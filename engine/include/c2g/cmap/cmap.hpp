@@ -22,14 +22,8 @@ struct CMap {
   std::vector<int> unflat(std::size_t flat) const;
   // Cell containing q (clamped to the grid, q must be within limits).
   std::vector<int> cell_of(const Config& q) const;
-  // flat(cell_of(q)) without allocating (the descent asks it for every candidate step).
-  std::size_t flat_cell_of(const Config& q) const;
   bool blocked(std::size_t flat) const { return cells[flat] != 0; }
-
   double free_fraction() const;
-
- private:
-  int axis_cell(int j, double x) const;
 };
 
 CMap empty_cmap(const RobotModel& robot);
