@@ -11,18 +11,6 @@
 #include "kernels.hpp"
 
 namespace c2g {
-namespace baseline {
-void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
-                      float* scratch);
-float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
-}  // namespace baseline
-#ifdef C2G_HAVE_AVX2_KERNELS
-namespace avx2 {
-void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
-                      float* scratch);
-float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
-}  // namespace avx2
-#endif
 
 namespace {
 

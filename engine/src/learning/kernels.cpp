@@ -9,15 +9,6 @@ namespace baseline {
 #include "kernels.inc"
 }  // namespace baseline
 
-#ifdef C2G_HAVE_AVX2_KERNELS
-namespace avx2 {  // kernels_avx2.cpp
-void matmul(const float* a, const float* b, float* c, long m, long k, long n);
-void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
-                      float* scratch);
-float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
-}  // namespace avx2
-#endif
-
 namespace {
 
 bool use_avx2() {

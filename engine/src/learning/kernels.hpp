@@ -1,24 +1,10 @@
 #pragma once
 // The HOF encoder's two heavy kernels and the cost-to-go MLP of the descent. On a CPU with AVX2 and FMA they run a
 // build compiled for them (kernels_avx2.cpp); otherwise the baseline x86-64 build (kernels.cpp). Both builds compile
-// kernels.inc.
+// kernels.inc; kernels_api.inc declares the kernels once for the dispatching functions here and for each build.
 namespace c2g {
 
-// C = A * B for column-major float matrices (Eigen's blocked product); a: m x k, b: k x n, c: m x n (written).
-void matmul(const float* a, const float* b, float* c, long m, long k, long n);
-
-// A convolution of one input channel with padding 1 and stride 1, direct rather than im2col + product (an im2col
-// matrix of one channel is 27 single floats a position); a 0/1 input (a C-map) takes table lookups instead of products.
-// x: the grid n[0] x n[1] x n[2], row-major; taps[j] is 3 on the kernel's axes and 1 elsewhere (a 2-D grid is passed as
-// 1 x n0 x n1); w: out x taps, column-major (PyTorch's kernel order); b: out. Writes ReLU(conv) into y: out x
-// positions, column-major (channels-last). scratch: at least out * n[2] + the padded grid's size floats.
-void conv_one_channel(const float* x, const int* n, const int* taps, const float* w, const float* b, int out, float* y,
-                      float* scratch);
-
-// A ReLU MLP with one output, the generated cost-to-go: layer i (of `layers`) maps out[i-1] (in, for the first) inputs
-// to out[i] with w[i] (row-major, out x in) and b[i]; every layer but the last is followed by a ReLU, and the last has
-// one output. Returns the value at x and, when grad is not null, writes its gradient with respect to x (in floats).
-// scratch: at least kMlpScratch floats. Layers at most kMlpMaxLayers, widths at most kMlpMaxWidth.
+// The MLP kernel's limits and its view of the layers (see mlp() in kernels_api.inc).
 constexpr int kMlpMaxLayers = 8;
 constexpr int kMlpMaxWidth = 256;
 constexpr int kMlpScratch = (kMlpMaxLayers + 2) * kMlpMaxWidth;
@@ -29,9 +15,19 @@ struct MlpView {
   int in = 0;
   int layers = 0;
 };
-float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
+
+// The kernels of the CPU in use.
+#include "kernels_api.inc"
 
 // The build in use on this CPU: "avx2+fma" or "baseline".
 const char* kernel_build();
+
+// Each build by name (tests compare them; avx2 exists where C2G_HAVE_AVX2_KERNELS is defined).
+namespace baseline {
+#include "kernels_api.inc"
+}  // namespace baseline
+namespace avx2 {
+#include "kernels_api.inc"
+}  // namespace avx2
 
 }  // namespace c2g
