@@ -124,7 +124,8 @@ struct ReferenceMlp {
 
 TEST(Kernels, MlpValueAndGradientMatchPlainBackPropagation) {
   std::mt19937 rng(12);
-  for (const std::vector<int>& width : {std::vector<int>{4, 128, 128, 128, 1}, std::vector<int>{6, 37, 64, 1}}) {
+  for (const std::vector<int>& width :
+       {std::vector<int>{4, 128, 128, 128, 1}, std::vector<int>{6, 37, 64, 1}, std::vector<int>{5, 1}}) {
     ReferenceMlp ref;
     ref.width = width;
     for (std::size_t l = 0; l + 1 < width.size(); ++l) {

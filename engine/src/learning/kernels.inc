@@ -117,6 +117,10 @@ float mlp(const MlpView& net, const float* x, float* grad, float* scratch) {
   if (!grad) return value;
   // Back-propagation of the single output through the ReLUs: g <- W_i^T (g .* [pre_i > 0]), from the output layer's
   // row down to the input.
+  if (last == 0) {  // one linear layer: its row is the gradient
+    std::copy(net.w[0], net.w[0] + net.in, grad);
+    return value;
+  }
   float* g = spare;
   float* h = spare + kMlpMaxWidth;
   std::copy(net.w[last], net.w[last] + net.out[last - 1], g);

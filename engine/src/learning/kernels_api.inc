@@ -15,5 +15,5 @@ void conv_one_channel(const float* x, const int* n, const int* taps, const float
 // A ReLU MLP with one output, the generated cost-to-go: layer i (of `layers`) maps out[i-1] (in, for the first) inputs
 // to out[i] with w[i] (row-major, out x in) and b[i]; every layer but the last is followed by a ReLU, and the last has
 // one output. Returns the value at x and, when grad is not null, writes its gradient with respect to x (in floats).
-// scratch: at least kMlpScratch floats. Layers at most kMlpMaxLayers, widths at most kMlpMaxWidth.
+// scratch: at least kMlpScratch floats. Layers 1 to kMlpMaxLayers, widths (and inputs) at most kMlpMaxWidth.
 float mlp(const MlpView& net, const float* x, float* grad, float* scratch);
