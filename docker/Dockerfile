@@ -20,6 +20,7 @@ RUN cmake -S . -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DC2G_BUILD_TESTS=O
       -DC2G_BUILD_PYTHON=OFF -DC2G_BUILD_TRAINING=OFF \
     && cmake --build /build -j"$(nproc)" --target c2g c2g-server c2g-discovery \
     && cmake --install /build --prefix /opt/c2g --component c2g_client \
+    && install -D -s /build/lib/libc2g_render.so.0 /opt/c2g/lib/libc2g_render.so.0 \
     && install -D -s /build/bin/c2g /opt/c2g/bin/c2g && install -D -s /build/bin/c2g-server /opt/c2g/bin/c2g-server \
     && install -D -s /build/bin/c2g-discovery /opt/c2g/bin/c2g-discovery \
     && mkdir -p /opt/c2g/share/c2g && cp -r models /opt/c2g/share/c2g/models \

@@ -14,7 +14,7 @@ set_target_properties(c2g_python PROPERTIES OUTPUT_NAME _c2g LIBRARY_OUTPUT_DIRE
                                             INSTALL_RPATH "$ORIGIN/../../..")
 target_compile_options(c2g_python PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(c2g_python PRIVATE C2G_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(c2g_python PRIVATE c2g_engine)
+target_link_libraries(c2g_python PRIVATE c2g_engine c2g_render)
 if(TARGET c2g_client)
   target_link_libraries(c2g_python PRIVATE c2g_client)
   target_compile_definitions(c2g_python PRIVATE C2G_PYTHON_WITH_CLIENT)

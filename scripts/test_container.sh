@@ -208,14 +208,19 @@ say "runs as uid $uid; no compiler in the runtime image"
 # installed in the image.
 # Nor Mesa's GLX vendor, DRI drivers or LLVM (scripts/install_deps.sh: OpenCV's core needs only libglvnd's GLX
 # dispatcher), and every library the binaries need resolves.
-libs=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for b in /opt/c2g/bin/c2g /opt/c2g/bin/c2g-server /opt/c2g/bin/c2g-discovery;
-  do ldd $b; done; ls /usr/lib/x86_64-linux-gnu; ls /usr/lib/x86_64-linux-gnu/dri 2>/dev/null; true') || fail "ldd in the image"
+libs=$(crun_img --entrypoint /bin/sh "$IMAGE" -c 'for b in /opt/c2g/bin/c2g /opt/c2g/bin/c2g-server /opt/c2g/bin/c2g-discovery \
+  /opt/c2g/lib/libc2g_render.so.0; do ldd $b; done; ls /usr/lib/x86_64-linux-gnu; ls /usr/lib/x86_64-linux-gnu/dri 2>/dev/null; true') || fail "ldd in the image"
 unresolved=$(grep 'not found' <<<"$libs" | sort -u || true)
 [ -z "$unresolved" ] || fail "libraries of the binaries not found in the runtime image: $unresolved"
 heavy=$(grep -E 'libtorch|libc10|libdnnl|libopenblas|libopencv_imgcodecs|libgdal|libLLVM|libGLX_mesa|_dri\.so|libz3' \
   <<<"$libs" | sort -u || true)
 [ -z "$heavy" ] || fail "the runtime image has heavy libraries the query path does not use: $heavy"
 say "every library resolves; no LibTorch, oneDNN, OpenBLAS, OpenCV imgcodecs, Mesa or LLVM in the runtime image"
+# The tool draws through the render library it opens on demand (render_functions.hpp): a PNG with the PNG signature.
+crun_img --entrypoint /bin/sh "$IMAGE" -c 'c2g robot show /opt/c2g/share/c2g/models/robots/desk6.yaml --png /tmp/r.png \
+  >/dev/null && od -An -c -N4 /tmp/r.png' >"$WORK/draw.log" 2>&1 || fail "c2g cannot draw in the image: $(cat "$WORK/draw.log")"
+grep -q 'P   N   G' "$WORK/draw.log" || fail "c2g robot show --png wrote no PNG in the image: $(cat "$WORK/draw.log")"
+say "c2g draws in the image (libc2g_render opened on demand)"
 # The health check's command fails when no server answers (nothing runs on our domain yet).
 if crun_img "$IMAGE" c2g status --timeout 2 >"$WORK/status0.log" 2>&1; then
   fail "c2g status succeeded with no server: $(cat "$WORK/status0.log")"

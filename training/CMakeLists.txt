@@ -3,5 +3,5 @@
 add_library(c2g_training src/hof_torch.cpp src/hof_trainer.cpp)
 target_include_directories(c2g_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(c2g_training PRIVATE ${C2G_WARNINGS})
-target_link_libraries(c2g_training PUBLIC c2g_engine PRIVATE ${TORCH_LIBRARIES} Threads::Threads)
+target_link_libraries(c2g_training PUBLIC c2g_engine PRIVATE c2g_render ${TORCH_LIBRARIES} Threads::Threads)
 target_include_directories(c2g_training SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})

@@ -2,13 +2,16 @@
 # The query path loads no LibTorch: c2g, c2g-server and the Python module resolve (ldd: every shared library they
 # load, transitively) to no libtorch, libc10, oneDNN (libdnnl), MKL, OpenBLAS or OpenCV imgcodecs (GDAL behind it);
 # c2g-train, the trainer, does load LibTorch (so the check would see it). Prints each binary's library count and size.
+# c2g and c2g-server load no OpenCV, BLAS or LAPACK at all: drawing is libc2g_render, which the tool opens only when
+# it writes a PNG (render_functions.hpp), and which must exist beside it (build/lib) and export its table.
 # One exception, reported: OpenCV's core needs some libblas.so.3; where Debian's alternatives point that at OpenBLAS
-# (installing libtorch-dev does so) it arrives through libblas.so.3, not through c2g. The runtime image has the
-# reference BLAS (scripts/test_container.sh checks that no OpenBLAS is loaded there).
+# (installing libtorch-dev does so) it arrives in the Python module through libblas.so.3, not through c2g. The runtime
+# image has the reference BLAS (scripts/test_container.sh checks that no OpenBLAS is loaded there).
 #   runtime_libraries_test.sh BUILD_DIR
 set -euo pipefail
 build=${1:?build directory}
 forbidden='libtorch|libc10|libdnnl|libmkl|libopencv_imgcodecs|libgdal'
+not_at_start='libopencv|libblas|liblapack|libopenblas|libtbb'
 status=0
 libs_of() { ldd "$1" | awk '/=> \//{print $3}' | sort -u; }
 for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so; do
@@ -16,6 +19,10 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
   libs=$(libs_of "$bin")
   mb=$(echo "$libs" | xargs -r stat -L -c %s | awk '{s += $1} END {printf "%.0f", s / 1e6}')
   printf '%s: %d shared libraries, %s MB on disk\n' "$(basename "$bin")" "$(echo "$libs" | grep -c .)" "$mb"
+  if [[ $bin != *.so ]] && bad=$(echo "$libs" | grep -E "$not_at_start"); then
+    echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')at start-up"
+    status=1
+  fi
   if bad=$(echo "$libs" | grep -E "$forbidden"); then
     echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')"
     status=1
@@ -30,6 +37,11 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
     fi
   fi
 done
+render=$build/lib/libc2g_render.so.0
+if [[ -e $build/bin/c2g ]] && ! nm -D --defined-only "$render" 2>/dev/null | grep -q ' c2g_render_functions$'; then
+  echo "FAIL: $render is missing or does not export c2g_render_functions: c2g cannot draw"
+  status=1
+fi
 # (Whole outputs in variables: grep -q in a pipeline under pipefail can fail by SIGPIPE.)
 train_libs=$([[ -e $build/bin/c2g-train ]] && libs_of "$build/bin/c2g-train" || true)
 if [[ -e $build/bin/c2g-train && $train_libs != *libtorch* ]]; then

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "bench_stats.hpp"
-#include "c2g/render/plot.hpp"
+#include "render_loader.hpp"
 
 namespace c2g::tool {
 
@@ -142,12 +142,12 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         "4x faster |\n| length vs A* | +5% | +17% |\n| success | 99% | n/a |\n\n"
         "The paper did not check its trajectories between waypoints; every success counted here is verified.\n\n"
         "![times](times_histogram.png) ![time](time_mean_sd.png) ![length](length_mean_sd.png)\n";
-  write_histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30,
-                  true);
-  write_bar_chart(dir + "/time_mean_sd.png", info.robot + ": warm planning time, mean and sd (ms)", planners,
-                  bar_time_mean, bar_time_sd, true);
-  write_bar_chart(dir + "/length_mean_sd.png", info.robot + ": path length / astar, mean and sd", planners,
-                  bar_len_mean, bar_len_sd, false);
+  render().histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30,
+                     true);
+  render().bar_chart(dir + "/time_mean_sd.png", info.robot + ": warm planning time, mean and sd (ms)", planners,
+                     bar_time_mean, bar_time_sd, true);
+  render().bar_chart(dir + "/length_mean_sd.png", info.robot + ": path length / astar, mean and sd", planners,
+                     bar_len_mean, bar_len_sd, false);
   std::ofstream(dir + "/summary.md") << md.str();
   return md.str();
 }

@@ -24,13 +24,13 @@
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
-#include "c2g/render/plot.hpp"
 #include "c2g/robot/robot_files.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/server/server_process.hpp"
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
 #include "echo_floor.hpp"
+#include "render_loader.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -510,12 +510,12 @@ class Bench {
          << num(100.0 * throughput_.at({"service", s}) / throughput_.at({"echo", s}), 3) << "% |\n";
     }
     md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
-    write_histogram(a_.out + "/warm_latency_histogram.png",
-                    robot_->kind() + " " + planner_ + ": warm round trip (ms), share of queries", hist, 30, true);
-    write_line_plot(a_.out + "/cold_by_size.png", "cold load + first plan (ms) against upload size (MB)",
-                    {cold_in, cold_svc}, true);
-    write_line_plot(a_.out + "/goals_per_request.png", "request time (ms) against goals per request",
-                    {goals_in, goals_svc}, true);
+    render().histogram(a_.out + "/warm_latency_histogram.png",
+                       robot_->kind() + " " + planner_ + ": warm round trip (ms), share of queries", hist, 30, true);
+    render().line_plot(a_.out + "/cold_by_size.png", "cold load + first plan (ms) against upload size (MB)",
+                       {cold_in, cold_svc}, true);
+    render().line_plot(a_.out + "/goals_per_request.png", "request time (ms) against goals per request",
+                       {goals_in, goals_svc}, true);
     std::ofstream(a_.out + "/summary.md") << md.str();
     return md.str();
   }

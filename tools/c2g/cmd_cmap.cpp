@@ -6,8 +6,8 @@
 #include "c2g/cmap/cmap_table_cache.hpp"
 #include "c2g/common/npy.hpp"
 #include "c2g/common/timer.hpp"
-#include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
+#include "render_loader.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -36,7 +36,7 @@ void register_cmap(CLI::App& app, Registry& reg) {
                                              : backend->cmap();
                    const double ms = t.ms();
                    write_npy_u8(*out, m.cells, m.n);
-                   if (!png->empty()) render_cmap_png(*png, m, load_robot(so->robot)->kind());
+                   if (!png->empty()) render().cmap(*png, m, load_robot(so->robot)->kind());
                    // Where the fast builder's per-robot table came from (a one-shot process reads it from disk).
                    const TableCacheStats cache = table_cache_stats();
                    const std::string how = *reference          ? "reference"

@@ -2,12 +2,11 @@
 #include <iostream>
 
 #include "backend.hpp"
-#include "c2g/render/scene_render.hpp"
-#include "c2g/render/timing_render.hpp"
 #include "c2g/trajectory/verified_timing.hpp"
 #include "commands.hpp"
 #include "field_options.hpp"
 #include "json_output.hpp"
+#include "render_loader.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -99,7 +98,7 @@ void register_plan(CLI::App& app, Registry& reg) {
                      std::cerr << to_string(r.status) << ": " << r.message << "\n";
                    }
                    if (!png->empty() && scene.scene) {
-                     render_scene_png(*png, *scene.scene, r.trajectory, goal_q, start_q, scene.learned.get());
+                     render().scene(*png, *scene.scene, r.trajectory, goal_q, start_q, scene.learned.get());
                      if (r.timed) {
                        // Beside the scene: q(t), qd(t), qdd(t) with the limits.
                        const std::string stem = png->size() > 4 && png->substr(png->size() - 4) == ".png"
@@ -108,8 +107,8 @@ void register_plan(CLI::App& app, Registry& reg) {
                        const RobotModel& robot = scene.scene->robot();
                        std::vector<std::string> names;
                        for (int j = 0; j < robot.dof(); ++j) names.push_back(robot.joint_name(j));
-                       write_timing_png(stem + "_timing.png", *r.timed, timing_rates(robot, *topt), names,
-                                        r.planner + " path timed, " + std::to_string(r.timed->duration) + " s");
+                       render().timing(stem + "_timing.png", *r.timed, timing_rates(robot, *topt), names,
+                                       r.planner + " path timed, " + std::to_string(r.timed->duration) + " s");
                      }
                    }
                    return r.status == Status::kOk ? 0 : 1;

@@ -1,8 +1,8 @@
 // c2g render: plans (or just loads) and renders the scene: workspace, robot poses, C-map, cost-to-go, path.
 #include <iostream>
 
-#include "c2g/render/scene_render.hpp"
 #include "commands.hpp"
+#include "render_loader.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -32,7 +32,7 @@ void register_render(CLI::App& app, Registry& reg) {
                      std::cerr << to_string(r.status) << " " << r.message << "\n";
                      path = r.trajectory;
                    }
-                   render_scene_png(*out, *scene.scene, path, g, s, scene.learned.get());
+                   render().scene(*out, *scene.scene, path, g, s, scene.learned.get());
                    return 0;
                  }});
 }

@@ -5,10 +5,10 @@
 #include <iomanip>
 #include <iostream>
 
-#include "c2g/render/robot_render.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/robot/serial_arm.hpp"
 #include "commands.hpp"
+#include "render_loader.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -84,7 +84,7 @@ void register_robot(CLI::App& app, Registry& reg) {
                        }
                        poses.push_back(q);
                      }
-                     write_robot_png(*png, *robot, poses, *file + ": capsules in four poses");
+                     render().robot(*png, *robot, poses, *file + ": capsules in four poses");
                      std::cout << "wrote " << *png << "\n";
                    }
                    return 0;

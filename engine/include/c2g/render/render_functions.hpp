@@ -1,0 +1,28 @@
+#pragma once
+// The render library's functions as one table. libc2g_render (OpenCV behind it) is the part of the engine that draws.
+// The c2g tool loads it with dlopen when a command writes a PNG, so that a call that draws nothing does not pay for
+// OpenCV's libraries and theirs (BLAS, LAPACK, TBB, X11): about 12 ms of the tool's 55 ms start-up on our 2-core
+// machine. The Python module and the trainer, which may draw on any call, link the library as usual.
+#include "c2g/render/plot.hpp"
+#include "c2g/render/robot_render.hpp"
+#include "c2g/render/scene_render.hpp"
+#include "c2g/render/timing_render.hpp"
+
+namespace c2g {
+
+struct RenderFunctions {
+  // sizeof(RenderFunctions) of the build that made the library: a table of another layout is refused, not called.
+  std::size_t size;
+  decltype(&write_line_plot) line_plot;
+  decltype(&write_histogram) histogram;
+  decltype(&write_bar_chart) bar_chart;
+  decltype(&write_robot_png) robot;
+  decltype(&render_cmap_png) cmap;
+  decltype(&render_scene_png) scene;
+  decltype(&write_timing_png) timing;
+};
+
+}  // namespace c2g
+
+// The one symbol a loader looks up (C linkage: an unmangled name).
+extern "C" const c2g::RenderFunctions* c2g_render_functions();
