@@ -21,9 +21,9 @@ struct Descent {
   std::string why;       // when not reached
 };
 
-// Unit directions turned away from d (unit) by 30, 60 and 90 degrees, toward each direction of an orthonormal basis
-// of d's complement and their diagonals, so that every side of d is tried.
-std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
+// Unit directions turned away from d (unit) by `degrees`, toward each direction of an orthonormal basis of d's
+// complement and their diagonals, so that every side of d is tried.
+std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d, double degrees) {
   const int n = static_cast<int>(d.size());
   std::vector<Eigen::VectorXd> basis;
   for (int j = 0; j < n && static_cast<int>(basis.size()) < n - 1; ++j) {
@@ -42,10 +42,8 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
       }
   }
   std::vector<Eigen::VectorXd> out;
-  for (double deg : {30.0, 60.0, 90.0}) {
-    const double a = deg * M_PI / 180;
-    for (const auto& u : sides) out.push_back(std::cos(a) * d + std::sin(a) * u);
-  }
+  const double a = degrees * M_PI / 180;
+  for (const auto& u : sides) out.push_back(std::cos(a) * d + std::sin(a) * u);
   return out;
 }
 
@@ -55,9 +53,9 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d) {
 // length, as it would along a shortest path) the step doubles, up to max_step_cells: open space costs few steps, and
 // the certified checker makes a long free step cost about as much as a short one. Every step is checked before it is
 // taken (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
-// corners off, so where the gradient step collides we take, among the free steps turned up to 90 degrees away from
-// it, the one that ends lowest on the learned cost-to-go: the descent slides along the boundary instead of cutting
-// through it. Within join_cells of the goal we join it with a straight segment when that is free: the network learned
+// corners off, so where the gradient step collides we take a free step turned away from it by the least of 30, 60 and
+// 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides along the boundary
+// instead of cutting through it. Within join_cells of the goal we join it with a straight segment when that is free: the network learned
 // from a grid, so its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to
 // the goal that the distance field certifies free whole also ends the descent.
 Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
@@ -132,20 +130,30 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     }
     Config next = clamp_to_limits(q + step * down);
     if (!step_free(q, next)) {
-      // Slide: the free turned step with the lowest learned value.
-      std::vector<std::pair<double, Config>> options;
-      for (const auto& d : turned_directions(down)) {
-        Config c = clamp_to_limits(q + step * d);
-        options.emplace_back(f.value(c), std::move(c));
+      // Slide: the free step turned least from the gradient (30, then 60, then 90 degrees), the one with the lowest
+      // learned value among those turned as much. A step turned by a falls by about cos(a) of a gradient step, so
+      // a smaller turn nearly always ends lower; the wider turns are valued only where every smaller one collides
+      // (in 3-D a turn has 8 sides: 8 values a step instead of 24).
+      bool slid = false;
+      for (double degrees : {30.0, 60.0, 90.0}) {
+        std::vector<std::pair<double, Config>> options;
+        for (const auto& d : turned_directions(down, degrees)) {
+          Config c = clamp_to_limits(q + step * d);
+          options.emplace_back(f.value(c), std::move(c));
+        }
+        std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        const auto free =
+            std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
+        if (free != options.end()) {
+          next = free->second;
+          slid = true;
+          break;
+        }
       }
-      std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      const auto free =
-          std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
-      if (free == options.end()) {
+      if (!slid) {
         out.why = "blocked: every step within 90 degrees of the gradient collides";
         return out;
       }
-      next = free->second;
       stride = h;
     } else {
       stride = std::min(longest, 2 * stride);
