@@ -205,3 +205,24 @@ def test_an_arm_without_a_model_of_its_own_gets_the_model_of_its_joint_count(ima
         assert r.planner == "c2g" and r.status != "bad_request", r  # the learned planner ran
         if robot == "desk2":  # planar2's geometry: START and GOAL are free and joined
             assert r.status == "ok" and r.verified, r
+
+
+def test_the_descent_walks_around_an_obstacle_tip_where_the_learned_value_rises():
+    """planar2 starts beside the tip of a thin C-obstacle with its goal behind it: the shortest path goes round the
+    tip, where the smoothed network's value first rises, so the plain descent stops at a local minimum. The boundary
+    walk (c2g_planner.cpp, walk_boundary) leaves it and the path is verified; boundary_steps 0 turns the walk off."""
+    img = np.full((128, 128), 255, np.uint8)
+    for y0, y1, x0, x1 in [(98, 121, 3, 13), (45, 52, 42, 62), (89, 113, 3, 26), (17, 36, 15, 26)]:
+        img[y0:y1, x0:x1] = 0
+    scene = c2g.Scene("planar2", img)
+    start, goal = [-2.3071071049800045, -1.325359400733194], [-2.3071071049800045, 2.994330497952771]
+    assert scene.plan(start, goal, planner="astar").ok  # a path exists
+    plain = scene.plan(start, goal, planner="c2g-raw", settings={"boundary_steps": 0})
+    assert plain.status == "no_solution" and "local minimum" in plain.message, plain
+    walked = scene.plan(start, goal, planner="c2g-raw")
+    assert walked.status == "ok" and walked.verified, walked
+    t = walked.trajectory
+    assert t[0].tolist() == start and t[-1].tolist() == goal
+    # It goes on from where the plain descent stopped: the same steps up to the stall, then the walk.
+    stalled = plain.trajectory
+    assert len(t) > len(stalled) and np.array_equal(t[:len(stalled)], stalled)

@@ -47,6 +47,44 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d, double 
   return out;
 }
 
+// In 2-D a C-obstacle's boundary is a closed curve (the joint limits count as boundary), and walking along it with the
+// obstacle kept on one side leaves any local minimum that the learned function has beside it: where the smoothed
+// network rounds a thin obstacle's tip off, the shortest path goes around the tip while the learned value first rises.
+// From q, whose gradient step `down` collides, the walk takes steps of length `len`, each turned toward the obstacle
+// as far as a free one allows (probing from 60 degrees toward it to 150 degrees away), and stops as soon as the
+// learned value is below `below`: the descent resumes there. Every step is checked as the descent's are. Returns the
+// walk, or an empty path where it found no such point within `steps` steps.
+template <class StepFree, class InLimits>
+Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd& down, int side, double len, int steps,
+                   double below, const StepFree& step_free, const InLimits& in_limits) {
+  auto turn = [](const Eigen::VectorXd& d, double degrees) {
+    const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
+    Eigen::VectorXd r(2);
+    r << c * d[0] - s * d[1], s * d[0] + c * d[1];
+    return r;
+  };
+  Path walk;
+  Eigen::VectorXd dir = turn(down, -side * 90.0);  // along the boundary, the obstacle on the `side` hand
+  Config p = q;
+  for (int s = 0; s < steps; ++s) {
+    bool moved = false;
+    for (double a : {60.0, 30.0, 0.0, -30.0, -60.0, -90.0, -120.0, -150.0}) {
+      const Eigen::VectorXd d = turn(dir, side * a);
+      const Config c = p + len * d;
+      if (in_limits(c) && step_free(p, c)) {
+        p = c;
+        dir = d;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+    walk.push_back(p);
+    if (f.value(p) < below) return walk;
+  }
+  return {};
+}
+
 // Step rule. Normalised steps of length h: the ideal cost-to-go has unit slope along shortest paths (|grad| = 1), so
 // a normalised step advances h along the path whatever the network's scale error; h is half a C-map cell, below the
 // resolution the network learned from. Where the learned value keeps falling along a longer step (by at least half its
@@ -81,6 +119,27 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   auto step_free = [&](const Config& a, const Config& b) {
     return !checker.in_collision(b) && checker.segment_free(a, b);
   };
+  auto in_limits = [&](const Config& c) {
+    for (int j = 0; j < robot.dof(); ++j)
+      if (c[j] < robot.limits()[j].min || c[j] > robot.limits()[j].max) return false;
+    return true;
+  };
+  // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of a C-map cell, first
+  // on the side whose first step is lower, then on the other, from the same point; a descent escapes at most twice.
+  // The bounds keep the walks, which check every step near contact, below the cost of the A* repair they save in
+  // most cases (measured: docs/benchmarks.md).
+  int escapes = set.boundary_steps > 0 && robot.dof() == 2 ? 2 : 0;
+  auto escape = [&](const Config& from, const Eigen::VectorXd& down, double below) {
+    if (escapes == 0) return Path();
+    --escapes;
+    const Eigen::VectorXd right(Eigen::Vector2d(down[1], -down[0]));
+    const int first = f.value(from + h * right) <= f.value(from - h * right) ? 1 : -1;
+    for (int side : {first, -first}) {
+      Path walk = walk_boundary(f, from, down, side, 2 * h, set.boundary_steps, below, step_free, in_limits);
+      if (!walk.empty()) return walk;
+    }
+    return Path();
+  };
   double step = h, stride = 2 * h;
   Config q = start;
   out.path.push_back(q);
@@ -108,16 +167,31 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       out.why = "zero gradient (a flat spot of the learned cost-to-go)";
       return out;
     }
+    const Eigen::VectorXd down = -grad / gn;
+    // Continues the descent from the end of a boundary walk (escape) that ends below the best value; false where
+    // there is none.
+    auto escaped = [&] {
+      Path walk = escape(q, down, best - 0.05 * h);
+      if (walk.empty()) return false;
+      out.path.insert(out.path.end(), walk.begin(), walk.end());
+      q = walk.back();
+      since_best = 0;
+      step = h;
+      stride = h;
+      return true;
+    };
     // Progress is a new lowest value by a twentieth of a step (along a shortest path it falls by a whole step): a
     // descent creeping over a plateau by rounding-sized gains is a local minimum, and the repair is cheaper than it.
     if (v < best - 0.05 * h) {
       best = v;
       since_best = 0;
     } else if (++since_best > set.stall_steps) {
+      // A minimum against an obstacle (its gradient step collides) may be the network's rounding: walk around it.
+      const Config ahead = q + h * down;
+      if ((!in_limits(ahead) || !step_free(q, ahead)) && escaped()) continue;
       out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps";
       return out;
     }
-    const Eigen::VectorXd down = -grad / gn;
     if (stride > h && step >= h) {
       const Config far = clamp_to_limits(q + stride * down);
       if (f.value(far) < v - 0.5 * (far - q).norm() && checker.segment_free(q, far)) {
@@ -151,6 +225,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         }
       }
       if (!slid) {
+        if (escaped()) continue;
         out.why = "blocked: every step within 90 degrees of the gradient collides";
         return out;
       }

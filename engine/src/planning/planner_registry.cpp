@@ -50,6 +50,8 @@ std::vector<SettingInfo> c2g_settings() {
           {"max_step_cells", d.max_step_cells, 0.1, 64, false, "longest step where the value keeps falling"},
           {"join_cells", d.join_cells, 0, 64, false, "the goal is joined by a checked segment from this close"},
           {"stall_steps", static_cast<double>(d.stall_steps), 1, 1e4, true, "steps without progress: a local minimum"},
+          {"boundary_steps", static_cast<double>(d.boundary_steps), 0, 1e4, true,
+           "2-D: steps along an obstacle to leave a local minimum beside it (0: none)"},
           {"budget_tours", d.budget_tours, 0.1, 1e3, false, "step budget, in tours of the joint ranges"},
           {"sampling_fallback", d.sampling_fallback ? 1.0 : 0.0, 0, 1, true, "RRT-Connect where A* finds no path"},
           {"max_lazy_rounds", static_cast<double>(d.repair.max_lazy_rounds), 1, 1e5, true, "of the A* repair"}};
@@ -60,6 +62,7 @@ C2GSettings c2g_of(const PlannerSettings& s) {
   c.max_step_cells = value(s, "max_step_cells", c.max_step_cells);
   c.join_cells = value(s, "join_cells", c.join_cells);
   c.stall_steps = static_cast<int>(value(s, "stall_steps", c.stall_steps));
+  c.boundary_steps = static_cast<int>(value(s, "boundary_steps", c.boundary_steps));
   c.budget_tours = value(s, "budget_tours", c.budget_tours);
   c.sampling_fallback = value(s, "sampling_fallback", c.sampling_fallback ? 1 : 0) != 0;
   c.repair = grid_of(s);
