@@ -3,6 +3,7 @@
 // from the last waypoint.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "c2g/common/timer.hpp"
 #include "c2g/learning/learned_context.hpp"
@@ -128,9 +129,14 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   // on the side whose first step is lower, then on the other, from the same point; a descent escapes at most twice.
   // The bounds keep the walks, which check every step near contact, below the cost of the A* repair they save in
   // most cases (measured: docs/benchmarks.md).
-  int escapes = set.boundary_steps > 0 && robot.dof() == 2 ? 2 : 0;
+  const bool walks = set.boundary_steps > 0 && robot.dof() == 2;
+  int escapes = walks ? 2 : 0;
+  std::string walk_note;  // why the last escape did not happen, for the message
   auto escape = [&](const Config& from, const Eigen::VectorXd& down, double below) {
-    if (escapes == 0) return Path();
+    if (escapes == 0) {
+      walk_note = walks ? " (beside an obstacle, after both boundary walks of this descent)" : "";
+      return Path();
+    }
     --escapes;
     const Eigen::VectorXd right(Eigen::Vector2d(down[1], -down[0]));
     const int first = f.value(from + h * right) <= f.value(from - h * right) ? 1 : -1;
@@ -138,6 +144,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       Path walk = walk_boundary(f, from, down, side, 2 * h, set.boundary_steps, below, step_free, in_limits);
       if (!walk.empty()) return walk;
     }
+    walk_note = " (beside an obstacle; walking its boundary " + std::to_string(set.boundary_steps) +
+                " cells either way found no lower point)";
     return Path();
   };
   double step = h, stride = 2 * h;
@@ -188,8 +196,12 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     } else if (++since_best > set.stall_steps) {
       // A minimum against an obstacle (its gradient step collides) may be the network's rounding: walk around it.
       const Config ahead = q + h * down;
-      if ((!in_limits(ahead) || !step_free(q, ahead)) && escaped()) continue;
-      out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps";
+      const bool beside = !in_limits(ahead) || !step_free(q, ahead);
+      if (beside && escaped()) continue;
+      out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps" +
+                (beside  ? walk_note
+                 : walks ? " (in free space)"
+                         : "");
       return out;
     }
     if (stride > h && step >= h) {
@@ -226,7 +238,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       }
       if (!slid) {
         if (escaped()) continue;
-        out.why = "blocked: every step within 90 degrees of the gradient collides";
+        out.why = "blocked: every step within 90 degrees of the gradient collides" + walk_note;
         return out;
       }
       stride = h;
