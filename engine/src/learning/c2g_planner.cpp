@@ -148,7 +148,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                 " cells either way found no lower point)";
     return Path();
   };
-  double step = h, stride = 2 * h;
+  double step = h, stride = 2 * h, glide = 0;
+  Eigen::VectorXd along;  // the last slide's direction (glide > 0)
   Config q = start;
   out.path.push_back(q);
   double best = std::numeric_limits<double>::infinity();
@@ -204,6 +205,18 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                          : "");
       return out;
     }
+    // Gliding: after a slide, a longer step along the same face where the value keeps falling along it as the
+    // stride's rule asks, doubling as the stride does: a long flat face costs a few steps instead of one per h.
+    if (glide > h && step >= h) {
+      const Config far = clamp_to_limits(q + glide * along);
+      if (f.value(far) < v - 0.5 * (far - q).norm() && step_free(q, far)) {
+        q = far;
+        out.path.push_back(q);
+        glide = std::min(longest, 2 * glide);
+        continue;
+      }
+      glide = 0;
+    }
     if (stride > h && step >= h) {
       const Config far = clamp_to_limits(q + stride * down);
       if (f.value(far) < v - 0.5 * (far - q).norm() && checker.segment_free(q, far)) {
@@ -232,6 +245,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
             std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
         if (free != options.end()) {
           next = free->second;
+          along = (next - q).normalized();
           slid = true;
           break;
         }
@@ -242,8 +256,10 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         return out;
       }
       stride = h;
+      glide = 2 * h;
     } else {
       stride = std::min(longest, 2 * stride);
+      glide = 0;
     }
     // Oscillation (coming back to where we were two steps ago) means the steps straddle a valley narrower than
     // them: halve the step, down to a quarter of h, before giving up.
