@@ -226,3 +226,18 @@ def test_the_descent_walks_around_an_obstacle_tip_where_the_learned_value_rises(
     # It goes on from where the plain descent stopped: the same steps up to the stall, then the walk.
     stalled = plain.trajectory
     assert len(t) > len(stalled) and np.array_equal(t[:len(stalled)], stalled)
+
+
+def test_the_descent_glides_along_the_block_to_every_goal_behind_it():
+    """The README's near-contact example (benchmarks/near_contact.py): goals behind the block, reached by sliding
+    along its face. After a slide the descent glides on along the slide's direction with doubling certified steps
+    (c2g_planner.cpp); stepping h at a time instead stalled on one of these goals, and took a waypoint per half cell."""
+    scene = c2g.Scene("planar2", block_image())
+    h = 0.5 * 2 * np.pi / 64  # the descent's step: half a C-map cell of planar2
+    for i in range(10):
+        goal = [-2.0, 1.0 + 0.05 * i]
+        r = scene.plan([0.5, 0.3], goal, planner="c2g-raw")
+        assert r.status == "ok" and r.verified, (goal, r)
+        steps = np.linalg.norm(np.diff(r.trajectory, axis=0), axis=1)
+        assert (steps > 1.5 * h).sum() >= 2, (goal, steps)  # glides (or strides) longer than a step
+        assert len(r.trajectory) <= 28, (goal, len(r.trajectory))  # 34-42 waypoints before the glide

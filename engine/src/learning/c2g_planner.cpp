@@ -94,9 +94,11 @@ Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd&
 // taken (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
 // corners off, so where the gradient step collides we take a free step turned away from it by the least of 30, 60 and
 // 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides along the boundary
-// instead of cutting through it. Within join_cells of the goal we join it with a straight segment when that is free:
-// the network learned from a grid, so its minimum can sit up to about a cell away from the true goal; farther away, a
-// straight segment to the goal that the distance field certifies free whole also ends the descent.
+// instead of cutting through it, and glides on along the slide's direction with doubling steps while the value keeps
+// falling along it. In 2-D a local minimum beside an obstacle is left by walking the obstacle's boundary. Within
+// join_cells of the goal we join it with a straight segment when that is free: the network learned from a grid, so
+// its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to the goal that
+// the distance field certifies free whole also ends the descent.
 Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
                         const C2GSettings& set, const Termination& stop) {
   const RobotModel& robot = scene.robot();
