@@ -18,6 +18,11 @@ option(C2G_BUILD_SERVICE "Build the DDS service, client and tool" ON)
 
 # Warnings as errors for the project's own code only (applied per target).
 set(C2G_WARNINGS -Wall -Wextra -Werror -Wno-unused-parameter)
+# One id per build folder, for the tool to refuse a render library of another build (render_functions.hpp).
+if(NOT C2G_BUILD_ID)
+  string(RANDOM LENGTH 16 C2G_BUILD_ID)
+  set(C2G_BUILD_ID ${C2G_BUILD_ID} CACHE INTERNAL "id of this build folder")
+endif()
 
 # Sanitizer builds, each in its own build folder: C2G_SANITIZE puts AddressSanitizer and UndefinedBehaviorSanitizer
 # into the project's code (scripts/test_sanitizers.sh, build-asan/); C2G_FUZZ adds libFuzzer's coverage (clang only)

@@ -31,6 +31,7 @@ add_library(c2g_render SHARED ${C2G_RENDER_SOURCES})
 set_target_properties(c2g_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                             INSTALL_RPATH "$ORIGIN")
 target_compile_options(c2g_render PRIVATE ${C2G_WARNINGS})
+target_compile_definitions(c2g_render PRIVATE C2G_BUILD_ID="${C2G_BUILD_ID}")
 target_link_libraries(c2g_render PUBLIC c2g_engine PRIVATE opencv_core opencv_imgproc "-Wl,--exclude-libs,ALL")
 target_include_directories(c2g_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 install(TARGETS c2g_render LIBRARY DESTINATION lib COMPONENT python)

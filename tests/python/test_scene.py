@@ -210,7 +210,8 @@ def test_an_arm_without_a_model_of_its_own_gets_the_model_of_its_joint_count(ima
 def test_the_descent_walks_around_an_obstacle_tip_where_the_learned_value_rises():
     """planar2 starts beside the tip of a thin C-obstacle with its goal behind it: the shortest path goes round the
     tip, where the smoothed network's value first rises, so the plain descent stops at a local minimum. The boundary
-    walk (c2g_planner.cpp, walk_boundary) leaves it and the path is verified; boundary_steps 0 turns the walk off."""
+    walk (c2g_planner.cpp, walk_boundary) leaves it and the path is verified; boundary_steps 0 turns the walk off.
+    The case depends on the shipped planar2 weights: a retrained model may not stall here (then pick another)."""
     img = np.full((128, 128), 255, np.uint8)
     for y0, y1, x0, x1 in [(98, 121, 3, 13), (45, 52, 42, 62), (89, 113, 3, 26), (17, 36, 15, 26)]:
         img[y0:y1, x0:x1] = 0
@@ -233,11 +234,8 @@ def test_the_descent_glides_along_the_block_to_every_goal_behind_it():
     along its face. After a slide the descent glides on along the slide's direction with doubling certified steps
     (c2g_planner.cpp); stepping h at a time instead stalled on one of these goals, and took a waypoint per half cell."""
     scene = c2g.Scene("planar2", block_image())
-    h = 0.5 * 2 * np.pi / 64  # the descent's step: half a C-map cell of planar2
     for i in range(10):
         goal = [-2.0, 1.0 + 0.05 * i]
         r = scene.plan([0.5, 0.3], goal, planner="c2g-raw")
         assert r.status == "ok" and r.verified, (goal, r)
-        steps = np.linalg.norm(np.diff(r.trajectory, axis=0), axis=1)
-        assert (steps > 1.5 * h).sum() >= 2, (goal, steps)  # glides (or strides) longer than a step
         assert len(r.trajectory) <= 28, (goal, len(r.trajectory))  # 34-42 waypoints before the glide

@@ -38,7 +38,8 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
   fi
 done
 render=$build/lib/libc2g_render.so.0
-if [[ -e $build/bin/c2g ]] && ! nm -D --defined-only "$render" 2>/dev/null | grep -q ' c2g_render_functions$'; then
+exported=$(nm -D --defined-only "$render" 2>/dev/null || true)
+if [[ -e $build/bin/c2g && $exported != *" c2g_render_functions"* ]]; then
   echo "FAIL: $render is missing or does not export c2g_render_functions: c2g cannot draw"
   status=1
 fi

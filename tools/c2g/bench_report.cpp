@@ -142,13 +142,13 @@ std::string write_summary(const std::string& dir, const std::vector<BenchRow>& r
         "4x faster |\n| length vs A* | +5% | +17% |\n| success | 99% | n/a |\n\n"
         "The paper did not check its trajectories between waypoints; every success counted here is verified.\n\n"
         "![times](times_histogram.png) ![time](time_mean_sd.png) ![length](length_mean_sd.png)\n";
+  std::ofstream(dir + "/summary.md") << md.str();  // before drawing: a missing render library loses no table
   render().histogram(dir + "/times_histogram.png", info.robot + ": warm planning time (ms), share of queries", hist, 30,
                      true);
   render().bar_chart(dir + "/time_mean_sd.png", info.robot + ": warm planning time, mean and sd (ms)", planners,
                      bar_time_mean, bar_time_sd, true);
   render().bar_chart(dir + "/length_mean_sd.png", info.robot + ": path length / astar, mean and sd", planners,
                      bar_len_mean, bar_len_sd, false);
-  std::ofstream(dir + "/summary.md") << md.str();
   return md.str();
 }
 

@@ -510,13 +510,13 @@ class Bench {
          << num(100.0 * throughput_.at({"service", s}) / throughput_.at({"echo", s}), 3) << "% |\n";
     }
     md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
+    std::ofstream(a_.out + "/summary.md") << md.str();  // before drawing, as bench_report does
     render().histogram(a_.out + "/warm_latency_histogram.png",
                        robot_->kind() + " " + planner_ + ": warm round trip (ms), share of queries", hist, 30, true);
     render().line_plot(a_.out + "/cold_by_size.png", "cold load + first plan (ms) against upload size (MB)",
                        {cold_in, cold_svc}, true);
     render().line_plot(a_.out + "/goals_per_request.png", "request time (ms) against goals per request",
                        {goals_in, goals_svc}, true);
-    std::ofstream(a_.out + "/summary.md") << md.str();
     return md.str();
   }
 

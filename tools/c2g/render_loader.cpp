@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -20,19 +21,26 @@ const RenderFunctions& load() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string beside = ec ? std::string() : (exe.parent_path().parent_path() / "lib" / kLibrary).string();
-  void* lib = beside.empty() ? nullptr : dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!lib) lib = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
-  if (!lib) {
-    throw InputError(std::string("cannot write PNGs: the render library ") + kLibrary + " was found neither at " +
-                     (beside.empty() ? std::string("<prefix>/lib") : beside) + " nor on the library path (" +
-                     dlerror() + ")");
+  void* lib = nullptr;
+  std::string tried;
+  if (!beside.empty() && std::filesystem::exists(beside)) {
+    lib = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!lib) tried = std::string("cannot be loaded: ") + dlerror();  // there but not loadable: say why
   }
+  if (!lib && tried.empty()) {
+    lib = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
+    if (!lib)
+      tried = std::string("is not at ") + (beside.empty() ? "<prefix>/lib" : beside) + " nor on the library path (" +
+              dlerror() + ")";
+  }
+  if (!lib) throw InputError(std::string("cannot write PNGs: the render library ") + kLibrary + " " + tried);
   using Entry = const RenderFunctions* (*)();
   auto entry = reinterpret_cast<Entry>(dlsym(lib, "c2g_render_functions"));
   const RenderFunctions* table = entry ? entry() : nullptr;
-  if (!table || table->size != sizeof(RenderFunctions)) {
+  if (!table || std::strcmp(table->build_id, C2G_BUILD_ID) != 0) {
     throw InputError(std::string("cannot write PNGs: ") + kLibrary +
-                     " is from another c2g build (its render table does not match this tool's)");
+                     " is from another c2g build than this tool (build " + (table ? table->build_id : "unknown") +
+                     ", the tool's " + C2G_BUILD_ID + ")");
   }
   return *table;  // never unloaded: the process keeps it until it exits
 }

@@ -54,10 +54,10 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d, double 
 // From q, whose gradient step `down` collides, the walk takes steps of length `len`, each turned toward the obstacle
 // as far as a free one allows (probing from 60 degrees toward it to 150 degrees away), and stops as soon as the
 // learned value is below `below`: the descent resumes there. Every step is checked as the descent's are. Returns the
-// walk, or an empty path where it found no such point within `steps` steps.
+// walk, or an empty path where it found no such point within `steps` steps or the termination condition stopped it.
 template <class StepFree, class InLimits>
 Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd& down, int side, double len, int steps,
-                   double below, const StepFree& step_free, const InLimits& in_limits) {
+                   double below, const StepFree& step_free, const InLimits& in_limits, const Termination& stop) {
   auto turn = [](const Eigen::VectorXd& d, double degrees) {
     const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
     Eigen::VectorXd r(2);
@@ -67,7 +67,7 @@ Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd&
   Path walk;
   Eigen::VectorXd dir = turn(down, -side * 90.0);  // along the boundary, the obstacle on the `side` hand
   Config p = q;
-  for (int s = 0; s < steps; ++s) {
+  for (int s = 0; s < steps && !stop(); ++s) {
     bool moved = false;
     for (double a : {60.0, 30.0, 0.0, -30.0, -60.0, -90.0, -120.0, -150.0}) {
       const Eigen::VectorXd d = turn(dir, side * a);
@@ -127,8 +127,9 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       if (c[j] < robot.limits()[j].min || c[j] > robot.limits()[j].max) return false;
     return true;
   };
-  // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of a C-map cell, first
-  // on the side whose first step is lower, then on the other, from the same point; a descent escapes at most twice.
+  // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of 2 h (a C-map cell by
+  // default), first on the side whose first step is lower, then on the other, from the same point; a descent escapes
+  // at most twice.
   // The bounds keep the walks, which check every step near contact, below the cost of the A* repair they save in
   // most cases (measured: docs/benchmarks.md).
   const bool walks = set.boundary_steps > 0 && robot.dof() == 2;
@@ -143,11 +144,11 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     const Eigen::VectorXd right(Eigen::Vector2d(down[1], -down[0]));
     const int first = f.value(from + h * right) <= f.value(from - h * right) ? 1 : -1;
     for (int side : {first, -first}) {
-      Path walk = walk_boundary(f, from, down, side, 2 * h, set.boundary_steps, below, step_free, in_limits);
+      Path walk = walk_boundary(f, from, down, side, 2 * h, set.boundary_steps, below, step_free, in_limits, stop);
       if (!walk.empty()) return walk;
     }
     walk_note = " (beside an obstacle; walking its boundary " + std::to_string(set.boundary_steps) +
-                " cells either way found no lower point)";
+                " steps either way found no lower point)";
     return Path();
   };
   double step = h, stride = 2 * h, glide = 0;
@@ -189,6 +190,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       since_best = 0;
       step = h;
       stride = h;
+      glide = 0;  // the last slide's direction is not the walk's
       return true;
     };
     // Progress is a new lowest value by a twentieth of a step (along a shortest path it falls by a whole step): a
@@ -258,7 +260,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         return out;
       }
       stride = h;
-      glide = 2 * h;
+      glide = std::min(longest, 2 * h);
     } else {
       stride = std::min(longest, 2 * stride);
       glide = 0;

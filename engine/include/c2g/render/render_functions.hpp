@@ -11,8 +11,10 @@
 namespace c2g {
 
 struct RenderFunctions {
-  // sizeof(RenderFunctions) of the build that made the library: a table of another layout is refused, not called.
-  std::size_t size;
+  // C2G_BUILD_ID of the build that made the library (random at configure time, the same for the tool and the library
+  // of one build folder): the library runs its own copy of the engine on the caller's objects, so a library of
+  // another build is refused, not called.
+  const char* build_id;
   decltype(&write_line_plot) line_plot;
   decltype(&write_histogram) histogram;
   decltype(&write_bar_chart) bar_chart;
