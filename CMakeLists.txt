@@ -54,7 +54,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(octomap REQUIRED)
 # OpenCV's core and imgproc draw the figures (c2g_render, which the tool loads only when it draws); image files are
-# read and written with libpng and libjpeg-turbo (common/image_codec.hpp). The tests alone also link OpenCV's imgcodecs, as the independent decoder.
+# read and written with libpng and libjpeg-turbo (common/image_codec.hpp). The tests alone also link OpenCV's
+# imgcodecs, as the independent decoder.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)

@@ -55,9 +55,9 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d, double 
 // as far as a free one allows (probing from 60 degrees toward it to 150 degrees away), and stops as soon as the
 // learned value is below `below`: the descent resumes there. Every step is checked as the descent's are. Returns the
 // walk, or an empty path where it found no such point within `steps` steps or the termination condition stopped it.
-template <class StepFree, class InLimits>
-Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd& down, int side, double len, int steps,
-                   double below, const StepFree& step_free, const InLimits& in_limits, const Termination& stop) {
+template <class StepFree>
+Path walk_boundary(const C2GFunction& f, const RobotModel& robot, const Config& q, const Eigen::VectorXd& down,
+                   int side, double len, int steps, double below, const StepFree& step_free, const Termination& stop) {
   auto turn = [](const Eigen::VectorXd& d, double degrees) {
     const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
     Eigen::VectorXd r(2);
@@ -72,7 +72,7 @@ Path walk_boundary(const C2GFunction& f, const Config& q, const Eigen::VectorXd&
     for (double a : {60.0, 30.0, 0.0, -30.0, -60.0, -90.0, -120.0, -150.0}) {
       const Eigen::VectorXd d = turn(dir, side * a);
       const Config c = p + len * d;
-      if (in_limits(c) && step_free(p, c)) {
+      if (robot.within_limits(c) && step_free(p, c)) {
         p = c;
         dir = d;
         moved = true;
@@ -122,11 +122,6 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   auto step_free = [&](const Config& a, const Config& b) {
     return !checker.in_collision(b) && checker.segment_free(a, b);
   };
-  auto in_limits = [&](const Config& c) {
-    for (int j = 0; j < robot.dof(); ++j)
-      if (c[j] < robot.limits()[j].min || c[j] > robot.limits()[j].max) return false;
-    return true;
-  };
   // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of 2 h (a C-map cell by
   // default), first on the side whose first step is lower, then on the other, from the same point; a descent escapes
   // at most twice.
@@ -144,7 +139,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     const Eigen::VectorXd right(Eigen::Vector2d(down[1], -down[0]));
     const int first = f.value(from + h * right) <= f.value(from - h * right) ? 1 : -1;
     for (int side : {first, -first}) {
-      Path walk = walk_boundary(f, from, down, side, 2 * h, set.boundary_steps, below, step_free, in_limits, stop);
+      Path walk = walk_boundary(f, robot, from, down, side, 2 * h, set.boundary_steps, below, step_free, stop);
       if (!walk.empty()) return walk;
     }
     walk_note = " (beside an obstacle; walking its boundary " + std::to_string(set.boundary_steps) +
@@ -201,7 +196,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     } else if (++since_best > set.stall_steps) {
       // A minimum against an obstacle (its gradient step collides) may be the network's rounding: walk around it.
       const Config ahead = q + h * down;
-      const bool beside = !in_limits(ahead) || !step_free(q, ahead);
+      const bool beside = !robot.within_limits(ahead) || !step_free(q, ahead);
       if (beside && escaped()) continue;
       out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps" +
                 (beside  ? walk_note
