@@ -22,6 +22,9 @@ target_link_libraries(c2g_engine
   PRIVATE fcl octomap octomath urdfdom_model tinyxml assimp ${OMPL_LIBRARIES} yaml-cpp PNG::PNG JPEG::JPEG
           spdlog::spdlog nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(c2g_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+# The render library's loader (render_loader.hpp) refuses a library of another build folder.
+set_source_files_properties(src/render_loader/render_loader.cpp PROPERTIES COMPILE_DEFINITIONS C2G_BUILD_ID="${C2G_BUILD_ID}")
+target_link_libraries(c2g_engine PRIVATE ${CMAKE_DL_LIBS})
 
 # c2g_render: PNGs of C-maps, scenes, robots, timings and plots, drawn with OpenCV's imgproc. A shared library that
 # the c2g tool loads only when it draws (render_functions.hpp). It carries the engine code it calls, hidden

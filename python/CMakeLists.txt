@@ -9,12 +9,15 @@ if(TARGET c2g_client)
 endif()
 # NO_EXTRAS: no LTO pass over the module (minutes on two cores for a few milliseconds of Python glue).
 pybind11_add_module(c2g_python MODULE NO_EXTRAS ${C2G_PYTHON_SOURCES})
-# The installed module finds libc2g_client beside it in <prefix>/lib (three folders up from .../c2g/).
+# The installed module finds libc2g_client and libc2g_render in <prefix>/lib (three folders up from .../c2g/); the
+# built one in build/lib. The render library is not linked: it is opened when a Scene draws (render_loader.hpp), so
+# that `import c2g` loads no OpenCV (nor the BLAS, LAPACK and TBB behind it).
 set_target_properties(c2g_python PROPERTIES OUTPUT_NAME _c2g LIBRARY_OUTPUT_DIRECTORY ${C2G_PYTHON_OUT}
-                                            INSTALL_RPATH "$ORIGIN/../../..")
+                                            BUILD_RPATH ${CMAKE_BINARY_DIR}/lib INSTALL_RPATH "$ORIGIN/../../..")
 target_compile_options(c2g_python PRIVATE ${C2G_WARNINGS})
 target_compile_definitions(c2g_python PRIVATE C2G_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(c2g_python PRIVATE c2g_engine c2g_render)
+target_link_libraries(c2g_python PRIVATE c2g_engine)
+add_dependencies(c2g_python c2g_render)
 if(TARGET c2g_client)
   target_link_libraries(c2g_python PRIVATE c2g_client)
   target_compile_definitions(c2g_python PRIVATE C2G_PYTHON_WITH_CLIENT)

@@ -11,7 +11,7 @@
 #include "c2g/learning/learned_context.hpp"
 #include "c2g/learning/learned_model.hpp"
 #include "c2g/planning/planning_scene.hpp"
-#include "c2g/render/scene_render.hpp"
+#include "c2g/render/render_loader.hpp"
 #include "c2g/robot/robot_files.hpp"
 #include "c2g/trajectory/rows.hpp"
 #include "c2g/workspace/workspace_source.hpp"
@@ -118,7 +118,7 @@ class Scene {
     const Config g = goal.is_none() ? (traj.empty() ? Config() : traj.back()) : to_config(config_from(goal, "goal"));
     py::gil_scoped_release unlocked;
     const auto learned = ensure_model();
-    render_scene_png(path, *scene_, traj, g, s, learned.get());
+    render_library(/*beside_executable=*/false).scene(path, *scene_, traj, g, s, learned.get());
   }
 
   int dof() const { return scene_->robot().dof(); }

@@ -1,8 +1,10 @@
 """c2g.Scene: in-process planning from Python, against the contract of `c2g plan --json` (docs/contract.md)."""
 
 import json
+import pathlib
 import re
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -142,6 +144,30 @@ def test_render_writes_the_labelled_picture(scene, tmp_path):
     out = tmp_path / "scene.png"
     scene.render(str(out), scene.plan(START, GOAL))
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_import_loads_no_opencv_until_a_scene_draws(image_file, tmp_path):
+    """`import c2g` and planning load no OpenCV; the render library opens on the first PNG. (BLAS is not looked for:
+    numpy, which the module returns arrays of, loads Debian's libblas.so.3 itself.)"""
+    script = f"""
+import sys
+sys.path.insert(0, {str(pathlib.Path(c2g.__file__).parents[1])!r})
+import c2g
+def loaded():
+    with open("/proc/self/maps") as f:
+        return sorted({{l.split("/")[-1].strip() for l in f if "libopencv" in l or "libc2g_render" in l}})
+s = c2g.Scene("planar2", {str(image_file)!r})
+r = s.plan({START!r}, {GOAL!r})
+print(loaded())
+s.render({str(tmp_path / "late.png")!r}, r)
+print(loaded())
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    before, after = out.stdout.strip().splitlines()[-2:]
+    assert before == "[]", before
+    assert "libc2g_render.so.0.1.0" in after and "libopencv_core" in after, after
+    assert (tmp_path / "late.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_readme_example_runs(tmp_path, monkeypatch):

@@ -2,9 +2,10 @@
 # The service across a network, without writing Fast DDS XML: test hosts made by scripts/netns.sh (network
 # namespaces on this machine, 198.18.0.0/15 inside them only), a server on host 1 (`--listen`, `--peer`), fresh CLI
 # calls from host 2, then the same with 10% of UDP dropped at random both ways on both hosts (nftables), plain and
-# with DDS Security (and 30% secured in the long form, CALLS >= 20, or with C2G_NET_HEAVY_LOSS=1), a 5 s partition of host 2 under a long-lived secured Python client (partition_client.py), and
-# a lone secured server SIGKILLed and restarted under that client (restart_client.py), and two secured servers
-# (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
+# with DDS Security (and 30% secured in the long form, CALLS >= 20, or with C2G_NET_HEAVY_LOSS=1); then a long-lived
+# secured Python client (partition_client.py) through a 5 s partition of host 2 and through 6 s of 10% and of 30%
+# loss both ways; a lone secured server SIGKILLed and restarted under such a client (restart_client.py); and two
+# secured servers (hosts 1 and 3) of which the one serving that client is SIGKILLed (failover_client.py).
 # Every call is bounded (timeout); the hosts and the server (by its pid) are removed at exit. Exit 77 (skipped) where
 # namespaces cannot be made; the fault parts are skipped without nftables.
 #   tests/service/network_test.sh BIN_DIR SOURCE_DIR [CALLS]
@@ -153,24 +154,36 @@ if ((have_nft)); then
   fi
   loss 0
 fi
-# A 5 s partition of the client's host, healed, under a long-lived secured Python client planning at 4 Hz.
-if ((have_nft)) && [[ -d $BIN/../python/c2g ]]; then
+# A long-lived secured Python client on host 2 planning at 4 Hz (40 calls) through a fault window that starts 2.5 s
+# in: "$1" = label, "$2" = seconds, "$3" / "$4" = the shell commands that start and end it.
+# Every call must be answered with none crossed.
+fault_window() {
+  local label=$1 secs=$2 on=$3 off=$4
+  rm -f "$WORK/healed"
   (
     sleep 2.5
-    "${NETNS[@]}" partition "$NAME" 2 on
-    sleep 5
-    "${NETNS[@]}" partition "$NAME" 2 off
+    eval "$on"
+    sleep "$secs"
+    eval "$off"
     date +%s.%N > "$WORK/healed"
   ) &
-  toggler=$!
+  local toggler=$!
+  local summary
   summary=$(timeout 300 ip netns exec "$NAME-h2" env PYTHONPATH="$BIN/../python" /usr/bin/python3 \
     "$SRC/tests/service/partition_client.py" 7 "$B" "$A" "$WORK/keys/alice" "$WORK/free.pgm" "$WORK/healed" 40 2>&1 |
     tail -n 1 || true)
   wait "$toggler" || true
-  "${NETNS[@]}" partition "$NAME" 2 off
-  echo "network_test: secured, 5 s partition of the client's host, then healed: $summary"
+  eval "$off"
+  echo "network_test: secured, $label, under a long-lived 4 Hz client: $summary"
   /usr/bin/python3 -c 'import json,sys; r=json.loads(sys.argv[1]); sys.exit(0 if r["answers"] == r["calls"] and r["crossed"] == 0 else 1)' \
     "$summary" 2> /dev/null || failed=1
+}
+if ((have_nft)) && [[ -d $BIN/../python/c2g ]]; then
+  fault_window "a 5 s partition of the client's host, then healed" 5 '"${NETNS[@]}" partition "$NAME" 2 on' \
+    '"${NETNS[@]}" partition "$NAME" 2 off'
+  # Loss on both hosts once connected: what a running client sees on a bad link (fresh calls at 30% are above).
+  fault_window "6 s of 10% UDP loss both ways" 6 'loss 10' 'loss 0'
+  fault_window "6 s of 30% UDP loss both ways" 6 'loss 30' 'loss 0'
 fi
 # A lone secured server SIGKILLed under a long-lived client on host 2 planning at 4 Hz, and started again 1 s later
 # (a new participant, an empty cache): the client finds it, reloads its workspace, and every one of the last ten calls

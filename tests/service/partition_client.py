@@ -1,7 +1,8 @@
-"""A long-lived c2g.Client on a test host planning at 4 Hz while the network_test partitions its host for 5 s.
+"""A long-lived c2g.Client on a test host planning at 4 Hz through a fault window of the network_test (a 5 s partition
+of its host, or seconds of random UDP loss on both hosts).
 
 Prints one line of JSON: answers, failures, latency p50/p99/max (ms) and the recovery time after the heal (from the
-heal to the first answer). Every call is bounded (call_timeout); goals differ per call, so a reply crossed with
+end of the window to the first answer). Every call is bounded (call_timeout); goals differ per call, so a reply crossed with
 another call's shows as a wrong last waypoint.
 usage: partition_client.py DOMAIN LISTEN PEER SECURITY WORKSPACE HEAL_FILE CALLS
 """

@@ -2,11 +2,10 @@
 # The query path loads no LibTorch: c2g, c2g-server and the Python module resolve (ldd: every shared library they
 # load, transitively) to no libtorch, libc10, oneDNN (libdnnl), MKL, OpenBLAS or OpenCV imgcodecs (GDAL behind it);
 # c2g-train, the trainer, does load LibTorch (so the check would see it). Prints each binary's library count and size.
-# c2g and c2g-server load no OpenCV, BLAS or LAPACK at all: drawing is libc2g_render, which the tool opens only when
-# it writes a PNG (render_functions.hpp), and which must exist beside it (build/lib) and export its table.
-# One exception, reported: OpenCV's core needs some libblas.so.3; where Debian's alternatives point that at OpenBLAS
-# (installing libtorch-dev does so) it arrives in the Python module through libblas.so.3, not through c2g. The runtime
-# image has the reference BLAS (scripts/test_container.sh checks that no OpenBLAS is loaded there).
+# None of the three loads OpenCV, BLAS, LAPACK or TBB at start: drawing is libc2g_render, which the tool and the module
+# open only when they write a PNG (render_loader.hpp), and which must exist in build/lib and export its table. (OpenCV's
+# core needs some libblas.so.3, and where Debian's alternatives point that at OpenBLAS, as installing libtorch-dev does,
+# linking OpenCV would bring OpenBLAS.)
 #   runtime_libraries_test.sh BUILD_DIR
 set -euo pipefail
 build=${1:?build directory}
@@ -19,7 +18,7 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
   libs=$(libs_of "$bin")
   mb=$(echo "$libs" | xargs -r stat -L -c %s | awk '{s += $1} END {printf "%.0f", s / 1e6}')
   printf '%s: %d shared libraries, %s MB on disk\n' "$(basename "$bin")" "$(echo "$libs" | grep -c .)" "$mb"
-  if [[ $bin != *.so ]] && bad=$(echo "$libs" | grep -E "$not_at_start"); then
+  if bad=$(echo "$libs" | grep -E "$not_at_start"); then
     echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')at start-up"
     status=1
   fi
@@ -27,20 +26,11 @@ for bin in "$build/bin/c2g" "$build/bin/c2g-server" "$build"/python/c2g/_c2g*.so
     echo "FAIL: $(basename "$bin") loads $(echo "$bad" | xargs -n1 basename | tr '\n' ' ')"
     status=1
   fi
-  if [[ $libs == *libopenblas* ]]; then
-    needed=$(readelf -d "$bin" $(echo "$libs" | grep -E 'libc2g') 2>/dev/null | grep NEEDED || true)
-    if [[ $needed == *openblas* ]]; then
-      echo "FAIL: $(basename "$bin") links OpenBLAS itself"
-      status=1
-    else
-      echo "  (OpenBLAS arrives as this machine's libblas.so.3 alternative, through OpenCV's core)"
-    fi
-  fi
 done
 render=$build/lib/libc2g_render.so.0
 exported=$(nm -D --defined-only "$render" 2>/dev/null || true)
-if [[ -e $build/bin/c2g && $exported != *" c2g_render_functions"* ]]; then
-  echo "FAIL: $render is missing or does not export c2g_render_functions: c2g cannot draw"
+if [[ $exported != *" c2g_render_functions"* ]]; then
+  echo "FAIL: $render is missing or does not export c2g_render_functions: neither c2g nor the Python module can draw"
   status=1
 fi
 # (Whole outputs in variables: grep -q in a pipeline under pipefail can fail by SIGPIPE.)

@@ -4,10 +4,9 @@ if(NOT C2G_BUILD_SERVICE)
 endif()
 add_executable(c2g ${C2G_TOOL_SOURCES})
 target_compile_options(c2g PRIVATE ${C2G_WARNINGS})
-target_compile_definitions(c2g PRIVATE C2G_BUILD_ID="${C2G_BUILD_ID}")
-target_link_libraries(c2g PRIVATE c2g_engine nlohmann_json::nlohmann_json spdlog::spdlog octomap octomath ${CMAKE_DL_LIBS})
+target_link_libraries(c2g PRIVATE c2g_engine nlohmann_json::nlohmann_json spdlog::spdlog octomap octomath)
 target_include_directories(c2g SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-# Not linked: loaded when a command draws (render_loader.hpp); built with the tool, into the folder beside bin/.
+# Not linked: loaded when a command draws (render.hpp); built with the tool, into the folder beside bin/.
 add_dependencies(c2g c2g_render)
 if(C2G_BUILD_SERVICE AND TARGET c2g_client)
   target_compile_definitions(c2g PRIVATE C2G_WITH_SERVICE)

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "bench_stats.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 
 namespace c2g::tool {
 

@@ -30,7 +30,7 @@
 #include "c2g/workspace/workspace_source.hpp"
 #include "commands.hpp"
 #include "echo_floor.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {

@@ -7,7 +7,7 @@
 #include "c2g/common/npy.hpp"
 #include "c2g/common/timer.hpp"
 #include "commands.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "field_options.hpp"
 #include "json_output.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {

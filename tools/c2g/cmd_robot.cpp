@@ -8,7 +8,7 @@
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/robot/serial_arm.hpp"
 #include "commands.hpp"
-#include "render_loader.hpp"
+#include "render.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {

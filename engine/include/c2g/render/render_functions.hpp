@@ -1,8 +1,9 @@
 #pragma once
 // The render library's functions as one table. libc2g_render (OpenCV behind it) is the part of the engine that draws.
-// The c2g tool loads it with dlopen when a command writes a PNG, so that a call that draws nothing does not pay for
-// OpenCV's libraries and theirs (BLAS, LAPACK, TBB, X11): about 12 ms of the tool's 55 ms start-up on our 2-core
-// machine. The Python module and the trainer, which may draw on any call, link the library as usual.
+// The c2g tool and the Python module load it with dlopen when they first write a PNG (render_loader.hpp), so that a
+// call that draws nothing does not pay for OpenCV's libraries and theirs (BLAS, LAPACK, TBB, X11): about 12 ms of the
+// tool's 55 ms start-up on our 2-core machine, and OpenBLAS in every `import c2g` where Debian's libblas.so.3 points
+// at it. The trainer, which links LibTorch anyway, links the library as usual.
 #include "c2g/render/plot.hpp"
 #include "c2g/render/robot_render.hpp"
 #include "c2g/render/scene_render.hpp"

@@ -1,4 +1,4 @@
-#include "render_loader.hpp"
+#include "c2g/render/render_loader.hpp"
 
 #include <dlfcn.h>
 
@@ -9,28 +9,30 @@
 
 #include "c2g/common/status.hpp"
 
-namespace c2g::tool {
+namespace c2g {
 
 namespace {
 
 constexpr const char* kLibrary = "libc2g_render.so.0";
 
-const RenderFunctions& load() {
-  // Beside the tool first (<prefix>/bin/c2g -> <prefix>/lib, as installed and as built), then the loader's own
-  // search (LD_LIBRARY_PATH, the tool's run path, the system's folders).
+const RenderFunctions& load(bool beside_executable) {
   std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string beside = ec ? std::string() : (exe.parent_path().parent_path() / "lib" / kLibrary).string();
+  std::string beside;
+  if (beside_executable) {
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) beside = (exe.parent_path().parent_path() / "lib" / kLibrary).string();
+  }
   void* lib = nullptr;
   std::string tried;
-  if (!beside.empty() && std::filesystem::exists(beside)) {
+  if (!beside.empty() && std::filesystem::exists(beside, ec)) {
     lib = dlopen(beside.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!lib) tried = std::string("cannot be loaded: ") + dlerror();  // there but not loadable: say why
   }
   if (!lib && tried.empty()) {
+    // dlopen searches the run path of the object that calls it: this code's (the tool, or the Python module).
     lib = dlopen(kLibrary, RTLD_NOW | RTLD_LOCAL);
     if (!lib)
-      tried = std::string("is not at ") + (beside.empty() ? "<prefix>/lib" : beside) + " nor on the library path (" +
+      tried = (beside.empty() ? std::string("is not") : "is not at " + beside + " nor") + " on the library path (" +
               dlerror() + ")";
   }
   if (!lib) throw InputError(std::string("cannot write PNGs: the render library ") + kLibrary + " " + tried);
@@ -39,17 +41,17 @@ const RenderFunctions& load() {
   const RenderFunctions* table = entry ? entry() : nullptr;
   if (!table || std::strcmp(table->build_id, C2G_BUILD_ID) != 0) {
     throw InputError(std::string("cannot write PNGs: ") + kLibrary +
-                     " is from another c2g build than this tool (build " + (table ? table->build_id : "unknown") +
-                     ", the tool's " + C2G_BUILD_ID + ")");
+                     " is from another c2g build than its caller (build " + (table ? table->build_id : "unknown") +
+                     ", the caller's " + C2G_BUILD_ID + ")");
   }
   return *table;  // never unloaded: the process keeps it until it exits
 }
 
 }  // namespace
 
-const RenderFunctions& render() {
-  static const RenderFunctions& table = load();
+const RenderFunctions& render_library(bool beside_executable) {
+  static const RenderFunctions& table = load(beside_executable);
   return table;
 }
 
-}  // namespace c2g::tool
+}  // namespace c2g
