@@ -370,7 +370,9 @@ TEST_F(Tool, WithoutAServerPlansInProcessAtOnceAndSaysSo) {
                                         " --start 0.5,0.3 --goal -2.0,1.0 --planner astar --json",
                                     dir_);
   EXPECT_NE(remote.status, 0);
-  EXPECT_TRUE(contains(nlohmann::json::parse(remote.out)["message"].get<std::string>(), "no c2g server")) << remote.out;
+  const auto jr = nlohmann::json::parse(remote.out);
+  EXPECT_TRUE(contains(jr["message"].get<std::string>(), "no c2g server")) << remote.out;
+  EXPECT_EQ(jr["status"], "timeout") << remote.out;  // the wait ran out; the request itself was fine
 }
 
 TEST_F(Tool, CMapTableBuiltByOneProcessIsReadByTheNext) {

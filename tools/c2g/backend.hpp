@@ -8,6 +8,7 @@
 
 #include "c2g/cmap/cmap.hpp"
 #include "c2g/planning/planning_scene.hpp"
+#include "no_server_error.hpp"
 #include "scene_options.hpp"
 #ifdef C2G_WITH_SERVICE
 #include "server_probe.hpp"
@@ -70,7 +71,7 @@ struct BackendOptions {
 };
 
 // A running server when `allow_remote` and one answers (find_server() says on stderr which path works), else
-// this process. Throws InputError under --remote when no server answers.
+// this process. Throws NoServerError under --remote when no server answers.
 inline std::unique_ptr<Backend> choose_backend(SceneOptions& so, const BackendOptions& opt, bool allow_remote,
                                                const std::string& command) {
 #ifdef C2G_WITH_SERVICE

@@ -81,6 +81,10 @@ void register_plan(CLI::App& app, Registry& reg) {
                      if (!backend->remote() && r.status == Status::kBadRequest && so->model.empty() &&
                          !backend->scene().learned && planner_needs_model(*planner))
                        r.message += " (give --model DIR, or a 'model:' key in " + so->robot + ")";
+                   } catch (const NoServerError& e) {
+                     r.status = Status::kTimeout;
+                     r.message = e.what();
+                     r.planner = *planner;
                    } catch (const InputError& e) {
                      r.status = Status::kBadRequest;
                      r.message = e.what();

@@ -16,6 +16,7 @@
 #include "c2g/robot/robot_files.hpp"
 #include "c2g/server/engine_protocol.hpp"
 #include "c2g/workspace/workspace_source.hpp"
+#include "no_server_error.hpp"
 #include "scene_options.hpp"
 
 namespace c2g::tool {
@@ -54,7 +55,7 @@ struct RemoteOptions {
     app->add_flag("--remote", require, "fail instead of running in-process when no server answers");
   }
 
-  // nullptr when no server answered and the caller may fall back; throws InputError when --remote was given.
+  // nullptr when no server answered and the caller may fall back; throws NoServerError when --remote was given.
   // Under --remote without --connect-timeout a server is waited for longer: discovery across a lossy network, or
   // with DDS Security's handshakes, takes seconds (docs/reliability.md).
   double wait_s() const {
@@ -65,15 +66,15 @@ struct RemoteOptions {
   std::unique_ptr<Client> try_connect() const {
     auto c = client();
     if (c->connect(wait_s())) return c;
-    if (require) throw InputError(c->last_error());
+    if (require) throw NoServerError(c->last_error());
     std::cerr << "note: no c2g server answered within " << wait_s() << " s; running in this process\n";
     return nullptr;
   }
 
-  // Throws InputError when no server answers.
+  // Throws NoServerError when no server answers.
   std::unique_ptr<Client> connect() const {
     auto c = client();
-    if (!c->connect(wait_s())) throw InputError(c->last_error() + " (start one with `c2g serve`, or use --local)");
+    if (!c->connect(wait_s())) throw NoServerError(c->last_error() + " (start one with `c2g serve`, or use --local)");
     return c;
   }
 
