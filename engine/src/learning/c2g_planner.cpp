@@ -204,11 +204,13 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                          : "");
       return out;
     }
-    // Gliding: after a slide, a longer step along the same face where the value keeps falling along it as the
-    // stride's rule asks, doubling as the stride does: a long flat face costs a few steps instead of one per h.
+    // Gliding: after a slide, a longer step along the same face wherever the value still falls along it, doubling as
+    // the stride does: a long face costs a few steps instead of one per h. Unlike the stride's, the rule asks for no
+    // rate: along a face turned far from the gradient the value falls slowly, and asking half the shortest-path rate
+    // there stopped the glide where it saves most (measured: docs/benchmarks.md).
     if (glide > h && step >= h) {
       const Config far = clamp_to_limits(q + glide * along);
-      if (f.value(far) < v - 0.5 * (far - q).norm() && step_free(q, far)) {
+      if (f.value(far) < v && step_free(q, far)) {
         q = far;
         out.path.push_back(q);
         glide = std::min(longest, 2 * glide);
