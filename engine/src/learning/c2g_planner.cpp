@@ -88,10 +88,10 @@ Path walk_boundary(const C2GFunction& f, const RobotModel& robot, const Config& 
 
 // Step rule. Normalised steps of length h: the ideal cost-to-go has unit slope along shortest paths (|grad| = 1), so
 // a normalised step advances h along the path whatever the network's scale error; h is half a C-map cell, below the
-// resolution the network learned from. Where the learned value keeps falling along a longer step (by at least half its
-// length, as it would along a shortest path) the step doubles, up to max_step_cells: open space costs few steps, and
-// the certified checker makes a long free step cost about as much as a short one. Every step is checked before it is
-// taken (the same check verification does, so an accepted path needs no second pass). The network rounds C-obstacle
+// resolution the network learned from. Where the learned value still falls at the end of a longer step the step
+// doubles, up to max_step_cells: open space costs few steps, and the certified checker makes a long free step cost
+// about as much as a short one. Every step is checked before it is taken (the same check verification does, so an
+// accepted path needs no second pass). The network rounds C-obstacle
 // corners off, so where the gradient step collides we take a free step turned away from it by the least of 30, 60 and
 // 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides along the boundary
 // instead of cutting through it, and glides on along the slide's direction with doubling steps while the value keeps
@@ -204,28 +204,25 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                          : "");
       return out;
     }
-    // Gliding: after a slide, a longer step along the same face wherever the value still falls along it, doubling as
-    // the stride does: a long face costs a few steps instead of one per h. Unlike the stride's, the rule asks for no
-    // rate: along a face turned far from the gradient the value falls slowly, and asking half the shortest-path rate
-    // there stopped the glide where it saves most (measured: docs/benchmarks.md).
+    // Long steps, doubling up to max_step_cells while the learned value still falls along them: the glide along the
+    // last slide's direction (a long face costs a few steps instead of one per h), then the stride along the
+    // gradient (open space). No rate of fall is asked: along a face turned far from the gradient the value falls
+    // slowly, and asking half the shortest-path rate stopped the long steps where they save most (measured:
+    // docs/benchmarks.md). Each is checked as the descent's other steps are.
+    auto long_step = [&](const Eigen::VectorXd& dir, double* len) {
+      const Config far = clamp_to_limits(q + *len * dir);
+      if (!(f.value(far) < v) || !step_free(q, far)) return false;
+      q = far;
+      out.path.push_back(q);
+      *len = std::min(longest, 2 * *len);
+      return true;
+    };
     if (glide > h && step >= h) {
-      const Config far = clamp_to_limits(q + glide * along);
-      if (f.value(far) < v && step_free(q, far)) {
-        q = far;
-        out.path.push_back(q);
-        glide = std::min(longest, 2 * glide);
-        continue;
-      }
+      if (long_step(along, &glide)) continue;
       glide = 0;
     }
     if (stride > h && step >= h) {
-      const Config far = clamp_to_limits(q + stride * down);
-      if (f.value(far) < v - 0.5 * (far - q).norm() && checker.segment_free(q, far)) {
-        q = far;
-        out.path.push_back(q);
-        stride = std::min(longest, 2 * stride);
-        continue;
-      }
+      if (long_step(down, &stride)) continue;
       stride = h;
     }
     Config next = clamp_to_limits(q + step * down);
