@@ -124,11 +124,10 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   };
   // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of 2 h (a C-map cell by
   // default), first on the side whose first step is lower, then on the other, from the same point; a descent escapes
-  // at most twice.
-  // The bounds keep the walks, which check every step near contact, below the cost of the A* repair they save in
-  // most cases (measured: docs/benchmarks.md).
+  // at most three times. The bounds keep the walks, which check every step near contact, near the cost of the A*
+  // repair they save (measured: docs/benchmarks.md).
   const bool walks = set.boundary_steps > 0 && robot.dof() == 2;
-  int escapes = walks ? 2 : 0;
+  int escapes = walks ? 3 : 0;
   std::string walk_note;  // why the last escape did not happen, for the message
   auto escape = [&](const Config& from, const Eigen::VectorXd& down, double below) {
     if (escapes == 0) {
