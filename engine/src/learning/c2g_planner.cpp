@@ -95,7 +95,8 @@ Path walk_boundary(const C2GFunction& f, const RobotModel& robot, const Config& 
 // corners off, so where the gradient step collides we take a free step turned away from it by the least of 30, 60 and
 // 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides along the boundary
 // instead of cutting through it, and glides on along the slide's direction with doubling steps while the value keeps
-// falling along it. In 2-D a local minimum beside an obstacle is left by walking the obstacle's boundary. Within
+// falling along it. In 2-D a local minimum beside an obstacle is left by walking the obstacle's boundary; a local
+// minimum in free space, in any dimension, from the lowest free point below it on a ring around it. Within
 // join_cells of the goal we join it with a straight segment when that is free: the network learned from a grid, so
 // its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to the goal that
 // the distance field certifies free whole also ends the descent.
@@ -145,6 +146,14 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                 " steps either way found no lower point)";
     return Path();
   };
+  // Unit directions to every neighbour of a grid cell (8 in 2-D, 26 in 3-D), for the free-space ring below.
+  std::vector<Eigen::VectorXd> ring_directions;
+  for (int code = 0, n = robot.dof(), total = static_cast<int>(std::pow(3, n)); code < total; ++code) {
+    Eigen::VectorXd d(n);
+    for (int j = 0, c = code; j < n; ++j, c /= 3) d[j] = c % 3 - 1;
+    if (d.norm() > 0) ring_directions.push_back(d.normalized());
+  }
+  int rings = 2;  // free-space minima left this way, at most
   double step = h, stride = 2 * h, glide = 0;
   Eigen::VectorXd along;  // the last slide's direction (glide > 0)
   Config q = start;
@@ -197,10 +206,39 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       const Config ahead = q + h * down;
       const bool beside = !robot.within_limits(ahead) || !step_free(q, ahead);
       if (beside && escaped()) continue;
+      if (!beside && rings > 0) {
+        // A minimum in free space is the network's error (the true cost-to-go has none): go on from the lowest point
+        // below the best value on a ring around it, 2 and then 4 cells away, in every axis and diagonal direction.
+        --rings;
+        bool left = false;
+        for (double radius : {4 * h, 8 * h}) {
+          std::vector<std::pair<double, Config>> ring;
+          for (const auto& d : ring_directions) {
+            Config c = clamp_to_limits(q + radius * d);
+            ring.emplace_back(f.value(c), std::move(c));
+          }
+          std::sort(ring.begin(), ring.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+          for (const auto& [value, c] : ring) {
+            if (!(value < best - 0.05 * h)) break;
+            if (!step_free(q, c)) continue;
+            q = c;
+            out.path.push_back(q);
+            best = value;
+            since_best = 0;
+            step = h;
+            stride = h;
+            glide = 0;
+            left = true;
+            break;
+          }
+          if (left) break;
+        }
+        if (left) continue;
+      }
       out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps" +
-                (beside  ? walk_note
-                 : walks ? " (in free space)"
-                         : "");
+                (beside      ? walk_note
+                 : rings > 0 ? " (in free space; no lower free point 2 or 4 cells around)"
+                             : " (in free space, after both ring probes of this descent)");
       return out;
     }
     // Long steps, doubling up to max_step_cells while the learned value still falls along them: the glide along the
