@@ -48,6 +48,17 @@ std::vector<Eigen::VectorXd> turned_directions(const Eigen::VectorXd& d, double 
   return out;
 }
 
+// Unit directions to every neighbour of a grid cell in n dimensions (8 in 2-D, 26 in 3-D).
+std::vector<Eigen::VectorXd> neighbour_directions(int n) {
+  std::vector<Eigen::VectorXd> out;
+  for (int code = 0, total = static_cast<int>(std::pow(3, n)); code < total; ++code) {
+    Eigen::VectorXd d(n);
+    for (int j = 0, c = code; j < n; ++j, c /= 3) d[j] = c % 3 - 1;
+    if (d.norm() > 0) out.push_back(d.normalized());
+  }
+  return out;
+}
+
 // In 2-D a C-obstacle's boundary is a closed curve (the joint limits count as boundary), and walking along it with the
 // obstacle kept on one side leaves any local minimum that the learned function has beside it: where the smoothed
 // network rounds a thin obstacle's tip off, the shortest path goes around the tip while the learned value first rises.
@@ -146,14 +157,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
                 " steps either way found no lower point)";
     return Path();
   };
-  // Unit directions to every neighbour of a grid cell (8 in 2-D, 26 in 3-D), for the free-space ring below.
-  std::vector<Eigen::VectorXd> ring_directions;
-  for (int code = 0, n = robot.dof(), total = static_cast<int>(std::pow(3, n)); code < total; ++code) {
-    Eigen::VectorXd d(n);
-    for (int j = 0, c = code; j < n; ++j, c /= 3) d[j] = c % 3 - 1;
-    if (d.norm() > 0) ring_directions.push_back(d.normalized());
-  }
-  int rings = 2;  // free-space minima left this way, at most
+  std::vector<Eigen::VectorXd> ring_directions;  // made on the first free-space minimum: most descents have none
+  int rings = 2;                                 // free-space minima left this way, at most
   double step = h, stride = 2 * h, glide = 0;
   Eigen::VectorXd along;  // the last slide's direction (glide > 0)
   Config q = start;
@@ -185,15 +190,20 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     const Eigen::VectorXd down = -grad / gn;
     // Continues the descent from the end of a boundary walk (escape) that ends below the best value; false where
     // there is none.
-    auto escaped = [&] {
-      Path walk = escape(q, down, best - 0.05 * h);
-      if (walk.empty()) return false;
-      out.path.insert(out.path.end(), walk.begin(), walk.end());
-      q = walk.back();
+    // Goes on from the end of `tail` (checked waypoints) with fresh steps: the last slide's direction is not the
+    // tail's.
+    auto resume_after = [&](const Path& tail) {
+      out.path.insert(out.path.end(), tail.begin(), tail.end());
+      q = tail.back();
       since_best = 0;
       step = h;
       stride = h;
-      glide = 0;  // the last slide's direction is not the walk's
+      glide = 0;
+    };
+    auto escaped = [&] {
+      Path walk = escape(q, down, best - 0.05 * h);
+      if (walk.empty()) return false;
+      resume_after(walk);
       return true;
     };
     // Progress is a new lowest value by a twentieth of a step (along a shortest path it falls by a whole step): a
@@ -210,6 +220,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         // A minimum in free space is the network's error (the true cost-to-go has none): go on from the lowest point
         // below the best value on a ring around it, 2 and then 4 cells away, in every axis and diagonal direction.
         --rings;
+        if (ring_directions.empty()) ring_directions = neighbour_directions(robot.dof());
         bool left = false;
         for (double radius : {4 * h, 8 * h}) {
           std::vector<std::pair<double, Config>> ring;
@@ -221,13 +232,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
           for (const auto& [value, c] : ring) {
             if (!(value < best - 0.05 * h)) break;
             if (!step_free(q, c)) continue;
-            q = c;
-            out.path.push_back(q);
+            resume_after(Path{c});
             best = value;
-            since_best = 0;
-            step = h;
-            stride = h;
-            glide = 0;
             left = true;
             break;
           }
