@@ -165,6 +165,57 @@ TEST_P(CertifiedChecker, CollidesThroughoutOnlyWhereEverySampleCollides) {
   EXPECT_GT(proven, 20);
 }
 
+// Configurations are decided by the exact distance of each body's axis to the nearest box; FCL's capsule-box test (the
+// reference) must agree right at contact: on both sides of the first contact along random motions, found by bisection
+// on the reference, a few hundredths of a millimetre either way.
+void expect_agreement_at_contact(const std::shared_ptr<const RobotModel>& robot, const Workspace& ws,
+                                 std::mt19937_64& rng, int motions, int* contacts) {
+  const CollisionChecker checker(robot, ws);
+  const test::ReferenceCheck reference(robot, ws);
+  std::uniform_real_distribution<double> uni(0, 1);
+  auto random_q = [&] {
+    Config q(robot->dof());
+    for (int j = 0; j < q.size(); ++j) {
+      const auto& l = robot->limits()[static_cast<std::size_t>(j)];
+      q[j] = l.min + uni(rng) * (l.max - l.min);
+    }
+    return q;
+  };
+  for (int k = 0; k < motions; ++k) {
+    const Config a = random_q(), b = random_q();
+    EXPECT_EQ(checker.in_collision(a), reference.in_collision(a));
+    if (reference.in_collision(a) || !reference.in_collision(b)) continue;
+    double lo = 0, hi = 1;  // free at lo, colliding at hi
+    for (int i = 0; i < 40; ++i) (reference.in_collision(a + 0.5 * (lo + hi) * (b - a)) ? hi : lo) = 0.5 * (lo + hi);
+    // Joint offsets of 1e-4 rad move a body point by about 0.05 mm at these reaches.
+    const double off = 1e-4 / (b - a).norm();
+    const Config before = a + (lo - off) * (b - a), after = a + (hi + off) * (b - a);
+    if (lo - off < 0 || reference.in_collision(before) || !reference.in_collision(after)) continue;
+    EXPECT_FALSE(checker.in_collision(before)) << "called a configuration just short of contact colliding";
+    EXPECT_TRUE(checker.in_collision(after)) << "called a configuration just past contact free";
+    ++*contacts;
+  }
+}
+
+TEST(CheckerConfigurations, AgreeWithFclAtContact) {
+  std::mt19937_64 rng(21);
+  DatasetOptions data;
+  int contacts = 0;
+  for (const char* name : {"planar2", "arm3"}) {
+    auto robot = test::shipped_robot(name);
+    for (int w = 0; w < 2; ++w)
+      expect_agreement_at_contact(robot, random_workspace(*robot, data, rng), rng, 150, &contacts);
+  }
+  // Thin and thick random chains of every axis layout on the same random workspaces.
+  const std::string dir = test::temp_dir();
+  for (int k = 0; k < 6; ++k) {
+    const int layout = k % 3;
+    auto chain = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, 1, layout, layout != 0, k < 3 ? 0.05 : 1.0));
+    expect_agreement_at_contact(chain, random_workspace(*chain, data, rng), rng, 100, &contacts);
+  }
+  EXPECT_GT(contacts, 200);
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, CertifiedChecker, ::testing::Values(Case{"planar2", 11}, Case{"arm3", 12}),
                          [](const auto& info) { return std::string(info.param.robot); });
 

@@ -14,8 +14,7 @@ namespace c2g {
 struct CollisionChecker::Impl {
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
-  std::vector<Eigen::Vector3d> lo, hi;                   // each box's exact corners (FCL's own AABBs may be padded)
-  std::vector<std::shared_ptr<fcl::Capsuled>> capsules;  // one shape per body (sizes do not change)
+  std::vector<Eigen::Vector3d> lo, hi;  // each box's exact corners (FCL's own AABBs may be padded)
 };
 
 namespace {
@@ -41,6 +40,7 @@ struct NearestBox {
   const std::vector<Eigen::Vector3d>* hi;
   Eigen::Vector3d a, b;
   double best2;
+  double stop2;  // a box nearer than this ends the search (0: only a touching one)
 };
 
 bool nearest_box(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*/, void* data) {
@@ -52,7 +52,7 @@ bool nearest_box(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*qu
   const Eigen::Vector3d gap = (lo - n->a.cwiseMax(n->b)).cwiseMax(n->a.cwiseMin(n->b) - hi).cwiseMax(0.0);
   if (gap.squaredNorm() >= n->best2) return false;
   n->best2 = std::min(n->best2, segment_box_distance2(n->a, n->b, lo, hi));
-  return n->best2 == 0;  // touching: nothing can be nearer
+  return n->best2 == 0 || n->best2 < n->stop2;
 }
 
 }  // namespace
@@ -113,9 +113,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, cons
   impl_->manager.setup();
   Config mid(robot_->dof());
   for (int j = 0; j < robot_->dof(); ++j) mid[j] = (robot_->limits()[j].min + robot_->limits()[j].max) / 2;
-  for (const auto& c : robot_->bodies(mid))
-    impl_->capsules.push_back(std::make_shared<fcl::Capsuled>(c.radius, (c.b - c.a).norm()));
-  if (impl_->capsules.size() > kMaxBodies) throw std::invalid_argument("robot has more bodies than the checker holds");
+  if (robot_->bodies(mid).size() > kMaxBodies)
+    throw std::invalid_argument("robot has more bodies than the checker holds");
   // The field's bound of an axis loses at most half a voxel diagonal (query point to voxel centre; the field is
   // constant along an axis one voxel thick) plus half a sample spacing: within a diagonal of contact the exact
   // distance is worth its cost (measured: two diagonals made arm3's RRT-Connect 1.4x slower, half a diagonal cost
@@ -177,7 +176,7 @@ void CollisionChecker::segment_motion(const Eigen::VectorXd& dq, double* motion)
   }
 }
 
-double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
+double CollisionChecker::axis_distance(const Capsule& c, double cut, double enough) const {
   exact_queries_.fetch_add(1, std::memory_order_relaxed);
   if (impl_->boxes.empty()) return cut;
   // Every box nearer than `cut` meets the segment's bounding box grown by `cut`.
@@ -187,7 +186,7 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut) const {
   tf.translation() = (lo + hi) / 2;
   fcl::CollisionObjectd query(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf);
   query.computeAABB();
-  NearestBox n{&impl_->lo, &impl_->hi, c.a, c.b, cut * cut};
+  NearestBox n{&impl_->lo, &impl_->hi, c.a, c.b, cut * cut, enough * enough};
   impl_->manager.collide(&query, &n, nearest_box);
   return std::sqrt(n.best2);
 }
@@ -229,26 +228,17 @@ bool CollisionChecker::in_collision(const Config& q) const {
     certified_checks_.fetch_add(1, std::memory_order_relaxed);
     return false;
   }
-  return fcl_collision(q);
+  return exact_collision(q);
 }
 
-bool CollisionChecker::fcl_collision(const Config& q) const {
-  fcl_checks_.fetch_add(1, std::memory_order_relaxed);
+// A capsule overlaps a box exactly where its axis comes nearer to the box than its radius: the exact segment-to-box
+// distance decides, the search ending at the first box that near (measured: 3x cheaper than FCL's capsule-box test,
+// which the tests keep as the independent reference).
+bool CollisionChecker::exact_collision(const Config& q) const {
+  exact_checks_.fetch_add(1, std::memory_order_relaxed);
   if (robot_->self_or_table_collision(q)) return true;
-  if (impl_->boxes.empty()) return false;
-  const auto bodies = robot_->bodies(q);
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    const Capsule& c = bodies[i];
-    const Eigen::Vector3d axis = c.b - c.a;
-    fcl::Transform3d tf = fcl::Transform3d::Identity();
-    if (axis.norm() > 1e-12)
-      tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-    tf.translation() = (c.a + c.b) / 2;
-    fcl::CollisionObjectd obj(impl_->capsules[i], tf);
-    fcl::DefaultCollisionData<double> data;
-    impl_->manager.collide(&obj, &data, fcl::DefaultCollisionFunction<double>);
-    if (data.result.isCollision()) return true;
-  }
+  for (const Capsule& c : robot_->bodies(q))
+    if (axis_distance(c, c.radius, c.radius) < c.radius) return true;
   return false;
 }
 

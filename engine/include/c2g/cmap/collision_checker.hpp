@@ -1,6 +1,7 @@
 #pragma once
 // Collision of the robot's capsules against the workspace boxes. Configurations: a certified clearance bound from the
-// workspace's distance field answers most with a few lookups, FCL (exact per configuration) the rest. Segments:
+// workspace's distance field answers most with a few lookups, the exact distance of each body's axis to the nearest
+// box (FCL's broad phase, a closed-form narrow phase) the rest. Segments:
 // conservative advancement all the way, with nothing sampled. At each step every body's clearance is bounded from
 // below, by the distance field far from contact and by the exact segment-to-box distance of its axis near it, and the
 // segment advances while no body point can move farther than its clearance (the lever arms bound that motion). A
@@ -25,7 +26,7 @@ constexpr double kContactTolerance = 1e-4;
 
 class CollisionChecker {
  public:
-  // kExactOnly skips the distance field: exact distances at every advancement step and FCL for every configuration
+  // kExactOnly skips the distance field: exact distances at every advancement step and for every configuration
   // (the baseline for benchmarks).
   enum class Mode { kCertified, kExactOnly };
   CollisionChecker(std::shared_ptr<const RobotModel> robot, const Workspace& ws, Mode mode = Mode::kCertified);
@@ -60,22 +61,24 @@ class CollisionChecker {
   Mode mode() const { return mode_; }
   std::size_t box_count() const;
   std::size_t memory_bytes() const;
-  // Configurations decided so far by FCL; advancement steps certified by the field alone; exact distance queries.
-  std::size_t checks() const { return fcl_checks_.load(std::memory_order_relaxed); }
+  // Configurations decided so far by exact distances; advancement steps certified by the field alone; exact distance
+  // queries.
+  std::size_t checks() const { return exact_checks_.load(std::memory_order_relaxed); }
   std::size_t certified_checks() const { return certified_checks_.load(std::memory_order_relaxed); }
   std::size_t exact_queries() const { return exact_queries_.load(std::memory_order_relaxed); }
 
  private:
   static constexpr int kMaxBodies = 32;
-  bool fcl_collision(const Config& q) const;
+  bool exact_collision(const Config& q) const;
   // Conservative advancement along at(t), t in [0, 1], with motion[i] bounding how far body i moves over all of it.
   bool advance(const std::function<Config(double)>& at, const double* motion) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
   // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
   // with skip[i] set get axis 0 (no walk); skip may be null.
   std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal, const bool* skip) const;
-  // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that.
-  double axis_distance(const Capsule& c, double cut) const;
+  // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that; with `enough`
+  // > 0 the search ends at the first box nearer than `enough` and returns its distance.
+  double axis_distance(const Capsule& c, double cut, double enough = 0) const;
   // Per-body certified clearances at q (field and table; not the self pairs) into out[0..bodies); returns the bodies.
   std::vector<Capsule> body_clearances(const Config& q, double* out) const;
   // motion[i] = sum_j arm_ij |dq_j|: how far any point of body i's axis moves along the segment a -> a + dq.
@@ -89,7 +92,7 @@ class CollisionChecker {
   std::vector<std::vector<double>> arms_;   // [body][joint] lever arms of the body's axis
   std::vector<std::pair<int, int>> pairs_;  // self-collision pairs
   double near_ = 0;  // below this field clearance (metres) the exact distance refines the field's bound
-  mutable std::atomic<std::size_t> fcl_checks_{0}, certified_checks_{0}, exact_queries_{0};
+  mutable std::atomic<std::size_t> exact_checks_{0}, certified_checks_{0}, exact_queries_{0};
 };
 
 }  // namespace c2g
