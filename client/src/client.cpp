@@ -406,30 +406,34 @@ bool Client::connect(double timeout_s) {
       Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   // Under loss a participant sometimes stays half matched: some of a server's endpoints matched and the rest never
   // do (seen with DDS Security at 10% loss: the request reader matched, no reply writer within 30 s; Fast DDS 2.9
-  // does not repeat that endpoint's secure handshake). When a half match has not changed for kStallS and nothing
-  // was sent yet, the rest of the wait goes on with a new participant, once.
-  constexpr double kStallS = 8.0;
-  const auto stall = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kStallS));
-  bool found = false, restarted = false;
+  // does not repeat that endpoint's secure handshake). The participant's own secure handshake can stall the same way,
+  // with nothing matched at all (seen: 1 of 10 fresh secured calls at 10% loss, nothing in 30 s, where the others took
+  // a median of 9 s). When a half match has not changed for kStallS, or nothing matched for kSilentS, and nothing was
+  // sent yet, the rest of the wait goes on with a new participant, once.
+  constexpr double kStallS = 8.0, kSilentS = 14.0;
+  bool found = false;
+  std::string restarted;  // why a new participant was tried
   while (!(found = ready()) && Clock::now() < deadline) {
     const bool half_matched = im.writer_matched > 0 || im.reader_matched > 0 || !im.live_servers_locked().empty();
-    const bool may_restart = half_matched && !restarted && im.next_request == 1;
-    if (may_restart && Clock::now() - im.last_match_change >= stall) {
+    const bool may_restart = restarted.empty() && im.next_request == 1;
+    const auto due = im.last_match_change + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(half_matched ? kStallS : kSilentS));
+    if (may_restart && Clock::now() >= due) {
       lk.unlock();
       if (!im.restart_entities(&error_)) return false;
-      restarted = true;
+      restarted = half_matched ? "a half match stalled for 8 s" : "nothing matched for 14 s";
       lk.lock();
       continue;
     }
     // Wake when something changes (the listeners notify), when a stall could be due, or at the deadline.
-    im.cv.wait_until(lk, may_restart ? std::min(deadline, im.last_match_change + stall) : deadline);
+    im.cv.wait_until(lk, may_restart ? std::min(deadline, due) : deadline);
   }
   if (!found) {
     std::ostringstream os;
     os << "no c2g server on DDS domain " << dds::resolve_domain(opt_.dds.domain) << " within " << timeout_s
        << " s (request readers matched: " << im.writer_matched << ", reply writers matched: " << im.reader_matched
        << ", servers announced: " << im.live_servers_locked().size()
-       << (restarted ? "; a new participant was tried after a half match stalled for 8 s" : "") << ")";
+       << (restarted.empty() ? "" : "; a new participant was tried after " + restarted) << ")";
     lk.unlock();
     const std::string others = im.other_versions();
     if (!others.empty())

@@ -541,6 +541,19 @@ TEST(ServiceConnect, AStalledHalfMatchGetsANewParticipant) {
   dds::delete_participant(p);
 }
 
+// No server at all: after 14 s with nothing matched (as when a participant's secure handshake stalls under loss) the
+// client tries a new participant once, and the message says so.
+TEST(ServiceConnect, ASilentDiscoveryGetsANewParticipant) {
+  ClientOptions o = client_options();
+  Client c(o);
+  EXPECT_FALSE(c.connect(16.0));
+  EXPECT_NE(c.last_error().find("request readers matched: 0, reply writers matched: 0, servers announced: 0"),
+            std::string::npos)
+      << c.last_error();
+  EXPECT_NE(c.last_error().find("a new participant was tried after nothing matched for 14 s"), std::string::npos)
+      << c.last_error();
+}
+
 // The learned planners through the service: the server attaches models/planar2/ to planar2 workspaces. c2g plans
 // every goal (verified, "network" timed: the learned function ran); c2g-raw shares its descent, so c2g was
 // repaired exactly where c2g-raw stopped, and the descent alone reaches most goals.
