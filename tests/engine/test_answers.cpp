@@ -127,6 +127,41 @@ TEST(LearnedFallback, RrtConnectAnswersWhereDescentAndRepairFail) {
   EXPECT_EQ(none.status, Status::kNoSolution) << none.message;
 }
 
+// repair_after_checks: a descent that has checked that many candidate steps goes to the A* repair in c2g, and runs
+// to its end in c2g-raw. On bent queries (the straight motion collides) a budget of one check hands every descent
+// that is not over at once to the repair, whose path the reference verifies.
+TEST(LearnedRepair, AfterTheCheckBudgetTheRepairTakesOverInC2gOnly) {
+  auto scene = test::random_scene("planar2", 5000001);
+  const LearnedContext learned(scene, LearnedModel::load(test::source_path("models/planar2"), scene->robot()));
+  const test::ReferenceCheck reference(scene->robot_ptr(), scene->workspace());
+  std::mt19937_64 rng(11);
+  C2GSettings tight;
+  tight.repair_after_checks = 1;
+  auto c2g = make_c2g_planner("c2g", &learned, true, tight);
+  auto raw = make_c2g_planner("c2g-raw", &learned, false, tight);
+  C2GSettings none;
+  none.repair_after_checks = 0;
+  auto unbounded = make_c2g_planner("c2g", &learned, true, none);
+  int bent = 0, repaired = 0, raw_reached = 0, unbounded_repaired = 0;
+  for (int k = 0; k < 600 && bent < 12; ++k) {
+    const Config s = test::random_free_config(*scene, rng);
+    const Config g = test::random_free_config(*scene, rng, s);
+    if (scene->checker().segment_free(s, g)) continue;
+    ++bent;
+    const PlanResult r = scene->plan_with(*c2g, request(s, g, "c2g"));
+    ASSERT_EQ(r.status, Status::kOk) << r.message;
+    EXPECT_TRUE(reference.path_free(r.trajectory));
+    repaired += r.repaired;
+    const PlanResult rr = scene->plan_with(*raw, request(s, g, "c2g-raw"));
+    raw_reached += rr.status == Status::kOk;
+    unbounded_repaired += scene->plan_with(*unbounded, request(s, g, "c2g")).repaired;
+  }
+  ASSERT_EQ(bent, 12);
+  EXPECT_GE(repaired, 11);           // nearly every bent descent checks more than one step
+  EXPECT_GE(raw_reached, 9);         // c2g-raw ignores the budget: its descents still reach the goal
+  EXPECT_LE(unbounded_repaired, 3);  // and so does c2g without one
+}
+
 TEST(Deadline, EveryPlannerStopsWithTimeout) {
   // A large arm3 workspace and far-apart queries; a deadline of a microsecond passes before any planner finishes.
   auto scene = test::random_scene("arm3", 5000002);

@@ -111,8 +111,10 @@ Path walk_boundary(const C2GFunction& f, const RobotModel& robot, const Config& 
 // join_cells of the goal we join it with a straight segment when that is free: the network learned from a grid, so
 // its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to the goal that
 // the distance field certifies free whole also ends the descent.
+// check_budget > 0 ends the descent (not reached) once it has checked that many candidate steps: c2g then repairs
+// from the last waypoint.
 Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
-                        const C2GSettings& set, const Termination& stop) {
+                        const C2GSettings& set, const Termination& stop, int check_budget) {
   const RobotModel& robot = scene.robot();
   const CMap& m = scene.cmap();
   const CollisionChecker& checker = scene.checker();
@@ -131,7 +133,9 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   // A step whose end collides cannot be proven free (the certificate keeps kContactTolerance / 2 of clearance all the
   // way), so the configuration test goes first: where the gradient points into an obstacle, as it does along one, it
   // costs a field lookup or one FCL query instead of the advancement up to the obstacle, and the path is the same.
+  int checks = 0;
   auto step_free = [&](const Config& a, const Config& b) {
+    ++checks;
     return !checker.in_collision(b) && checker.segment_free(a, b);
   };
   // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of 2 h (a C-map cell by
@@ -167,6 +171,10 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   int since_best = 0;
   Eigen::VectorXd grad;
   for (int k = 0; k < budget; ++k) {
+    if (check_budget > 0 && checks >= check_budget) {
+      out.why = std::to_string(checks) + " candidate steps checked (repair_after_checks)";
+      return out;
+    }
     if (stop()) {
       out.stopped = true;
       out.why = stop.reason();
@@ -348,7 +356,10 @@ class C2GPlanner : public Planner {
       return out;
     }
     t.reset();
-    Descent d = follow_gradient(*fn, scene, start, goal, settings_, query.stop);
+    // The served planner hands a descent that has checked many candidate steps (slow: near contact every check walks
+    // the obstacle) to the repair; c2g-raw follows every descent to its end, to measure the network.
+    Descent d =
+        follow_gradient(*fn, scene, start, goal, settings_, query.stop, repair_ ? settings_.repair_after_checks : 0);
     out.time_ms["descent"] = t.ms();
     // Every segment of the descent was checked before it was taken.
     if (d.reached) {

@@ -53,6 +53,8 @@ std::vector<SettingInfo> c2g_settings() {
           {"boundary_steps", static_cast<double>(d.boundary_steps), 0, 1e4, true,
            "2-D: steps along an obstacle to leave a local minimum beside it (0: none)"},
           {"budget_tours", d.budget_tours, 0.1, 1e3, false, "step budget, in tours of the joint ranges"},
+          {"repair_after_checks", static_cast<double>(d.repair_after_checks), 0, 1e5, true,
+           "c2g: candidate steps checked before the A* repair takes over (0: never; c2g-raw: never)"},
           {"sampling_fallback", d.sampling_fallback ? 1.0 : 0.0, 0, 1, true, "RRT-Connect where A* finds no path"},
           {"max_lazy_rounds", static_cast<double>(d.repair.max_lazy_rounds), 1, 1e5, true, "of the A* repair"}};
 }
@@ -64,6 +66,7 @@ C2GSettings c2g_of(const PlannerSettings& s) {
   c.stall_steps = static_cast<int>(value(s, "stall_steps", c.stall_steps));
   c.boundary_steps = static_cast<int>(value(s, "boundary_steps", c.boundary_steps));
   c.budget_tours = value(s, "budget_tours", c.budget_tours);
+  c.repair_after_checks = static_cast<int>(value(s, "repair_after_checks", c.repair_after_checks));
   c.sampling_fallback = value(s, "sampling_fallback", c.sampling_fallback ? 1 : 0) != 0;
   c.repair = grid_of(s);
   return c;

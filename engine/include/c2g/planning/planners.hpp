@@ -28,9 +28,10 @@ struct C2GSettings {
   double step_cells = 0.5;        // normalised descent step, in C-map cells (below the resolution the model learned)
   double max_step_cells = 8.0;    // steps grow up to this where the learned value keeps falling along them
   double join_cells = 4.0;        // the goal is joined by a straight checked segment from within this many cells
-  int stall_steps = 8;           // steps without a new lowest value (by step_cells / 20) before a local minimum
+  int stall_steps = 8;            // steps without a new lowest value (by step_cells / 20) before a local minimum
   int boundary_steps = 48;        // 2-D: steps of 2 step_cells along an obstacle to leave a minimum by it (0: none)
   double budget_tours = 4.0;      // step budget: this many axis-aligned tours of the joint ranges
+  int repair_after_checks = 40;   // c2g: candidate steps checked before the A* repair takes over (0: never)
   bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
   GridSettings repair;            // the lazy A* that completes a stalled descent
 };
