@@ -94,21 +94,13 @@ class CertifiedChecker : public ::testing::TestWithParam<Case> {};
 TEST_P(CertifiedChecker, NeverCallsACollisionFreeAndCatchesPlantedOnes) {
   auto robot = test::shipped_robot(GetParam().robot);
   std::mt19937_64 rng(GetParam().seed);
-  std::uniform_real_distribution<double> uni(0, 1);
   DatasetOptions data;
   int certified_states = 0, certified_segments = 0, free_segments = 0, exact_free = 0, caught = 0, planted = 0;
   for (int w = 0; w < 4; ++w) {
     const Workspace ws = random_workspace(*robot, data, rng);
     const CollisionChecker fast(robot, ws), exact(robot, ws, CollisionChecker::Mode::kExactOnly);
     const test::ReferenceCheck reference(robot, ws, 2e-3);
-    auto random_q = [&] {
-      Config q(robot->dof());
-      for (int j = 0; j < q.size(); ++j) {
-        const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-        q[j] = l.min + uni(rng) * (l.max - l.min);
-      }
-      return q;
-    };
+    auto random_q = [&] { return test::random_config(*robot, rng); };
     for (int k = 0; k < 300; ++k) {
       const Config a = random_q();
       // Short and long segments, many of them grazing obstacles.
@@ -172,15 +164,7 @@ void expect_agreement_at_contact(const std::shared_ptr<const RobotModel>& robot,
                                  std::mt19937_64& rng, int motions, int* contacts) {
   const CollisionChecker checker(robot, ws);
   const test::ReferenceCheck reference(robot, ws);
-  std::uniform_real_distribution<double> uni(0, 1);
-  auto random_q = [&] {
-    Config q(robot->dof());
-    for (int j = 0; j < q.size(); ++j) {
-      const auto& l = robot->limits()[static_cast<std::size_t>(j)];
-      q[j] = l.min + uni(rng) * (l.max - l.min);
-    }
-    return q;
-  };
+  auto random_q = [&] { return test::random_config(*robot, rng); };
   for (int k = 0; k < motions; ++k) {
     const Config a = random_q(), b = random_q();
     EXPECT_EQ(checker.in_collision(a), reference.in_collision(a));
