@@ -123,6 +123,37 @@ TEST(UrdfRobot, RandomChainsFastCMapAgreesWithTheReference) {
 // Links that branch off the chain are checked with the chain link they hang from: a camera on arm3's upper arm
 // (fixed joint) and a finger beside the tool frame (revolute, held by `fixed:`), against hand-computed poses; an
 // obstacle that only the camera touches makes the configuration collide; a mimic of a planned joint is refused.
+// A body of radius zero (a URDF sphere of radius 0: a point) collides wherever it lies in a box; the checker's
+// configurations and the FCL reference agree on it.
+TEST(UrdfRobot, AZeroRadiusBodyCollidesInsideABox) {
+  std::string urdf = arm3_urdf();
+  urdf.replace(urdf.find("</robot>"), 8, R"(
+  <joint name="probe_mount" type="fixed"><parent link="upper"/><child link="probe"/><origin xyz="0.1 0.06 0"/></joint>
+  <link name="probe"><collision><geometry><sphere radius="0"/></geometry></collision></link>
+</robot>)");
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/arm.urdf", urdf);
+  test::write_file(dir + "/arm.yaml",
+                   "urdf: arm.urdf\ntip_link: fore\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n"
+                   "base: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
+  auto robot = load_robot(dir + "/arm.yaml");
+  const Config q = (Eigen::VectorXd(3) << 0.0, 0.5, 0.0).finished();
+  const auto bodies = robot->bodies(q);
+  ASSERT_EQ(bodies.size(), 4u);  // column, upper, probe, fore
+  ASSERT_EQ(bodies[2].radius, 0.0);
+  Workspace ws;
+  ws.origin = Eigen::Vector3d(0, 0, 0);
+  ws.voxel = Eigen::Vector3d::Constant(0.01);
+  ws.size = Eigen::Vector3i(100, 100, 50);
+  ws.occupied.assign(100 * 100 * 50, 0);
+  const Eigen::Vector3i c = ((bodies[2].a - ws.origin).array() / ws.voxel.array()).floor().cast<int>();
+  ws.occupied[ws.index(c.x(), c.y(), c.z())] = 1;
+  EXPECT_TRUE(test::ReferenceCheck(robot, ws).in_collision(q));
+  EXPECT_TRUE(CollisionChecker(robot, ws).in_collision(q));
+  ws.occupied.assign(100 * 100 * 50, 0);
+  EXPECT_FALSE(CollisionChecker(robot, ws).in_collision(q));
+}
+
 TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
   std::string urdf = arm3_urdf();
   const std::string branches = R"(

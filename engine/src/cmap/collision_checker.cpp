@@ -237,8 +237,12 @@ bool CollisionChecker::in_collision(const Config& q) const {
 bool CollisionChecker::exact_collision(const Config& q) const {
   exact_checks_.fetch_add(1, std::memory_order_relaxed);
   if (robot_->self_or_table_collision(q)) return true;
-  for (const Capsule& c : robot_->bodies(q))
-    if (axis_distance(c, c.radius, c.radius) < c.radius) return true;
+  // A body of radius 0 (a point or a segment, as a URDF may have) collides where it touches a box: the search keeps a
+  // positive cut for it.
+  for (const Capsule& c : robot_->bodies(q)) {
+    const double d = axis_distance(c, std::max(c.radius, 1e-9), c.radius);
+    if (d < c.radius || d == 0) return true;
+  }
   return false;
 }
 
