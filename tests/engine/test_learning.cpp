@@ -93,8 +93,9 @@ TEST(Evaluator, MatchesLibTorchValueAndAutogradGradient) {
   }
 }
 
-// Plans each query with c2g-raw and c2g on `scene`. The two share the descent, so c2g needs no repair exactly when
-// c2g-raw reaches the goal; the counts are what the repair would otherwise hide.
+// Plans each query with c2g-raw and c2g on `scene`. The two share the descent, so c2g needs a repair wherever c2g-raw
+// does not reach the goal (and where the descent checked repair_after_checks steps); the counts are what the repair
+// would otherwise hide.
 struct Query {
   Config start, goal;
 };
@@ -131,7 +132,10 @@ LearnedQuality learned_quality(const PlanningScene& scene, const LearnedContext&
       EXPECT_EQ(raw.trajectory.front(), q.start);
       EXPECT_EQ(raw.trajectory.back(), q.goal);
     }
-    EXPECT_EQ(full.repaired, raw.status != Status::kOk) << "c2g repaired a descent that c2g-raw completed, or not";
+    // c2g repairs every descent that c2g-raw does not complete, and also one that checked repair_after_checks steps.
+    if (raw.status != Status::kOk) {
+      EXPECT_TRUE(full.repaired) << "c2g did not repair a descent that c2g-raw failed";
+    }
     out.raw_ok += raw.status == Status::kOk;
     out.c2g_ok += full.status == Status::kOk;
     out.unrepaired += full.status == Status::kOk && !full.repaired;
