@@ -123,6 +123,14 @@ TEST(UrdfRobot, RandomChainsFastCMapAgreesWithTheReference) {
 // Links that branch off the chain are checked with the chain link they hang from: a camera on arm3's upper arm
 // (fixed joint) and a finger beside the tool frame (revolute, held by `fixed:`), against hand-computed poses; an
 // obstacle that only the camera touches makes the configuration collide; a mimic of a planned joint is refused.
+// Writes `urdf` as arm.urdf into a fresh folder beside a robot file of `yaml` that points at it, and loads that.
+std::shared_ptr<RobotModel> load_urdf_arm(const std::string& urdf, const std::string& yaml) {
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/arm.urdf", urdf);
+  test::write_file(dir + "/arm.yaml", "urdf: arm.urdf\n" + yaml);
+  return load_robot(dir + "/arm.yaml");
+}
+
 // A body of radius zero (a URDF sphere of radius 0: a point) collides wherever it lies in a box; the checker's
 // configurations and the FCL reference agree on it.
 TEST(UrdfRobot, AZeroRadiusBodyCollidesInsideABox) {
@@ -131,12 +139,9 @@ TEST(UrdfRobot, AZeroRadiusBodyCollidesInsideABox) {
   <joint name="probe_mount" type="fixed"><parent link="upper"/><child link="probe"/><origin xyz="0.1 0.06 0"/></joint>
   <link name="probe"><collision><geometry><sphere radius="0"/></geometry></collision></link>
 </robot>)");
-  const std::string dir = test::temp_dir();
-  test::write_file(dir + "/arm.urdf", urdf);
-  test::write_file(dir + "/arm.yaml",
-                   "urdf: arm.urdf\ntip_link: fore\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n"
-                   "base: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
-  auto robot = load_robot(dir + "/arm.yaml");
+  auto robot = load_urdf_arm(urdf,
+                             "tip_link: fore\njoints: [yaw, shoulder, elbow]\ncmap: {cells: [32, 32, 32]}\n"
+                             "base: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
   const Config q = (Eigen::VectorXd(3) << 0.0, 0.5, 0.0).finished();
   const auto bodies = robot->bodies(q);
   ASSERT_EQ(bodies.size(), 4u);  // column, upper, probe, fore
@@ -167,12 +172,10 @@ TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
     <geometry><cylinder radius="0.01" length="0.06"/></geometry></collision></link>
 </robot>)";
   urdf.replace(urdf.find("</robot>"), 8, branches);
+  auto robot = load_urdf_arm(urdf,
+                             "tip_link: tool\njoints: [yaw, shoulder, elbow]\nfixed: {finger_joint: 0.5}\n"
+                             "cmap: {cells: [32, 32, 32]}\nbase: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
   const std::string dir = test::temp_dir();
-  test::write_file(dir + "/arm.urdf", urdf);
-  test::write_file(dir + "/arm.yaml",
-                   "urdf: arm.urdf\ntip_link: tool\njoints: [yaw, shoulder, elbow]\nfixed: {finger_joint: 0.5}\n"
-                   "cmap: {cells: [32, 32, 32]}\nbase: [0.5, 0.5, 0.0]\ntable: {z: 0.0}\n");
-  auto robot = load_robot(dir + "/arm.yaml");
   std::mt19937_64 rng(4);
   for (int k = 0; k < 200; ++k) {
     const Config q = test::random_config(*robot, rng);
