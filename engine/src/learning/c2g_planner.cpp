@@ -3,6 +3,7 @@
 // from the last waypoint.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "c2g/common/timer.hpp"
@@ -132,7 +133,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   };
   // A step whose end collides cannot be proven free (the certificate keeps kContactTolerance / 2 of clearance all the
   // way), so the configuration test goes first: where the gradient points into an obstacle, as it does along one, it
-  // costs a field lookup or one FCL query instead of the advancement up to the obstacle, and the path is the same.
+  // costs a field lookup or one exact distance query instead of the advancement up to the obstacle, and the path is
+  // the same.
   int checks = 0;
   auto step_free = [&](const Config& a, const Config& b) {
     ++checks;
@@ -167,6 +169,23 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   Eigen::VectorXd along;  // the last slide's direction (glide > 0)
   Config q = start;
   out.path.push_back(q);
+  // Of the steps of length `len` from q along `dirs` (clamped to the joint limits), the free one that ends lowest on
+  // the learned cost-to-go, among those whose value is below `below` where one is given; checked lowest first, so a
+  // low free step costs one check. The slide and the ring escape choose their step this way.
+  auto lowest_free = [&](const std::vector<Eigen::VectorXd>& dirs, double len,
+                         std::optional<double> below) -> std::optional<std::pair<double, Config>> {
+    std::vector<std::pair<double, Config>> options;
+    for (const auto& d : dirs) {
+      Config c = clamp_to_limits(q + len * d);
+      options.emplace_back(f.value(c), std::move(c));
+    }
+    std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& o : options) {
+      if (below && !(o.first < *below)) break;
+      if (step_free(q, o.second)) return std::move(o);
+    }
+    return std::nullopt;
+  };
   double best = std::numeric_limits<double>::infinity();
   int since_best = 0;
   Eigen::VectorXd grad;
@@ -196,8 +215,6 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       return out;
     }
     const Eigen::VectorXd down = -grad / gn;
-    // Continues the descent from the end of a boundary walk (escape) that ends below the best value; false where
-    // there is none.
     // Goes on from the end of `tail` (checked waypoints) with fresh steps: the last slide's direction is not the
     // tail's.
     auto resume_after = [&](const Path& tail) {
@@ -208,6 +225,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       stride = h;
       glide = 0;
     };
+    // Continues the descent from the end of a boundary walk (escape) that ends below the best value; false where
+    // there is none.
     auto escaped = [&] {
       Path walk = escape(q, down, best - 0.05 * h);
       if (walk.empty()) return false;
@@ -229,25 +248,16 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
         // below the best value on a ring around it, 2 and then 4 cells away, in every axis and diagonal direction.
         --rings;
         if (ring_directions.empty()) ring_directions = neighbour_directions(robot.dof());
-        bool left = false;
+        std::optional<std::pair<double, Config>> low;
         for (double radius : {4 * h, 8 * h}) {
-          std::vector<std::pair<double, Config>> ring;
-          for (const auto& d : ring_directions) {
-            Config c = clamp_to_limits(q + radius * d);
-            ring.emplace_back(f.value(c), std::move(c));
-          }
-          std::sort(ring.begin(), ring.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-          for (const auto& [value, c] : ring) {
-            if (!(value < best - 0.05 * h)) break;
-            if (!step_free(q, c)) continue;
-            resume_after(Path{c});
-            best = value;
-            left = true;
-            break;
-          }
-          if (left) break;
+          low = lowest_free(ring_directions, radius, best - 0.05 * h);
+          if (low) break;
         }
-        if (left) continue;
+        if (low) {
+          resume_after(Path{low->second});
+          best = low->first;
+          continue;
+        }
       }
       out.why = "local minimum: no progress for " + std::to_string(set.stall_steps) + " steps" +
                 (beside      ? walk_note
@@ -284,16 +294,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       // (in 3-D a turn has 8 sides: 8 values a step instead of 24).
       bool slid = false;
       for (double degrees : {30.0, 60.0, 90.0}) {
-        std::vector<std::pair<double, Config>> options;
-        for (const auto& d : turned_directions(down, degrees)) {
-          Config c = clamp_to_limits(q + step * d);
-          options.emplace_back(f.value(c), std::move(c));
-        }
-        std::sort(options.begin(), options.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        const auto free =
-            std::find_if(options.begin(), options.end(), [&](const auto& o) { return step_free(q, o.second); });
-        if (free != options.end()) {
-          next = free->second;
+        if (auto low = lowest_free(turned_directions(down, degrees), step, std::nullopt)) {
+          next = low->second;
           along = (next - q).normalized();
           slid = true;
           break;
