@@ -421,7 +421,10 @@ bool Client::connect(double timeout_s) {
     if (may_restart && Clock::now() >= due) {
       lk.unlock();
       if (!im.restart_entities(&error_)) return false;
-      restarted = half_matched ? "a half match stalled for 8 s" : "nothing matched for 14 s";
+      std::ostringstream why;
+      why << (half_matched ? "a half match stalled for " : "nothing matched for ")
+          << (half_matched ? kStallS : kSilentS) << " s";
+      restarted = why.str();
       lk.lock();
       continue;
     }

@@ -120,9 +120,6 @@ TEST(UrdfRobot, RandomChainsFastCMapAgreesWithTheReference) {
   }
 }
 
-// Links that branch off the chain are checked with the chain link they hang from: a camera on arm3's upper arm
-// (fixed joint) and a finger beside the tool frame (revolute, held by `fixed:`), against hand-computed poses; an
-// obstacle that only the camera touches makes the configuration collide; a mimic of a planned joint is refused.
 // Writes `urdf` as arm.urdf into a fresh folder beside a robot file of `yaml` that points at it, and loads that.
 std::shared_ptr<RobotModel> load_urdf_arm(const std::string& urdf, const std::string& yaml) {
   const std::string dir = test::temp_dir();
@@ -159,6 +156,9 @@ TEST(UrdfRobot, AZeroRadiusBodyCollidesInsideABox) {
   EXPECT_FALSE(CollisionChecker(robot, ws).in_collision(q));
 }
 
+// Links that branch off the chain are checked with the chain link they hang from: a camera on arm3's upper arm
+// (fixed joint) and a finger beside the tool frame (revolute, held by `fixed:`), against hand-computed poses; an
+// obstacle that only the camera touches makes the configuration collide; a mimic of a planned joint is refused.
 TEST(UrdfRobot, LinksThatBranchOffTheChainAreChecked) {
   std::string urdf = arm3_urdf();
   const std::string branches = R"(

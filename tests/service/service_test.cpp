@@ -585,8 +585,8 @@ TEST_F(Service, LearnedPlannersThroughTheService) {
     // c2g repairs every descent that c2g-raw does not complete (and one that checked repair_after_checks steps).
     if (r.status != S::kOk) {
       EXPECT_TRUE(g.repaired) << i << ": " << r.message;
+      continue;
     }
-    if (r.status != S::kOk) continue;
     ++raw_ok;
     EXPECT_TRUE(r.verified);
     EXPECT_FALSE(r.repaired);

@@ -232,8 +232,8 @@ bool CollisionChecker::in_collision(const Config& q) const {
 }
 
 // A capsule overlaps a box exactly where its axis comes nearer to the box than its radius: the exact segment-to-box
-// distance decides, the search ending at the first box that near (measured: 3x cheaper than FCL's capsule-box test,
-// which the tests keep as the independent reference).
+// distance decides, the search ending at the first box that near (measured: planar2's reference C-map 2.5x faster
+// than with FCL's capsule-box test, which the tests keep as the independent reference).
 bool CollisionChecker::exact_collision(const Config& q) const {
   exact_checks_.fetch_add(1, std::memory_order_relaxed);
   if (robot_->self_or_table_collision(q)) return true;

@@ -1,13 +1,12 @@
 #pragma once
 // Collision of the robot's capsules against the workspace boxes. Configurations: a certified clearance bound from the
 // workspace's distance field answers most with a few lookups, the exact distance of each body's axis to the nearest
-// box (FCL's broad phase, a closed-form narrow phase) the rest. Segments:
-// conservative advancement all the way, with nothing sampled. At each step every body's clearance is bounded from
-// below, by the distance field far from contact and by the exact segment-to-box distance of its axis near it, and the
-// segment advances while no body point can move farther than its clearance (the lever arms bound that motion). A
-// segment is free only when the advancement reaches its end; it is blocked when a clearance falls below
-// kContactTolerance. docs/design.md "Certified checks" has the argument. Every planner uses this one checker.
-// Thread-safe.
+// box (FCL's broad phase, a closed-form narrow phase) the rest. Segments: conservative advancement all the way, with
+// nothing sampled. At each step every body's clearance is bounded from below, by the distance field far from contact
+// and by the exact segment-to-box distance of its axis near it, and the segment advances while no body point can move
+// farther than its clearance (the lever arms bound that motion). A segment is free only when the advancement reaches
+// its end; it is blocked when a clearance falls below kContactTolerance. docs/design.md "Certified checks" has the
+// argument. Every planner uses this one checker. Thread-safe.
 #include <atomic>
 #include <functional>
 #include <memory>
