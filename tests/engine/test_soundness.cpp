@@ -103,6 +103,74 @@ TEST(LeverArms, NoBodyPointMovesFasterThanItsBound) {
   }
 }
 
+// The configuration-dependent bound: along random segments q -> q + s dq (short and long ones, up to whole joint
+// ranges), the distance each body-axis point travels, summed over 256 chords (never more than the arc), must stay
+// within s linear + s^2 / 2 quadratic. A bound that undercuts the travel by more than 1e-9 m fails.
+void expect_motion_bound_holds(const RobotModel& robot, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uni(0, 1);
+  const int n = static_cast<int>(robot.bodies(random_config(robot, rng)).size());
+  std::vector<double> linear(static_cast<std::size_t>(n)), quadratic(static_cast<std::size_t>(n));
+  int tighter = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Config q = random_config(robot, rng);
+    const double scale = k % 3 == 0 ? 0.02 : (k % 3 == 1 ? 0.3 : 1.0);
+    Eigen::VectorXd dq(robot.dof());
+    for (int j = 0; j < robot.dof(); ++j) {
+      const auto& l = robot.limits()[static_cast<std::size_t>(j)];
+      dq[j] = scale * (2 * uni(rng) - 1) * (l.max - l.min);
+    }
+    const double s = 0.05 + 0.95 * uni(rng);
+    robot.motion_bound(q, dq, linear.data(), quadratic.data());
+    std::vector<double> travel(static_cast<std::size_t>(n) * 5, 0.0);
+    auto prev = robot.bodies(q);
+    for (int c = 1; c <= 256; ++c) {
+      const auto next = robot.bodies(Config(q + (s * c / 256.0) * dq));
+      for (int i = 0; i < n; ++i)
+        for (int f = 0; f < 5; ++f) {
+          const auto& a = prev[static_cast<std::size_t>(i)];
+          const auto& b = next[static_cast<std::size_t>(i)];
+          travel[static_cast<std::size_t>(i * 5 + f)] +=
+              ((b.a + 0.25 * f * (b.b - b.a)) - (a.a + 0.25 * f * (a.b - a.a))).norm();
+        }
+      prev = next;
+    }
+    double arms_bound = 0;
+    const auto arms = robot.body_lever_arms();
+    for (int i = 0; i < n; ++i) {
+      const double bound =
+          s * linear[static_cast<std::size_t>(i)] + 0.5 * s * s * quadratic[static_cast<std::size_t>(i)];
+      arms_bound = 0;
+      for (int j = 0; j < robot.dof(); ++j)
+        arms_bound += s * arms[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * std::abs(dq[j]);
+      if (bound < 0.9 * arms_bound) ++tighter;
+      for (int f = 0; f < 5; ++f)
+        ASSERT_LE(travel[static_cast<std::size_t>(i * 5 + f)], bound + 1e-9)
+            << robot.kind() << " seed " << seed << " segment " << k << ": body " << i << " point " << f / 4.0
+            << " travels " << travel[static_cast<std::size_t>(i * 5 + f)] << " m, its motion bound says at most "
+            << bound;
+    }
+  }
+  // It is worth having: on some segments it is at least 10% tighter than the lever arms' bound.
+  EXPECT_GT(tighter, 0) << robot.kind();
+}
+
+TEST(MotionBound, NoBodyPointTravelsFartherThanTheConfigurationDependentBound) {
+  expect_motion_bound_holds(*test::shipped_robot("planar2"), 1);
+  expect_motion_bound_holds(*test::shipped_robot("arm3"), 2);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> len(0.02, 0.6);
+  for (int k = 0; k < 4; ++k) {
+    expect_motion_bound_holds(*planar(len(rng), len(rng), 0.01), 10 + k);
+    expect_motion_bound_holds(*arm3(len(rng), len(rng), len(rng), 0.01), 20 + k);
+  }
+  const std::string dir = test::temp_dir();
+  for (int k = 0; k < 12; ++k) {
+    auto chain = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, k % 3, k % 3, k % 3 != 0));
+    expect_motion_bound_holds(*chain, 30 + k);
+  }
+}
+
 // Exact distance from p to the nearest occupied box of ws, by brute force in double.
 double exact_clearance(const Workspace& ws, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();

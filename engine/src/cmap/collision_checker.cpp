@@ -28,6 +28,16 @@ constexpr int kFieldMaxAdvance = 24;
 // within a few times (its motion / kMaxAdvance) of an obstacle for all its length gets here.
 constexpr int kMaxAdvance = 4096;
 
+// The longest advancement step (in the segment's parameter) after which a body that clears everything by `clear`
+// still has not reached it: the lever arms' bound moves it at most `motion` per unit, the robot's configuration-
+// dependent bound at most linear s + quadratic s^2 / 2 over a step s; either proves the step, so the longer counts.
+double longest_step(double clear, double motion, double linear, double quadratic) {
+  const double global = motion > 0 ? clear / motion : kInf;
+  const double local =
+      linear > 0 || quadratic > 0 ? 2 * clear / (linear + std::sqrt(linear * linear + 2 * quadratic * clear)) : kInf;
+  return std::max(global, local);
+}
+
 // Clearance (metres) between the two bodies of a self-collision pair (negative: overlap).
 double pair_clearance(const std::vector<Capsule>& bodies, const std::pair<int, int>& p) {
   const Capsule &a = bodies[static_cast<std::size_t>(p.first)], &b = bodies[static_cast<std::size_t>(p.second)];
@@ -249,13 +259,15 @@ bool CollisionChecker::exact_collision(const Config& q) const {
 // Per body i, motion[i] = sum_j arm_ij |b_j - a_j| bounds how far any point of its axis moves while t goes from 0 to
 // 1 (the lever arms hold at every configuration, so along the whole segment). At a + t (b - a) body i clears
 // everything by c_i >= kContactTolerance; advancing t by (c_i - kContactTolerance / 2) / motion_i leaves it at least
-// kContactTolerance / 2 clear all the way. The table does not move, so the same bound holds for the table clearance;
-// two bodies of a self-collision pair approach each other by at most the sum of their motions.
+// kContactTolerance / 2 clear all the way. The robot's motion_bound() at a + t (b - a) is a second bound of the same
+// kind, tighter where the arm is folded: the step is the longer one that either proves. The table does not move, so
+// the same bound holds for the table clearance; two bodies of a self-collision pair approach each other by at most the
+// sum of their motions.
 bool CollisionChecker::segment_free(const Config& a, const Config& b) const {
   const Eigen::VectorXd dq = b - a;
   double motion[kMaxBodies];
   segment_motion(dq, motion);
-  return advance([&](double t) { return Config(a + t * dq); }, motion);
+  return advance([&](double t) { return Config(a + t * dq); }, motion, &dq);
 }
 
 // Along a curve of joint-space speed at most 1, a point of body i moves at most sum_j arm_ij |dq_j| <= |arm_i| |dq|
@@ -268,10 +280,11 @@ bool CollisionChecker::curve_free(const std::function<Config(double)>& at, doubl
     for (double arm : arms_[static_cast<std::size_t>(i)]) sq += arm * arm;
     motion[i] = std::sqrt(sq) * length;
   }
-  return advance([&](double t) { return at(t * length); }, motion);
+  return advance([&](double t) { return at(t * length); }, motion, nullptr);
 }
 
-bool CollisionChecker::advance(const std::function<Config(double)>& at, const double* motion) const {
+bool CollisionChecker::advance(const std::function<Config(double)>& at, const double* motion,
+                               const Eigen::VectorXd* dq) const {
   const int n = static_cast<int>(arms_.size());
   // A body found near contact stays on exact distances for the rest of the segment: the field's walk along its axis
   // would take many short samples there and then lose to the exact distance anyway. `exact[i]` is its last exact
@@ -280,23 +293,31 @@ bool CollisionChecker::advance(const std::function<Config(double)>& at, const do
   bool near[kMaxBodies];
   std::fill(near, near + kMaxBodies, exact_only);
   double exact[kMaxBodies], axis[kMaxBodies], internal[kMaxBodies];
-  double t = 0, last_step = 0;
+  // The configuration-dependent bound at the current point (segments only; zero = the lever arms' alone) and the
+  // distance each body can have moved over the last step.
+  // A curve has the lever arms' bound only.
+  double linear[kMaxBodies], quadratic[kMaxBodies] = {0}, moved[kMaxBodies] = {0};
+  std::copy(motion, motion + n, linear);
+  double t = 0;
   for (int it = 0; it < kMaxAdvance; ++it) {
     const Config q = at(t);
     const std::vector<Capsule> bodies = body_bounds(q, axis, internal, near);
+    if (dq) robot_->motion_bound(q, *dq, linear, quadratic);
+    // How far body i can move over the next s of the segment (the lever arms' bound, or the local one where shorter).
+    auto reach = [&](int i, double s) { return std::min(motion[i] * s, s * linear[i] + 0.5 * s * s * quadratic[i]); };
     double step = kInf;
     bool field_only = true;
     for (int i = 0; i < n; ++i) {
       const Capsule& c = bodies[static_cast<std::size_t>(i)];
       // Clearance the body needs to finish the segment (with a margin over the tolerance, so that rounding cannot
       // turn "no box within the cut" into a clearance just below it): nearer boxes matter, farther ones cannot.
-      const double enough = c.radius + motion[i] * (1 - t) + 2 * kContactTolerance;
+      const double enough = c.radius + reach(i, 1 - t) + 2 * kContactTolerance;
       double d = axis[i];
       if (exact_only) {
         d = axis_distance(c, enough);
         field_only = false;
       } else if (near[i]) {
-        d = exact[i] = axis_distance(c, std::min(enough, exact[i] + motion[i] * last_step + near_));
+        d = exact[i] = axis_distance(c, std::min(enough, exact[i] + moved[i] + near_));
         field_only = false;
       } else if (d < enough && d - c.radius < near_) {
         exact[i] = axis_distance(c, std::min(enough, d + near_));
@@ -306,16 +327,18 @@ bool CollisionChecker::advance(const std::function<Config(double)>& at, const do
       }
       const double ci = std::min(internal[i], d - c.radius);
       if (ci < kContactTolerance) return false;
-      if (motion[i] > 0) step = std::min(step, (ci - 0.5 * kContactTolerance) / motion[i]);
+      step = std::min(step, longest_step(ci - 0.5 * kContactTolerance, motion[i], linear[i], quadratic[i]));
     }
     for (const auto& p : pairs_) {
-      const double c = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
+      const int a = p.first, b = p.second;
+      const double c = pair_clearance(bodies, p);
       if (c < kContactTolerance) return false;
-      if (m > 0) step = std::min(step, (c - 0.5 * kContactTolerance) / m);
+      step = std::min(step, longest_step(c - 0.5 * kContactTolerance, motion[a] + motion[b], linear[a] + linear[b],
+                                         quadratic[a] + quadratic[b]));
     }
     if (field_only) certified_checks_.fetch_add(1, std::memory_order_relaxed);
+    for (int i = 0; i < n; ++i) moved[i] = reach(i, std::min(step, 1 - t));
     t += step;
-    last_step = step;
     if (t >= 1) return true;
   }
   return false;
@@ -327,18 +350,22 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   double motion[kMaxBodies];
   segment_motion(dq, motion);
   const int n = static_cast<int>(arms_.size());
-  double t = 0, c[kMaxBodies];
+  double t = 0, c[kMaxBodies], linear[kMaxBodies], quadratic[kMaxBodies];
   for (int it = 0; it < kFieldMaxAdvance; ++it) {
-    const std::vector<Capsule> bodies = body_clearances(a + t * dq, c);
+    const Config q = a + t * dq;
+    const std::vector<Capsule> bodies = body_clearances(q, c);
+    robot_->motion_bound(q, dq, linear, quadratic);
     double step = kInf;
     for (int i = 0; i < n; ++i) {
       if (c[i] <= kFieldMinClearance) return t;
-      if (motion[i] > 0) step = std::min(step, 0.99 * c[i] / motion[i]);
+      step = std::min(step, longest_step(0.99 * c[i], motion[i], linear[i], quadratic[i]));
     }
     for (const auto& p : pairs_) {
-      const double cp = pair_clearance(bodies, p), m = motion[p.first] + motion[p.second];
+      const int x = p.first, y = p.second;
+      const double cp = pair_clearance(bodies, p);
       if (cp <= kFieldMinClearance) return t;
-      if (m > 0) step = std::min(step, 0.99 * cp / m);
+      step = std::min(
+          step, longest_step(0.99 * cp, motion[x] + motion[y], linear[x] + linear[y], quadratic[x] + quadratic[y]));
     }
     certified_checks_.fetch_add(1, std::memory_order_relaxed);
     t += step;

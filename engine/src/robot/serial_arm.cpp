@@ -78,6 +78,42 @@ std::vector<Capsule> SerialArm::bodies(const Config& q) const {
   return out;
 }
 
+void SerialArm::motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const {
+  // Frames after each planned joint, as bodies() makes them, and each joint's axis line (origin, unit direction).
+  const std::size_t n = def_.joints.size();
+  std::array<Eigen::Matrix3d, 3> rot;
+  std::array<Eigen::Vector3d, 3> pos, axis;
+  Eigen::Matrix3d r = def_.base.linear();
+  Eigen::Vector3d p = def_.base.translation();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Joint& j = def_.joints[k];
+    p += r * j.origin.translation();
+    r = r * j.origin.linear();
+    axis[k] = r * j.axis;
+    r = r * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
+    rot[k] = r;
+    pos[k] = p;
+  }
+  for (std::size_t i = 0; i < def_.bodies.size(); ++i) {
+    const Body& b = def_.bodies[i];
+    linear[i] = quadratic[i] = 0;
+    if (b.frame < 0) continue;
+    const auto f = static_cast<std::size_t>(b.frame);
+    const Eigen::Vector3d ends[2] = {pos[f] + rot[f] * b.a, pos[f] + rot[f] * b.b};
+    const std::vector<double>& arm = arms_[i];
+    double later = 0;  // sum over the joints after k (up to the body's frame) of arm * |dq|
+    for (std::size_t k = f + 1; k-- > 0;) {
+      const int qi = def_.joints[k].q_index;
+      const double w = std::abs(dq[qi]);
+      double far = 0;
+      for (const Eigen::Vector3d& e : ends) far = std::max(far, perpendicular(e - pos[k], axis[k]));
+      linear[i] += w * far;
+      quadratic[i] += w * later;
+      later += w * arm[static_cast<std::size_t>(qi)];
+    }
+  }
+}
+
 std::vector<int> SerialArm::body_joint_prefix() const {
   // The leading C-map axes that cover every joint up to the body's frame.
   std::vector<int> prefix;

@@ -69,8 +69,9 @@ class CollisionChecker {
  private:
   static constexpr int kMaxBodies = 32;
   bool exact_collision(const Config& q) const;
-  // Conservative advancement along at(t), t in [0, 1], with motion[i] bounding how far body i moves over all of it.
-  bool advance(const std::function<Config(double)>& at, const double* motion) const;
+  // Conservative advancement along at(t), t in [0, 1], with motion[i] bounding how far body i moves over all of it;
+  // for the segment at(t) = a + t dq (dq given) the robot's configuration-dependent motion_bound() as well.
+  bool advance(const std::function<Config(double)>& at, const double* motion, const Eigen::VectorXd* dq) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
   // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
   // with skip[i] set get axis 0 (no walk); skip may be null.

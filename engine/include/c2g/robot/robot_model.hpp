@@ -47,6 +47,11 @@ class RobotModel {
   // axis clears everything by c stays free while sum_j arms[i][j] |dq_j| < c (certified checks, DESIGN 3.1).
   // The default uses lever_arms() for every body.
   virtual std::vector<std::vector<double>> body_lever_arms() const;
+  // For every body i: while the configuration goes from q to q + s dq (0 <= s <= 1), no point of its axis travels
+  // farther than s * linear[i] + s^2 / 2 * quadratic[i] (metres). The default is the lever arms' bound, which holds at
+  // every configuration (linear = sum_j arms[i][j] |dq_j|, no quadratic term); a robot that knows where its joint axes
+  // are at q gives a tighter one where the arm is folded (certified checks take the longer step either bound allows).
+  virtual void motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const;
   // Signed clearance (metres) of each body from the table plane (negative: depth), for the bodies of one
   // configuration; +infinity for a body without that constraint. The table does not move, so the checker bounds a
   // body's approach to it by the body's own motion. The default, 0 for every body, proves nothing either way.

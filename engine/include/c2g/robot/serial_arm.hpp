@@ -54,6 +54,12 @@ class SerialArm : public RobotModel {
   bool self_or_table_collision(const Config& q) const override;
   std::vector<double> lever_arms() const override;
   std::vector<std::vector<double>> body_lever_arms() const override { return arms_; }
+  // From where the joint axes are at q: a point p of a body turns about joint k at |dq_k| dist(p, axis k), and that
+  // distance changes only through the joints after k (the ones before move p and the axis together), by at most their
+  // lever arms: dist(p, axis k) <= its value at q + s sum_{m>k} arms[i][m] |dq_m|. Integrating over s gives
+  // linear = sum_k |dq_k| max over the axis ends of dist(end, axis k) (the farthest point of a segment from a line is
+  // an end) and quadratic = sum_k |dq_k| sum_{m>k} arms[i][m] |dq_m|.
+  void motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const override;
   void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   std::vector<std::pair<int, int>> self_pairs() const override { return def_.self_pairs; }
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
