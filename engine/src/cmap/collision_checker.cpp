@@ -143,9 +143,9 @@ std::size_t CollisionChecker::memory_bytes() const {
   return impl_->boxes.size() * 448 + field_.memory_bytes();  // FCL object + box + tree node + corners: measured order
 }
 
-std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis, double* internal,
-                                                   const bool* skip) const {
-  auto bodies = robot_->bodies(q);
+std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis, double* internal, const bool* skip,
+                                                   const Eigen::VectorXd* dq, double* linear, double* quadratic) const {
+  auto bodies = dq ? robot_->motion_bound(q, *dq, linear, quadratic) : robot_->bodies(q);
   robot_->internal_clearances(bodies, internal);
   const double h = field_.spacing();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
@@ -172,9 +172,10 @@ std::vector<Capsule> CollisionChecker::body_bounds(const Config& q, double* axis
   return bodies;
 }
 
-std::vector<Capsule> CollisionChecker::body_clearances(const Config& q, double* out) const {
+std::vector<Capsule> CollisionChecker::body_clearances(const Config& q, double* out, const Eigen::VectorXd* dq,
+                                                       double* linear, double* quadratic) const {
   double axis[kMaxBodies];
-  auto bodies = body_bounds(q, axis, out, nullptr);
+  auto bodies = body_bounds(q, axis, out, nullptr, dq, linear, quadratic);
   for (std::size_t i = 0; i < bodies.size(); ++i) out[i] = std::min(out[i], axis[i] - bodies[i].radius);
   return bodies;
 }
@@ -301,8 +302,7 @@ bool CollisionChecker::advance(const std::function<Config(double)>& at, const do
   double t = 0;
   for (int it = 0; it < kMaxAdvance; ++it) {
     const Config q = at(t);
-    const std::vector<Capsule> bodies = body_bounds(q, axis, internal, near);
-    if (dq) robot_->motion_bound(q, *dq, linear, quadratic);
+    const std::vector<Capsule> bodies = body_bounds(q, axis, internal, near, dq, linear, quadratic);
     // How far body i can move over the next s of the segment (the lever arms' bound, or the local one where shorter).
     auto reach = [&](int i, double s) { return std::min(motion[i] * s, s * linear[i] + 0.5 * s * s * quadratic[i]); };
     double step = kInf;
@@ -353,8 +353,7 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   double t = 0, c[kMaxBodies], linear[kMaxBodies], quadratic[kMaxBodies];
   for (int it = 0; it < kFieldMaxAdvance; ++it) {
     const Config q = a + t * dq;
-    const std::vector<Capsule> bodies = body_clearances(q, c);
-    robot_->motion_bound(q, dq, linear, quadratic);
+    const std::vector<Capsule> bodies = body_clearances(q, c, &dq, linear, quadratic);
     double step = kInf;
     for (int i = 0; i < n; ++i) {
       if (c[i] <= kFieldMinClearance) return t;

@@ -10,12 +10,14 @@ std::vector<std::vector<double>> RobotModel::body_lever_arms() const {
   return std::vector<std::vector<double>>(bodies(mid).size(), lever_arms());
 }
 
-void RobotModel::motion_bound(const Config&, const Eigen::VectorXd& dq, double* linear, double* quadratic) const {
+std::vector<Capsule> RobotModel::motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear,
+                                              double* quadratic) const {
   const auto arms = body_lever_arms();
   for (std::size_t i = 0; i < arms.size(); ++i) {
     linear[i] = quadratic[i] = 0;
     for (int j = 0; j < dq.size(); ++j) linear[i] += arms[i][static_cast<std::size_t>(j)] * std::abs(dq[j]);
   }
+  return bodies(q);
 }
 
 void RobotModel::internal_clearances(const std::vector<Capsule>& bodies, double* out) const {

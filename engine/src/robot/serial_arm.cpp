@@ -52,66 +52,61 @@ std::string SerialArm::joint_name(int j) const {
   return RobotModel::joint_name(j);
 }
 
-std::vector<Capsule> SerialArm::bodies(const Config& q) const {
-  // Frames after each planned joint (at most 3: no allocation); each is the previous one times the joint's origin
-  // times its rotation (Rodrigues' formula through AngleAxis).
-  std::array<Eigen::Matrix3d, 3> rot;
-  std::array<Eigen::Vector3d, 3> pos;
+SerialArm::Frames SerialArm::frames(const Config& q) const {
+  // Each frame is the previous one times the joint's origin times its rotation (Rodrigues' formula through AngleAxis);
+  // the rotation keeps the joint's axis, so its direction is the frame's before the rotation.
+  Frames f;
   Eigen::Matrix3d r = def_.base.linear();
   Eigen::Vector3d p = def_.base.translation();
   for (std::size_t k = 0; k < def_.joints.size(); ++k) {
     const Joint& j = def_.joints[k];
     p += r * j.origin.translation();
-    r = r * j.origin.linear() * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
-    rot[k] = r;
-    pos[k] = p;
+    r = r * j.origin.linear();
+    f.axis[k] = r * j.axis;
+    r = r * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
+    f.rot[k] = r;
+    f.pos[k] = p;
   }
+  return f;
+}
+
+std::vector<Capsule> SerialArm::bodies(const Frames& f) const {
   std::vector<Capsule> out;
   out.reserve(def_.bodies.size());
   const Eigen::Matrix3d base_r = def_.base.linear();
   const Eigen::Vector3d base_p = def_.base.translation();
   for (const Body& b : def_.bodies) {
-    const Eigen::Matrix3d& fr = b.frame < 0 ? base_r : rot[static_cast<std::size_t>(b.frame)];
-    const Eigen::Vector3d& fp = b.frame < 0 ? base_p : pos[static_cast<std::size_t>(b.frame)];
+    const Eigen::Matrix3d& fr = b.frame < 0 ? base_r : f.rot[static_cast<std::size_t>(b.frame)];
+    const Eigen::Vector3d& fp = b.frame < 0 ? base_p : f.pos[static_cast<std::size_t>(b.frame)];
     out.push_back({fp + fr * b.a, fp + fr * b.b, b.radius});
   }
   return out;
 }
 
-void SerialArm::motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const {
-  // Frames after each planned joint, as bodies() makes them, and each joint's axis line (origin, unit direction).
-  const std::size_t n = def_.joints.size();
-  std::array<Eigen::Matrix3d, 3> rot;
-  std::array<Eigen::Vector3d, 3> pos, axis;
-  Eigen::Matrix3d r = def_.base.linear();
-  Eigen::Vector3d p = def_.base.translation();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Joint& j = def_.joints[k];
-    p += r * j.origin.translation();
-    r = r * j.origin.linear();
-    axis[k] = r * j.axis;
-    r = r * Eigen::AngleAxisd(q[j.q_index], j.axis).toRotationMatrix();
-    rot[k] = r;
-    pos[k] = p;
-  }
+std::vector<Capsule> SerialArm::bodies(const Config& q) const { return bodies(frames(q)); }
+
+std::vector<Capsule> SerialArm::motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear,
+                                             double* quadratic) const {
+  const Frames f = frames(q);
+  std::vector<Capsule> out = bodies(f);
   for (std::size_t i = 0; i < def_.bodies.size(); ++i) {
     const Body& b = def_.bodies[i];
     linear[i] = quadratic[i] = 0;
     if (b.frame < 0) continue;
-    const auto f = static_cast<std::size_t>(b.frame);
-    const Eigen::Vector3d ends[2] = {pos[f] + rot[f] * b.a, pos[f] + rot[f] * b.b};
+    const Eigen::Vector3d ends[2] = {out[i].a, out[i].b};
     const std::vector<double>& arm = arms_[i];
     double later = 0;  // sum over the joints after k (up to the body's frame) of arm * |dq|
-    for (std::size_t k = f + 1; k-- > 0;) {
+    for (std::size_t k = static_cast<std::size_t>(b.frame) + 1; k-- > 0;) {
       const int qi = def_.joints[k].q_index;
       const double w = std::abs(dq[qi]);
       double far = 0;
-      for (const Eigen::Vector3d& e : ends) far = std::max(far, perpendicular(e - pos[k], axis[k]));
+      for (const Eigen::Vector3d& e : ends) far = std::max(far, perpendicular(e - f.pos[k], f.axis[k]));
       linear[i] += w * far;
       quadratic[i] += w * later;
       later += w * arm[static_cast<std::size_t>(qi)];
     }
   }
+  return out;
 }
 
 std::vector<int> SerialArm::body_joint_prefix() const {

@@ -74,13 +74,16 @@ class CollisionChecker {
   bool advance(const std::function<Config(double)>& at, const double* motion, const Eigen::VectorXd* dq) const;
   // Per-body bounds at q: the distance field's lower bound of each body axis's distance to the boxes (radius not
   // subtracted) into axis[], the internal clearances (table, other bodies) into internal[]; returns the bodies. Bodies
-  // with skip[i] set get axis 0 (no walk); skip may be null.
-  std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal, const bool* skip) const;
+  // with skip[i] set get axis 0 (no walk); skip may be null. With dq, the robot's motion_bound(q, dq) as well.
+  std::vector<Capsule> body_bounds(const Config& q, double* axis, double* internal, const bool* skip,
+                                   const Eigen::VectorXd* dq = nullptr, double* linear = nullptr,
+                                   double* quadratic = nullptr) const;
   // Exact distance from the axis of `c` to the nearest box, or `cut` when no box is nearer than that; with `enough`
   // > 0 the search ends at the first box nearer than `enough` and returns its distance.
   double axis_distance(const Capsule& c, double cut, double enough = 0) const;
   // Per-body certified clearances at q (field and table; not the self pairs) into out[0..bodies); returns the bodies.
-  std::vector<Capsule> body_clearances(const Config& q, double* out) const;
+  std::vector<Capsule> body_clearances(const Config& q, double* out, const Eigen::VectorXd* dq = nullptr,
+                                       double* linear = nullptr, double* quadratic = nullptr) const;
   // motion[i] = sum_j arm_ij |dq_j|: how far any point of body i's axis moves along the segment a -> a + dq.
   void segment_motion(const Eigen::VectorXd& dq, double* motion) const;
 

@@ -51,7 +51,9 @@ class RobotModel {
   // farther than s * linear[i] + s^2 / 2 * quadratic[i] (metres). The default is the lever arms' bound, which holds at
   // every configuration (linear = sum_j arms[i][j] |dq_j|, no quadratic term); a robot that knows where its joint axes
   // are at q gives a tighter one where the arm is folded (certified checks take the longer step either bound allows).
-  virtual void motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const;
+  // Returns bodies(q), from the same forward kinematics.
+  virtual std::vector<Capsule> motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear,
+                                            double* quadratic) const;
   // Signed clearance (metres) of each body from the table plane (negative: depth), for the bodies of one
   // configuration; +infinity for a body without that constraint. The table does not move, so the checker bounds a
   // body's approach to it by the body's own motion. The default, 0 for every body, proves nothing either way.

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // Any serial arm: from a base frame, a chain of fixed transforms and revolute joints with any axis (as a URDF's
 // `origin xyz rpy` and `axis`), capsule bodies attached to the links, an optional table plane and self-collision
 // between listed pairs of bodies. The planned joints are the C-map's axes; every other joint of the chain is folded
@@ -59,7 +60,8 @@ class SerialArm : public RobotModel {
   // lever arms: dist(p, axis k) <= its value at q + s sum_{m>k} arms[i][m] |dq_m|. Integrating over s gives
   // linear = sum_k |dq_k| max over the axis ends of dist(end, axis k) (the farthest point of a segment from a line is
   // an end) and quadratic = sum_k |dq_k| sum_{m>k} arms[i][m] |dq_m|.
-  void motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear, double* quadratic) const override;
+  std::vector<Capsule> motion_bound(const Config& q, const Eigen::VectorXd& dq, double* linear,
+                                    double* quadratic) const override;
   void internal_clearances(const std::vector<Capsule>& bodies, double* out) const override;
   std::vector<std::pair<int, int>> self_pairs() const override { return def_.self_pairs; }
   void reach_box(Eigen::Vector3d* lo, Eigen::Vector3d* hi) const override;
@@ -78,6 +80,13 @@ class SerialArm : public RobotModel {
   static std::vector<std::vector<double>> lever_arms_of(const Definition& d);
 
  private:
+  // The frames after each planned joint at q (rotation, origin: at most 3 joints) and each joint's axis direction.
+  struct Frames {
+    std::array<Eigen::Matrix3d, 3> rot;
+    std::array<Eigen::Vector3d, 3> pos, axis;
+  };
+  Frames frames(const Config& q) const;
+  std::vector<Capsule> bodies(const Frames& f) const;
   // Signed clearance of body i (at c) above the table; +infinity without a table or for a body of the base frame.
   double table_clearance(std::size_t i, const Capsule& c) const;
   Definition def_;
