@@ -44,26 +44,46 @@ double pair_clearance(const std::vector<Capsule>& bodies, const std::pair<int, i
   return std::sqrt(segment_segment_distance2(a.a, a.b, b.a, b.b)) - a.radius - b.radius;
 }
 
-// Broad phase of axis_distance(): FCL hands over every box whose AABB meets the query box; the narrow phase is exact.
+// axis_distance()'s search of FCL's box tree: depth first, the nearer child first, skipping every node whose bounding
+// box is no nearer to the segment than the best box so far (the segment's distance to a node's box is a lower bound
+// of its distance to every box inside). FCL's own collide() would hand over every box that meets the query box grown
+// by the cut, however near the best one already is.
 struct NearestBox {
-  const std::vector<Eigen::Vector3d>* lo;
-  const std::vector<Eigen::Vector3d>* hi;
+  using Node = fcl::detail::NodeBase<fcl::AABBd>;
+  const std::vector<Eigen::Vector3d>& lo;
+  const std::vector<Eigen::Vector3d>& hi;
   Eigen::Vector3d a, b;
   double best2;
   double stop2;  // a box nearer than this ends the search (0: only a touching one)
-};
+  bool done = false;
+  Eigen::Vector3d seg_lo = a.cwiseMin(b), seg_hi = a.cwiseMax(b);
 
-bool nearest_box(fcl::CollisionObjectd* tree_object, fcl::CollisionObjectd* /*query*/, void* data) {
-  auto* n = static_cast<NearestBox*>(data);
-  const auto i = reinterpret_cast<std::uintptr_t>(tree_object->getUserData());
-  const Eigen::Vector3d &lo = (*n->lo)[i], &hi = (*n->hi)[i];
-  // The gap between the box and the segment's bounding box is a lower bound: boxes no nearer than the best so far
-  // need no exact test.
-  const Eigen::Vector3d gap = (lo - n->a.cwiseMax(n->b)).cwiseMax(n->a.cwiseMin(n->b) - hi).cwiseMax(0.0);
-  if (gap.squaredNorm() >= n->best2) return false;
-  n->best2 = std::min(n->best2, segment_box_distance2(n->a, n->b, lo, hi));
-  return n->best2 == 0 || n->best2 < n->stop2;
-}
+  // The gap between the node's box and the segment's bounding box first (a few comparisons), the segment's own
+  // distance only where that gap leaves the node in the running.
+  double node_distance2(const Node* n) const {
+    const double gap2 = (n->bv.min_ - seg_hi).cwiseMax(seg_lo - n->bv.max_).cwiseMax(0.0).squaredNorm();
+    if (gap2 >= best2) return gap2;
+    return segment_box_distance2(a, b, n->bv.min_, n->bv.max_);
+  }
+  void visit(const Node* n) {
+    if (n->isLeaf()) {
+      const auto i =
+          reinterpret_cast<std::uintptr_t>(static_cast<const fcl::CollisionObjectd*>(n->data)->getUserData());
+      best2 = std::min(best2, segment_box_distance2(a, b, lo[i], hi[i]));
+      done = best2 == 0 || best2 < stop2;
+      return;
+    }
+    const Node* near = n->children[0];
+    const Node* far = n->children[1];
+    double dn = node_distance2(near), df = node_distance2(far);
+    if (df < dn) {
+      std::swap(near, far);
+      std::swap(dn, df);
+    }
+    if (dn < best2) visit(near);
+    if (!done && df < best2) visit(far);
+  }
+};
 
 }  // namespace
 
@@ -189,16 +209,10 @@ void CollisionChecker::segment_motion(const Eigen::VectorXd& dq, double* motion)
 
 double CollisionChecker::axis_distance(const Capsule& c, double cut, double enough) const {
   exact_queries_.fetch_add(1, std::memory_order_relaxed);
-  if (impl_->boxes.empty()) return cut;
-  // Every box nearer than `cut` meets the segment's bounding box grown by `cut`.
-  const Eigen::Vector3d lo = c.a.cwiseMin(c.b).array() - cut, hi = c.a.cwiseMax(c.b).array() + cut;
-  const Eigen::Vector3d ext = hi - lo;
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = (lo + hi) / 2;
-  fcl::CollisionObjectd query(std::make_shared<fcl::Boxd>(ext.x(), ext.y(), ext.z()), tf);
-  query.computeAABB();
-  NearestBox n{&impl_->lo, &impl_->hi, c.a, c.b, cut * cut, enough * enough};
-  impl_->manager.collide(&query, &n, nearest_box);
+  const NearestBox::Node* root = impl_->manager.getTree().getRoot();
+  if (impl_->boxes.empty() || root == nullptr) return cut;
+  NearestBox n{impl_->lo, impl_->hi, c.a, c.b, cut * cut, enough * enough};
+  if (n.node_distance2(root) < n.best2) n.visit(root);
   return std::sqrt(n.best2);
 }
 
