@@ -85,6 +85,10 @@ std::size_t PlanningScene::memory_bytes() const {
 long PlanningScene::snap_to_free_cell(const Config& q) const {
   const CMap& m = cmap();
   const auto home = m.cell_of(q);
+  // The nearest centre is the one of q's own cell (per axis, the grid's centres are nearest within their cell): most
+  // snaps end there without valuing the neighbours.
+  const std::size_t own = m.flat(home);
+  if (!m.blocked(own) && checker_->segment_free(q, m.center(own))) return static_cast<long>(own);
   // Candidates: the cell of q and its neighbours up to two cells away, nearest centre first.
   std::vector<std::pair<double, std::size_t>> cand;
   const int d = m.dims();
