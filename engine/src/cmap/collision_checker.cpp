@@ -58,30 +58,37 @@ struct NearestBox {
   bool done = false;
   Eigen::Vector3d seg_lo = a.cwiseMin(b), seg_hi = a.cwiseMax(b);
 
-  // The gap between the node's box and the segment's bounding box first (a few comparisons), the segment's own
-  // distance only where that gap leaves the node in the running.
-  double node_distance2(const Node* n) const {
-    const double gap2 = (n->bv.min_ - seg_hi).cwiseMax(seg_lo - n->bv.max_).cwiseMax(0.0).squaredNorm();
-    if (gap2 >= best2) return gap2;
-    return segment_box_distance2(a, b, n->bv.min_, n->bv.max_);
-  }
-  void visit(const Node* n) {
+  // Squared distance from the segment to the node's box (a leaf: the voxel box itself, exactly), or a lower bound no
+  // smaller than best2: the gap between the boxes and the segment's bounding box first (a few comparisons), the
+  // segment's own distance only where that gap leaves the node in the running.
+  double distance2(const Node* n) const {
+    const Eigen::Vector3d *l = &n->bv.min_, *h = &n->bv.max_;
     if (n->isLeaf()) {
       const auto i =
           reinterpret_cast<std::uintptr_t>(static_cast<const fcl::CollisionObjectd*>(n->data)->getUserData());
-      best2 = std::min(best2, segment_box_distance2(a, b, lo[i], hi[i]));
+      l = &lo[i];
+      h = &hi[i];
+    }
+    const double gap2 = (*l - seg_hi).cwiseMax(seg_lo - *h).cwiseMax(0.0).squaredNorm();
+    if (gap2 >= best2) return gap2;
+    return segment_box_distance2(a, b, *l, *h);
+  }
+  // A node nearer than best2 (d2 its distance2): a leaf is the new best, an internal node is searched.
+  void take(const Node* n, double d2) {
+    if (n->isLeaf()) {
+      best2 = d2;
       done = best2 == 0 || best2 < stop2;
       return;
     }
     const Node* near = n->children[0];
     const Node* far = n->children[1];
-    double dn = node_distance2(near), df = node_distance2(far);
+    double dn = distance2(near), df = distance2(far);
     if (df < dn) {
       std::swap(near, far);
       std::swap(dn, df);
     }
-    if (dn < best2) visit(near);
-    if (!done && df < best2) visit(far);
+    if (dn < best2) take(near, dn);
+    if (!done && df < best2) take(far, df);
   }
 };
 
@@ -212,7 +219,8 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut, double enou
   const NearestBox::Node* root = impl_->manager.getTree().getRoot();
   if (impl_->boxes.empty() || root == nullptr) return cut;
   NearestBox n{impl_->lo, impl_->hi, c.a, c.b, cut * cut, enough * enough};
-  if (n.node_distance2(root) < n.best2) n.visit(root);
+  const double d2 = n.distance2(root);
+  if (d2 < n.best2) n.take(root, d2);
   return std::sqrt(n.best2);
 }
 
