@@ -395,6 +395,12 @@ double CollisionChecker::certified_fraction(const Config& a, const Config& b) co
   return t;
 }
 
+bool CollisionChecker::collides_along(const Config& a, const Config& b) const {
+  for (double t : {0.5, 0.25, 0.75})
+    if (in_collision(a + t * (b - a))) return true;
+  return false;
+}
+
 int CollisionChecker::first_invalid_segment(const Path& path) const {
   if (path.size() == 1) return in_collision(path[0]) ? 0 : -1;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)

@@ -203,7 +203,8 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     // field certifies whole, which costs a few lookups and never an FCL sweep.
     const double to_goal = (q - goal).norm();
     if ((to_goal <= set.join_cells * cell && checker.segment_free(q, goal)) ||
-        (to_goal > set.join_cells * cell && k % 4 == 0 && checker.certified_fraction(q, goal) >= 1)) {
+        (to_goal > set.join_cells * cell && k % 4 == 0 && !checker.collides_along(q, goal) &&
+         checker.certified_fraction(q, goal) >= 1)) {
       out.path.push_back(goal);
       out.reached = true;
       return out;

@@ -163,17 +163,6 @@ PlanResult lazy_grid_astar(const PlanningScene& scene, const Config& from, const
   return lazy_search(scene, from, to, GridSearch::kAStar, smooth, stop, settings);
 }
 
-namespace {
-// A segment with a colliding configuration is not free, whatever the certificate would say: testing a few of its
-// points first rejects most jumps through an obstacle for one configuration check each, where the advancement walks
-// up to the obstacle to find out. It only ever skips a check that would fail, so the shortcut path is the same.
-bool has_colliding_point(const CollisionChecker& checker, const Config& a, const Config& b) {
-  for (double t : {0.5, 0.25, 0.75})
-    if (checker.in_collision(a + t * (b - a))) return true;
-  return false;
-}
-}  // namespace
-
 Path shortcut_path(const CollisionChecker& checker, const Path& path) {
   if (path.size() <= 2) return path;
   Path out{path.front()};
@@ -181,7 +170,7 @@ Path shortcut_path(const CollisionChecker& checker, const Path& path) {
   while (i + 1 < path.size()) {
     std::size_t j = path.size() - 1;
     // Longest jump first, halving on failure; a neighbour jump is an edge of the verified input.
-    while (j > i + 1 && (has_colliding_point(checker, path[i], path[j]) || !checker.segment_free(path[i], path[j])))
+    while (j > i + 1 && (checker.collides_along(path[i], path[j]) || !checker.segment_free(path[i], path[j])))
       j = i + (j - i) / 2;
     out.push_back(path[j]);
     i = j;

@@ -40,6 +40,10 @@ class CollisionChecker {
   // True only when the curve at(s), s in [0, length], whose joint-space speed |d at / ds| is at most 1 (an arc-length
   // parameterisation), is proven free, as a segment is.
   bool curve_free(const std::function<Config(double)>& at, double length) const;
+  // True when the configuration at 1/2, 1/4 or 3/4 of a->b collides: then the segment is not free, whatever a
+  // certificate would say. A quick rejection before segment_free() or certified_fraction() of a long segment that may
+  // cross an obstacle: a few configuration checks where the advancement would walk up to the obstacle to find out.
+  bool collides_along(const Config& a, const Config& b) const;
   // Index of the first waypoint whose outgoing segment is not proven free, or -1 when the whole path is; a path of
   // one point is checked as a configuration.
   int first_invalid_segment(const Path& path) const;
