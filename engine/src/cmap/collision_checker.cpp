@@ -3,6 +3,7 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -56,22 +57,30 @@ struct NearestBox {
   double best2;
   double stop2;  // a box nearer than this ends the search (0: only a touching one)
   bool done = false;
-  Eigen::Vector3d seg_lo = a.cwiseMin(b), seg_hi = a.cwiseMax(b);
-
-  // Squared distance from the segment to the node's box (a leaf: the voxel box itself, exactly), or a lower bound no
-  // smaller than best2: the gap between the boxes and the segment's bounding box first (a few comparisons), the
-  // segment's own distance only where that gap leaves the node in the running.
-  double distance2(const Node* n) const {
-    const Eigen::Vector3d *l = &n->bv.min_, *h = &n->bv.max_;
-    if (n->isLeaf()) {
-      const auto i =
-          reinterpret_cast<std::uintptr_t>(static_cast<const fcl::CollisionObjectd*>(n->data)->getUserData());
-      l = &lo[i];
-      h = &hi[i];
+  // Bounding boxes of the segment's quarters: the nearest gap between them and a box bounds the segment's distance to
+  // it from below, within a quarter's diagonal, for a few comparisons (the exact distance costs tens of them).
+  static constexpr int kPieces = 4;
+  std::array<Eigen::Vector3d, kPieces> piece_lo{}, piece_hi{};
+  void init() {
+    for (int k = 0; k < kPieces; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (k / double(kPieces)), q = a + (b - a) * ((k + 1) / double(kPieces));
+      piece_lo[k] = p.cwiseMin(q);
+      piece_hi[k] = p.cwiseMax(q);
     }
-    const double gap2 = (*l - seg_hi).cwiseMax(seg_lo - *h).cwiseMax(0.0).squaredNorm();
-    if (gap2 >= best2) return gap2;
-    return segment_box_distance2(a, b, *l, *h);
+  }
+  double gap2(const Eigen::Vector3d& l, const Eigen::Vector3d& h) const {
+    double g = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < kPieces; ++k)
+      g = std::min(g, (l - piece_hi[k]).cwiseMax(piece_lo[k] - h).cwiseMax(0.0).squaredNorm());
+    return g;
+  }
+  // An internal node: that lower bound of the segment's squared distance to its box. A leaf: the squared distance to
+  // the voxel box itself, exactly, where the bound leaves it in the running (else the bound, no smaller than best2).
+  double distance2(const Node* n) const {
+    if (!n->isLeaf()) return gap2(n->bv.min_, n->bv.max_);
+    const auto i = reinterpret_cast<std::uintptr_t>(static_cast<const fcl::CollisionObjectd*>(n->data)->getUserData());
+    const double g = gap2(lo[i], hi[i]);
+    return g >= best2 ? g : segment_box_distance2(a, b, lo[i], hi[i]);
   }
   // A node nearer than best2 (d2 its distance2): a leaf is the new best, an internal node is searched.
   void take(const Node* n, double d2) {
@@ -219,6 +228,7 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut, double enou
   const NearestBox::Node* root = impl_->manager.getTree().getRoot();
   if (impl_->boxes.empty() || root == nullptr) return cut;
   NearestBox n{impl_->lo, impl_->hi, c.a, c.b, cut * cut, enough * enough};
+  n.init();
   const double d2 = n.distance2(root);
   if (d2 < n.best2) n.take(root, d2);
   return std::sqrt(n.best2);
