@@ -26,7 +26,7 @@ std::unique_ptr<Planner> make_ompl_planner(const std::string& name, SamplingPlan
 // cache (it must outlive the planner); without one the planner answers bad_request.
 struct C2GSettings {
   double step_cells = 0.5;        // normalised descent step, in C-map cells (below the resolution the model learned)
-  double max_step_cells = 8.0;    // steps grow up to this where the learned value keeps falling along them
+  double max_step_cells = 16.0;   // steps grow up to this where the learned value keeps falling along them
   double join_cells = 4.0;        // the goal is joined by a straight checked segment from within this many cells
   int stall_steps = 8;            // steps without a new lowest value (by step_cells / 20) before a local minimum
   int boundary_steps = 48;        // 2-D: steps of 2 step_cells along an obstacle to leave a minimum by it (0: none)
