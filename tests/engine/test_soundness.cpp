@@ -85,22 +85,26 @@ void expect_lever_arms_bound_motion(const RobotModel& robot, std::uint64_t seed)
           << ", its lever arm says at most " << arms[i][j];
 }
 
-TEST(LeverArms, NoBodyPointMovesFasterThanItsBound) {
-  expect_lever_arms_bound_motion(*test::shipped_robot("planar2"), 1);
-  expect_lever_arms_bound_motion(*test::shipped_robot("arm3"), 2);
-  std::mt19937_64 rng(3);
+// The robots of the motion-bound tests: the shipped two, `pairs` random planar and arm3 arms, and 12 serial arms from
+// URDF with random axes (planar, yaw-pitch-pitch, oblique), offsets, 2 and 3 planned joints and fixed joints after
+// them (whose links move with the last planned joint).
+std::vector<std::shared_ptr<const RobotModel>> bound_test_robots(std::uint64_t seed, int pairs) {
+  std::vector<std::shared_ptr<const RobotModel>> out{test::shipped_robot("planar2"), test::shipped_robot("arm3")};
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> len(0.02, 0.6);
-  for (int k = 0; k < 6; ++k) {
-    expect_lever_arms_bound_motion(*planar(len(rng), len(rng), 0.01), 10 + k);
-    expect_lever_arms_bound_motion(*arm3(len(rng), len(rng), len(rng), 0.01), 20 + k);
+  for (int k = 0; k < pairs; ++k) {
+    out.push_back(planar(len(rng), len(rng), 0.01));
+    out.push_back(arm3(len(rng), len(rng), len(rng), 0.01));
   }
-  // Serial arms from URDF: random axes (planar, yaw-pitch-pitch, oblique), offsets, 2 and 3 planned joints, fixed
-  // joints after them (whose links move with the last planned joint).
   const std::string dir = test::temp_dir();
-  for (int k = 0; k < 12; ++k) {
-    auto chain = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, k % 3, k % 3, k % 3 != 0));
-    expect_lever_arms_bound_motion(*chain, 30 + k);
-  }
+  for (int k = 0; k < 12; ++k)
+    out.push_back(load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, k % 3, k % 3, k % 3 != 0)));
+  return out;
+}
+
+TEST(LeverArms, NoBodyPointMovesFasterThanItsBound) {
+  const auto robots = bound_test_robots(3, 6);
+  for (std::size_t k = 0; k < robots.size(); ++k) expect_lever_arms_bound_motion(*robots[k], 1 + k);
 }
 
 // The configuration-dependent bound: along random segments q -> q + s dq (short and long ones, up to whole joint
@@ -156,19 +160,8 @@ void expect_motion_bound_holds(const RobotModel& robot, std::uint64_t seed) {
 }
 
 TEST(MotionBound, NoBodyPointTravelsFartherThanTheConfigurationDependentBound) {
-  expect_motion_bound_holds(*test::shipped_robot("planar2"), 1);
-  expect_motion_bound_holds(*test::shipped_robot("arm3"), 2);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> len(0.02, 0.6);
-  for (int k = 0; k < 4; ++k) {
-    expect_motion_bound_holds(*planar(len(rng), len(rng), 0.01), 10 + k);
-    expect_motion_bound_holds(*arm3(len(rng), len(rng), len(rng), 0.01), 20 + k);
-  }
-  const std::string dir = test::temp_dir();
-  for (int k = 0; k < 12; ++k) {
-    auto chain = load_robot(test::random_chain_robot(rng, dir, 2 + k % 2, k % 3, k % 3, k % 3 != 0));
-    expect_motion_bound_holds(*chain, 30 + k);
-  }
+  const auto robots = bound_test_robots(5, 4);
+  for (std::size_t k = 0; k < robots.size(); ++k) expect_motion_bound_holds(*robots[k], 1 + k);
 }
 
 // Exact distance from p to the nearest occupied box of ws, by brute force in double.
