@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "c2g/cmap/cmap_table_cache.hpp"
+#include "c2g/cmap/segment_box.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/common/timer.hpp"
 
@@ -18,50 +19,6 @@ CMap build_cmap_reference(const RobotModel& robot, const CollisionChecker& check
 }
 
 namespace {
-
-// Squared distance from segment a + t d (t in [0, 1]) to the box [lo, hi]. The function is convex and piecewise
-// quadratic in t, with breaks where a coordinate crosses a face plane; minimise each piece exactly.
-double segment_box_dist2(const Eigen::Vector3d& a, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
-                         const Eigen::Vector3d& hi) {
-  std::array<double, 8> ts;
-  int nt = 0;
-  ts[nt++] = 0.0;
-  ts[nt++] = 1.0;
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(d[k]) < 1e-15) continue;
-    for (double plane : {lo[k], hi[k]}) {
-      const double t = (plane - a[k]) / d[k];
-      if (t > 0 && t < 1) ts[nt++] = t;
-    }
-  }
-  for (int i = 1; i < nt; ++i)  // insertion sort: at most 8 values
-    for (int j = i; j > 0 && ts[j - 1] > ts[j]; --j) std::swap(ts[j - 1], ts[j]);
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i + 1 < nt; ++i) {
-    const double t0 = ts[i], t1 = ts[i + 1], tm = (t0 + t1) / 2;
-    double A = 0, B = 0, C = 0;  // f(t) = A t^2 + B t + C on this piece
-    for (int k = 0; k < 3; ++k) {
-      const double p = a[k] + d[k] * tm;
-      double c;
-      if (p < lo[k]) {
-        c = a[k] - lo[k];
-      } else if (p > hi[k]) {
-        c = a[k] - hi[k];
-      } else {
-        continue;
-      }
-      A += d[k] * d[k];
-      B += 2 * c * d[k];
-      C += c * c;
-    }
-    double t = t0;
-    if (A > 1e-18) t = std::clamp(-B / (2 * A), t0, t1);
-    const double f0 = A * t * t + B * t + C;
-    best = std::min({best, f0, A * t0 * t0 + B * t0 + C, A * t1 * t1 + B * t1 + C});
-    if (best <= 0) return 0;
-  }
-  return std::max(best, 0.0);
-}
 
 double point_segment_dist2(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& d) {
   const double dd = d.squaredNorm();
@@ -101,7 +58,7 @@ void rasterize_capsule(const Capsule& c, const Eigen::Vector3d& origin, const Ei
                   ez = std::min(bz + block[2], to[2]);
         Eigen::Vector3d blo, bhi;
         voxel_box(bx, by, bz, ex, ey, ez, &blo, &bhi);
-        if (segment_box_dist2(c.a, d, blo, bhi) > r2) continue;
+        if (segment_box_distance2(c.a, c.b, blo, bhi) > r2) continue;
         bool inside = true;  // the capsule is convex: the block is inside when all its corners are
         for (int corner = 0; corner < 8 && inside; ++corner) {
           const Eigen::Vector3d p((corner & 1) ? bhi.x() : blo.x(), (corner & 2) ? bhi.y() : blo.y(),
@@ -114,7 +71,7 @@ void rasterize_capsule(const Capsule& c, const Eigen::Vector3d& origin, const Ei
               if (!inside) {
                 Eigen::Vector3d vlo, vhi;
                 voxel_box(x, y, z, x + 1, y + 1, z + 1, &vlo, &vhi);
-                if (segment_box_dist2(c.a, d, vlo, vhi) > r2) continue;
+                if (segment_box_distance2(c.a, c.b, vlo, vhi) > r2) continue;
               }
               emit(x, y, z);
             }
@@ -126,7 +83,7 @@ void rasterize_capsule(const Capsule& c, const Eigen::Vector3d& origin, const Ei
 }  // namespace
 
 bool capsule_overlaps_box(const Capsule& c, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return segment_box_dist2(c.a, c.b - c.a, lo, hi) <= c.radius * c.radius;
+  return segment_box_distance2(c.a, c.b, lo, hi) <= c.radius * c.radius;
 }
 
 CMapTable::CMapTable(const RobotModel& robot, const Workspace& grid)
