@@ -208,6 +208,47 @@ TEST(DistanceField, IsALowerBoundAtEveryVoxelCentre) {
   EXPECT_GT(centres, 1000);
 }
 
+// The checker's search of its box tree (nearer child first, pruned by lower bounds) against brute force over every
+// occupied voxel, one box each (the checker merges runs of voxels into boxes): random grids of every shape and
+// density, segments of every length (points too) inside, across and outside the grid.
+TEST(NearestBox, TheTreeSearchFindsTheNearestVoxel) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> uni(0, 1);
+  int compared = 0;
+  for (int g = 0; g < 16; ++g) {
+    Workspace ws;
+    ws.origin = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)) - Eigen::Vector3d::Constant(0.5);
+    ws.voxel = Eigen::Vector3d::Constant(0.005 + 0.03 * uni(rng));
+    ws.size = Eigen::Vector3i(4 + static_cast<int>(uni(rng) * 28), 4 + static_cast<int>(uni(rng) * 28),
+                              g % 4 == 0 ? 1 : 2 + static_cast<int>(uni(rng) * 14));
+    ws.occupied.assign(static_cast<std::size_t>(ws.size.prod()), 0);
+    const double density = g % 3 == 0 ? 0.01 : (g % 3 == 1 ? 0.08 : 0.3);
+    for (auto& o : ws.occupied) o = uni(rng) < density;
+    ws.occupied[static_cast<std::size_t>(uni(rng) * static_cast<double>(ws.occupied.size()))] = 1;
+    const CollisionChecker checker(test::shipped_robot("arm3"), ws);
+    const Eigen::Vector3d extent = ws.voxel.cwiseProduct(ws.size.cast<double>());
+    for (int k = 0; k < 150; ++k) {
+      auto point = [&] {  // within the grid and up to half its extent around it
+        return Eigen::Vector3d(
+            ws.origin +
+            (Eigen::Vector3d(uni(rng), uni(rng), uni(rng)) * 2 - Eigen::Vector3d::Constant(0.5)).cwiseProduct(extent));
+      };
+      const Eigen::Vector3d a = point();
+      const double scale = k % 4 == 0 ? 0.0 : (k % 4 == 1 ? 0.05 : (k % 4 == 2 ? 0.3 : 1.0));
+      const Eigen::Vector3d b = a + scale * (point() - a);
+      double brute = std::numeric_limits<double>::infinity();
+      ws.for_each_occupied([&](int x, int y, int z) {
+        Eigen::Vector3d lo, hi;
+        ws.box(x, y, z, &lo, &hi);
+        brute = std::min(brute, std::sqrt(segment_box_distance2(a, b, lo, hi)));
+      });
+      ASSERT_NEAR(checker.box_distance(a, b), brute, 1e-12) << "grid " << g << " segment " << k;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 16 * 150);
+}
+
 // The case of a field rounded up: the tip penetrates the obstacle by about 2 mm at (0, 0.1).
 TEST(DistanceField, FarFromTheOriginTheTipIsNotCertifiedThroughAnObstacle) {
   auto robot = planar(0.25, 0.20, 0.015, 199999.54484, 100000.00392);

@@ -15,7 +15,7 @@ namespace c2g {
 struct CollisionChecker::Impl {
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
-  std::vector<Eigen::Vector3d> lo, hi;  // each box's exact corners (FCL's own AABBs may be padded)
+  std::vector<Eigen::Vector3d> lo, hi;  // each box's exact corners (FCL's AABBs may differ by rounding)
 };
 
 namespace {
@@ -45,10 +45,10 @@ double pair_clearance(const std::vector<Capsule>& bodies, const std::pair<int, i
   return std::sqrt(segment_segment_distance2(a.a, a.b, b.a, b.b)) - a.radius - b.radius;
 }
 
-// axis_distance()'s search of FCL's box tree: depth first, the nearer child first, skipping every node whose bounding
-// box is no nearer to the segment than the best box so far (the segment's distance to a node's box is a lower bound
-// of its distance to every box inside). FCL's own collide() would hand over every box that meets the query box grown
-// by the cut, however near the best one already is.
+// axis_distance()'s search of FCL's box tree: depth first, the nearer child first, skipping every node that cannot
+// hold a box nearer to the segment than the best box so far (a lower bound of the segment's distance to the node's
+// bounding box is one of its distance to every box inside; distance2() below). FCL's own collide() would hand over
+// every box that meets the query box grown by the cut, however near the best one already is.
 struct NearestBox {
   using Node = fcl::detail::NodeBase<fcl::AABBd>;
   const std::vector<Eigen::Vector3d>& lo;
@@ -234,6 +234,10 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut, double enou
   return std::sqrt(n.best2);
 }
 
+double CollisionChecker::box_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return axis_distance(Capsule{a, b, 0.0}, kInf);
+}
+
 double CollisionChecker::clearance(const Config& q) const {
   double c[kMaxBodies];
   const auto bodies = body_clearances(q, c);
@@ -326,9 +330,8 @@ bool CollisionChecker::advance(const std::function<Config(double)>& at, const do
   bool near[kMaxBodies];
   std::fill(near, near + kMaxBodies, exact_only);
   double exact[kMaxBodies], axis[kMaxBodies], internal[kMaxBodies];
-  // The configuration-dependent bound at the current point (segments only; zero = the lever arms' alone) and the
-  // distance each body can have moved over the last step.
-  // A curve has the lever arms' bound only.
+  // The configuration-dependent bound at the current point (a segment's; a curve keeps the lever arms' bound in
+  // `linear` and no quadratic term) and the distance each body can have moved over the last step.
   double linear[kMaxBodies], quadratic[kMaxBodies] = {0}, moved[kMaxBodies] = {0};
   std::copy(motion, motion + n, linear);
   double t = 0;

@@ -49,6 +49,9 @@ class CollisionChecker {
   int first_invalid_segment(const Path& path) const;
   bool path_free(const Path& path) const { return first_invalid_segment(path) < 0; }
 
+  // Exact distance (metres) from the segment a-b to the nearest occupied box, infinity without boxes: the search that
+  // decides configurations and near-contact steps, public for its test against brute force.
+  double box_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // How far along a->b (0..1) the distance field alone proves the segment free within a few advancement steps; 1 for
   // all of it. A cheap, sound, incomplete test: no exact distances.
   double certified_fraction(const Config& a, const Config& b) const;

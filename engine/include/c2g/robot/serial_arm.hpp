@@ -1,10 +1,10 @@
 #pragma once
-#include <array>
 // Any serial arm: from a base frame, a chain of fixed transforms and revolute joints with any axis (as a URDF's
 // `origin xyz rpy` and `axis`), capsule bodies attached to the links, an optional table plane and self-collision
 // between listed pairs of bodies. The planned joints are the C-map's axes; every other joint of the chain is folded
 // into the fixed transforms at its fixed value. Built from a robot file that points at a URDF (urdf_robot.hpp).
 #include <Eigen/Geometry>
+#include <array>
 
 #include "c2g/robot/robot_model.hpp"
 
