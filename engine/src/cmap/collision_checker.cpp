@@ -60,8 +60,11 @@ struct NearestBox {
   // Bounding boxes of the segment's quarters: the nearest gap between them and a box bounds the segment's distance to
   // it from below, within a quarter's diagonal, for a few comparisons (the exact distance costs tens of them).
   static constexpr int kPieces = 4;
-  std::array<Eigen::Vector3d, kPieces> piece_lo{}, piece_hi{};
-  void init() {
+  std::array<Eigen::Vector3d, kPieces> piece_lo, piece_hi;
+
+  NearestBox(const std::vector<Eigen::Vector3d>& box_lo, const std::vector<Eigen::Vector3d>& box_hi,
+             const Eigen::Vector3d& from, const Eigen::Vector3d& to, double cut2, double enough2)
+      : lo(box_lo), hi(box_hi), a(from), b(to), best2(cut2), stop2(enough2) {
     for (int k = 0; k < kPieces; ++k) {
       const Eigen::Vector3d p = a + (b - a) * (k / double(kPieces)), q = a + (b - a) * ((k + 1) / double(kPieces));
       piece_lo[k] = p.cwiseMin(q);
@@ -227,8 +230,7 @@ double CollisionChecker::axis_distance(const Capsule& c, double cut, double enou
   exact_queries_.fetch_add(1, std::memory_order_relaxed);
   const NearestBox::Node* root = impl_->manager.getTree().getRoot();
   if (impl_->boxes.empty() || root == nullptr) return cut;
-  NearestBox n{impl_->lo, impl_->hi, c.a, c.b, cut * cut, enough * enough};
-  n.init();
+  NearestBox n(impl_->lo, impl_->hi, c.a, c.b, cut * cut, enough * enough);
   const double d2 = n.distance2(root);
   if (d2 < n.best2) n.take(root, d2);
   return std::sqrt(n.best2);

@@ -89,7 +89,7 @@ long PlanningScene::snap_to_free_cell(const Config& q) const {
   // snaps end there without valuing the neighbours.
   const std::size_t own = m.flat(home);
   if (!m.blocked(own) && checker_->segment_free(q, m.center(own))) return static_cast<long>(own);
-  // Candidates: the cell of q and its neighbours up to two cells away, nearest centre first.
+  // Candidates: the neighbours of q's cell up to two cells away (its own was tried), nearest centre first.
   std::vector<std::pair<double, std::size_t>> cand;
   const int d = m.dims();
   const int span = 5;
@@ -106,7 +106,7 @@ long PlanningScene::snap_to_free_cell(const Config& q) const {
     }
     if (!ok) continue;
     const std::size_t f = m.flat(idx);
-    if (m.blocked(f)) continue;
+    if (f == own || m.blocked(f)) continue;
     cand.push_back({(m.center(f) - q).norm(), f});
   }
   std::sort(cand.begin(), cand.end());
