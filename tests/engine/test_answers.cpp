@@ -162,6 +162,43 @@ TEST(LearnedRepair, AfterTheCheckBudgetTheRepairTakesOverInC2gOnly) {
   EXPECT_LE(unbounded_repaired, 3);  // and so does c2g without one
 }
 
+// c2g's first try, the lazy descent, tests its steps on the C-map only (a free cell's centre is free, not all of it).
+// On bent queries (the straight motion collides) of unseen workspaces: every path c2g serves is free by the reference,
+// many are the lazy descent's (no "lazy" phase: it was served after its certificate), and where the lazy one was not
+// served the certified descent went on (as many answers as without the lazy descent).
+TEST(LazyDescent, ServesOnlyCertifiedPathsAndGoesOnCertifiedWhereTheyFail) {
+  for (const std::string name : {"planar2", "arm3"}) {
+    const int queries = name == "planar2" ? 24 : 12;  // the reference checks take most of the time
+    auto scene = test::random_scene(name, name == "planar2" ? 5000001 : 5000002);
+    const LearnedContext learned(scene, LearnedModel::load(test::source_path("models/" + name), scene->robot()));
+    const test::ReferenceCheck reference(scene->robot_ptr(), scene->workspace());
+    C2GSettings certified_only;
+    certified_only.lazy_descent = false;
+    auto lazy = make_c2g_planner("c2g", &learned, true, C2GSettings{});
+    auto certified = make_c2g_planner("c2g", &learned, true, certified_only);
+    std::mt19937_64 rng(13);
+    int bent = 0, ok_lazy = 0, ok_certified = 0, served_lazily = 0;
+    for (int k = 0; k < 3000 && bent < queries; ++k) {
+      const Config s = test::random_free_config(*scene, rng);
+      const Config g = test::random_free_config(*scene, rng, s);
+      if (scene->checker().segment_free(s, g)) continue;
+      ++bent;
+      const PlanResult r = scene->plan_with(*lazy, request(s, g, "c2g"));
+      if (r.status == Status::kOk) {
+        ++ok_lazy;
+        served_lazily += r.time_ms.count("lazy") == 0;
+        EXPECT_TRUE(r.verified);
+        EXPECT_TRUE(reference.path_free(r.trajectory)) << name << ": " << s.transpose() << " -> " << g.transpose();
+      }
+      ok_certified += scene->plan_with(*certified, request(s, g, "c2g")).status == Status::kOk;
+    }
+    ASSERT_EQ(bent, queries) << name;
+    EXPECT_GE(ok_lazy, ok_certified) << name;
+    EXPECT_GE(served_lazily, bent / 3) << name << ": the lazy descent is rarely served";
+    EXPECT_LT(served_lazily, ok_lazy) << name << ": no lazy descent was refused; the certificate decided nothing here";
+  }
+}
+
 TEST(Deadline, EveryPlannerStopsWithTimeout) {
   // A large arm3 workspace and far-apart queries; a deadline of a microsecond passes before any planner finishes.
   auto scene = test::random_scene("arm3", 5000002);

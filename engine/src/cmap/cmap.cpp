@@ -34,6 +34,23 @@ std::vector<int> CMap::cell_of(const Config& q) const {
   return idx;
 }
 
+bool CMap::crosses_free_cells(const Config& a, const Config& b) const {
+  double cells_spanned = 0;
+  for (int j = 0; j < dims(); ++j) cells_spanned = std::max(cells_spanned, std::abs(b[j] - a[j]) / step(j));
+  const int samples = static_cast<int>(std::ceil(4 * cells_spanned)) + 1;
+  for (int s = 0; s <= samples; ++s) {
+    const double t = static_cast<double>(s) / samples;
+    std::size_t f = 0;
+    for (int j = 0; j < dims(); ++j) {
+      const double x = a[j] + t * (b[j] - a[j]);
+      const int i = std::clamp(static_cast<int>(std::floor((x - limits[j].min) / step(j))), 0, n[j] - 1);
+      f = f * static_cast<std::size_t>(n[j]) + static_cast<std::size_t>(i);
+    }
+    if (cells[f]) return false;
+  }
+  return true;
+}
+
 double CMap::free_fraction() const {
   if (cells.empty()) return 0;
   return static_cast<double>(std::count(cells.begin(), cells.end(), 0)) / static_cast<double>(cells.size());

@@ -1,6 +1,7 @@
 // The learned planner: follow the negative gradient of the generated cost-to-go from the start to the goal, checking
-// each step. c2g-raw answers no_solution where the descent stalls; c2g repairs a stall with lazy A* on the C-map
-// from the last waypoint.
+// each step. c2g-raw answers no_solution where the descent stalls; c2g first descends lazily (steps tested on the
+// C-map, the path certified at the goal), then goes on with the certified descent where that fails, and repairs a
+// stall with lazy A* on the C-map from the last waypoint.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -19,8 +20,9 @@ namespace {
 struct Descent {
   Path path;
   bool reached = false;
-  bool stopped = false;  // by the termination condition
-  std::string why;       // when not reached
+  bool stopped = false;      // by the termination condition
+  bool last_proven = false;  // a lazy descent's last step (a join to the goal) is certified already
+  std::string why;           // when not reached
 };
 
 // Unit directions turned away from d (unit) by `degrees`, toward each direction of an orthonormal basis of d's
@@ -103,19 +105,21 @@ Path walk_boundary(const C2GFunction& f, const RobotModel& robot, const Config& 
 // resolution the network learned from. Where the learned value still falls at the end of a longer step the step
 // doubles, up to max_step_cells: open space costs few steps, and the certified checker makes a long free step cost
 // about as much as a short one. Every step is checked before it is taken (the same check verification does, so an
-// accepted path needs no second pass). The network rounds C-obstacle
-// corners off, so where the gradient step collides we take a free step turned away from it by the least of 30, 60 and
-// 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides along the boundary
-// instead of cutting through it, and glides on along the slide's direction with doubling steps while the value keeps
-// falling along it. In 2-D a local minimum beside an obstacle is left by walking the obstacle's boundary; a local
-// minimum in free space, in any dimension, from the lowest free point below it on a ring around it. Within
-// join_cells of the goal we join it with a straight segment when that is free: the network learned from a grid, so
-// its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to the goal that
+// accepted path needs no second pass; a lazy descent's check is the C-map's, and certify_lazy_path does that pass). The
+// network rounds C-obstacle corners off, so where the gradient step collides we take a free step turned away from it by
+// the least of 30, 60 and 90 degrees, the one of those that ends lowest on the learned cost-to-go: the descent slides
+// along the boundary instead of cutting through it, and glides on along the slide's direction with doubling steps while
+// the value keeps falling along it. In 2-D a local minimum beside an obstacle is left by walking the obstacle's
+// boundary; a local minimum in free space, in any dimension, from the lowest free point below it on a ring around it.
+// Within join_cells of the goal we join it with a straight segment when that is free: the network learned from a grid,
+// so its minimum can sit up to about a cell away from the true goal; farther away, a straight segment to the goal that
 // the distance field certifies free whole also ends the descent.
 // check_budget > 0 ends the descent (not reached) once it has checked that many candidate steps: c2g then repairs
 // from the last waypoint.
+// lazy: candidate steps and joins are tested on the C-map only (CMap::crosses_free_cells); the path is not certified
+// (certify_lazy_path does that).
 Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const Config& start, const Config& goal,
-                        const C2GSettings& set, const Termination& stop, int check_budget) {
+                        const C2GSettings& set, const Termination& stop, int check_budget, bool lazy) {
   const RobotModel& robot = scene.robot();
   const CMap& m = scene.cmap();
   const CollisionChecker& checker = scene.checker();
@@ -138,6 +142,7 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   int checks = 0;
   auto step_free = [&](const Config& a, const Config& b) {
     ++checks;
+    if (lazy) return m.crosses_free_cells(a, b);
     return !checker.in_collision(b) && checker.segment_free(a, b);
   };
   // Where the descent stalls or is blocked in 2-D, walk the boundary (walk_boundary) by steps of 2 h (a C-map cell by
@@ -202,11 +207,12 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
     // Near the goal any free straight segment joins it; farther away (every fourth step) only one the distance
     // field certifies whole, which costs a few lookups and never an FCL sweep.
     const double to_goal = (q - goal).norm();
-    if ((to_goal <= set.join_cells * cell && checker.segment_free(q, goal)) ||
-        (to_goal > set.join_cells * cell && k % 4 == 0 && !checker.collides_along(q, goal) &&
-         checker.certified_fraction(q, goal) >= 1)) {
+    const bool near = to_goal <= set.join_cells * cell;
+    if ((near && (lazy ? m.crosses_free_cells(q, goal) : checker.segment_free(q, goal))) ||
+        (!near && k % 4 == 0 && !checker.collides_along(q, goal) && checker.certified_fraction(q, goal) >= 1)) {
       out.path.push_back(goal);
       out.reached = true;
+      out.last_proven = !lazy || !near;
       return out;
     }
     const double v = f.value_and_gradient(q, &grad);
@@ -332,6 +338,55 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
   return out;
 }
 
+// The longest prefix of a lazy descent's path that the checker certifies, shortcut: jumps chosen on the C-map
+// (shortcut_path's halving, tested by the cells they cross), each then certified by the checker; where one fails, the
+// descent's own steps between its ends are certified one by one and shortcut with certified jumps. The prefix ends
+// before the first step that fails (its cells were free, the motion is not). Without smoothing the steps are kept.
+struct CertifiedPrefix {
+  Path path;           // starts at the descent's start; every segment certified
+  bool whole = false;  // it ends where the descent ends
+};
+CertifiedPrefix certify_lazy_path(const PlanningScene& scene, const Path& p, bool last_proven, bool smooth) {
+  const CollisionChecker& checker = scene.checker();
+  const CMap& m = scene.cmap();
+  // The steps from..to certified one by one: the last index up to which they are.
+  auto step_free = [&](std::size_t k) {
+    return (last_proven && k + 2 == p.size()) ||
+           (!checker.in_collision(p[k + 1]) && checker.segment_free(p[k], p[k + 1]));
+  };
+  auto free_up_to = [&](std::size_t from, std::size_t to) {
+    for (std::size_t k = from; k < to; ++k)
+      if (!step_free(k)) return k;
+    return to;
+  };
+  auto run = [&](std::size_t from, std::size_t to) {
+    return Path(p.begin() + static_cast<std::ptrdiff_t>(from), p.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+  };
+  CertifiedPrefix out;
+  if (!smooth) {
+    const std::size_t k = free_up_to(0, p.size() - 1);
+    out.path = run(0, k);
+    out.whole = k == p.size() - 1;
+    return out;
+  }
+  out.path.push_back(p.front());
+  for (std::size_t i = 0; i + 1 < p.size();) {
+    std::size_t j = p.size() - 1;
+    while (j > i + 1 && !m.crosses_free_cells(p[i], p[j])) j = i + (j - i) / 2;
+    if (j == i + 1 ? step_free(i) : !checker.collides_along(p[i], p[j]) && checker.segment_free(p[i], p[j])) {
+      out.path.push_back(p[j]);
+    } else {
+      const std::size_t k = free_up_to(i, j);
+      const Path certified = shortcut_path(checker, run(i, k));
+      out.path.insert(out.path.end(), certified.begin() + 1, certified.end());
+      if (k < j) return out;
+    }
+    i = j;
+  }
+  out.whole = true;
+  return out;
+}
+
 class C2GPlanner : public Planner {
  public:
   C2GPlanner(const std::string& name, const LearnedContext* learned, bool repair, C2GSettings settings)
@@ -358,11 +413,37 @@ class C2GPlanner : public Planner {
       out.message = std::string(query.stop.reason()) + " while the workspace was being encoded";
       return out;
     }
+    // The served planner descends lazily first, as A* searches: candidate steps are tested on the C-map and the path
+    // is certified once it reaches the goal, so that rejected candidates cost no certificate and the accepted steps
+    // are certified as the few long jumps of their shortcut. Where the lazy descent stalls or a step of it fails its
+    // certificate, the certified descent goes on from the end of the certified prefix.
+    Path proven{start};
+    if (repair_ && settings_.lazy_descent) {
+      t.reset();
+      Descent lazy =
+          follow_gradient(*fn, scene, start, goal, settings_, query.stop, settings_.repair_after_checks, true);
+      out.time_ms["descent"] = t.ms();
+      if (!lazy.stopped) {
+        t.reset();
+        CertifiedPrefix c = certify_lazy_path(scene, lazy.path, lazy.last_proven, query.options.smooth);
+        out.time_ms["certify"] = t.ms();
+        if (c.whole && lazy.reached) {
+          out.trajectory = std::move(c.path);
+          out.status = Status::kOk;
+          out.verified = true;
+          return out;
+        }
+        proven = std::move(c.path);
+      }
+      out.time_ms["lazy"] = out.time_ms["descent"] + out.time_ms["certify"];
+      out.time_ms.erase("certify");
+    }
     t.reset();
     // The served planner hands a descent that has checked many candidate steps (slow: near contact every check walks
     // the obstacle) to the repair; c2g-raw follows every descent to its end, to measure the network.
-    Descent d =
-        follow_gradient(*fn, scene, start, goal, settings_, query.stop, repair_ ? settings_.repair_after_checks : 0);
+    Descent d = follow_gradient(*fn, scene, proven.back(), goal, settings_, query.stop,
+                                repair_ ? settings_.repair_after_checks : 0, false);
+    d.path.insert(d.path.begin(), proven.begin(), proven.end() - 1);
     out.time_ms["descent"] = t.ms();
     // Every segment of the descent was checked before it was taken.
     if (d.reached) {

@@ -55,6 +55,8 @@ std::vector<SettingInfo> c2g_settings() {
           {"budget_tours", d.budget_tours, 0.1, 1e3, false, "step budget, in tours of the joint ranges"},
           {"repair_after_checks", static_cast<double>(d.repair_after_checks), 0, 1e5, true,
            "c2g: candidate steps checked before the A* repair takes over (0: never; c2g-raw: never)"},
+          {"lazy_descent", d.lazy_descent ? 1.0 : 0.0, 0, 1, true,
+           "c2g: first a descent tested on the C-map, its path certified at the goal (1/0)"},
           {"sampling_fallback", d.sampling_fallback ? 1.0 : 0.0, 0, 1, true, "RRT-Connect where A* finds no path"},
           {"max_lazy_rounds", static_cast<double>(d.repair.max_lazy_rounds), 1, 1e5, true, "of the A* repair"}};
 }
@@ -67,6 +69,7 @@ C2GSettings c2g_of(const PlannerSettings& s) {
   c.boundary_steps = static_cast<int>(value(s, "boundary_steps", c.boundary_steps));
   c.budget_tours = value(s, "budget_tours", c.budget_tours);
   c.repair_after_checks = static_cast<int>(value(s, "repair_after_checks", c.repair_after_checks));
+  c.lazy_descent = value(s, "lazy_descent", c.lazy_descent ? 1 : 0) != 0;
   c.sampling_fallback = value(s, "sampling_fallback", c.sampling_fallback ? 1 : 0) != 0;
   c.repair = grid_of(s);
   return c;
@@ -78,8 +81,10 @@ const std::vector<PlannerInfo>& planner_table() {
   using S = const PlannerSettings&;
   using N = const std::string&;
   static const std::vector<PlannerInfo> table = {
-      {"c2g", "learned cost-to-go descent, verified, repaired by A* (then RRT-Connect) where it stalls, shortcut", true,
-       c2g_settings(), [](N n, const LearnedContext* l, S s) { return make_c2g_planner(n, l, true, c2g_of(s)); }},
+      {"c2g",
+       "learned cost-to-go descent (lazy on the C-map, then certified), repaired by A* (then RRT-Connect) where it "
+       "stalls, shortcut",
+       true, c2g_settings(), [](N n, const LearnedContext* l, S s) { return make_c2g_planner(n, l, true, c2g_of(s)); }},
       {"c2g-raw", "gradient following alone (every step checked); no_solution where it stalls", true, c2g_settings(),
        [](N n, const LearnedContext* l, S s) { return make_c2g_planner(n, l, false, c2g_of(s)); }},
       {"dijkstra", "full grid cost-to-go from the goal on the C-map, lazy edge checks", false, grid_settings(),

@@ -23,6 +23,9 @@ struct CMap {
   // Cell containing q (clamped to the grid, q must be within limits).
   std::vector<int> cell_of(const Config& q) const;
   bool blocked(std::size_t flat) const { return cells[flat] != 0; }
+  // Whether every cell that the straight segment from a to b passes (sampled at a quarter of each joint's cell, both
+  // ends included) is free. A filter, not a proof: a free cell's centre is free, not all of it.
+  bool crosses_free_cells(const Config& a, const Config& b) const;
   double free_fraction() const;
 };
 

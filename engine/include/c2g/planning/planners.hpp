@@ -32,6 +32,7 @@ struct C2GSettings {
   int boundary_steps = 48;        // 2-D: steps of 2 step_cells along an obstacle to leave a minimum by it (0: none)
   double budget_tours = 4.0;      // step budget: this many axis-aligned tours of the joint ranges
   int repair_after_checks = 40;   // c2g: candidate steps checked before the A* repair takes over (0: never)
+  bool lazy_descent = true;       // c2g: a descent tested on the C-map, certified at the goal, before the certified one
   bool sampling_fallback = true;  // c2g: RRT-Connect where the grid repair finds no path
   GridSettings repair;            // the lazy A* that completes a stalled descent
 };
