@@ -143,27 +143,43 @@ TEST(Kernels, MlpValueAndGradientMatchPlainBackPropagation) {
       net.b[l] = ref.b[static_cast<std::size_t>(l)].data();
       net.out[l] = width[static_cast<std::size_t>(l) + 1];
     }
-    for (const Build& build : builds()) {
-      std::uniform_real_distribution<float> uni(-1.0f, 1.0f);
-      double worst_value = 0, worst_grad = 0, largest_grad = 0;
-      for (int t = 0; t < 50; ++t) {
-        std::vector<float> x(static_cast<std::size_t>(width[0]));
-        for (auto& v : x) v = uni(rng);
-        std::vector<double> expected_grad;
-        const double expected = ref.value(x, &expected_grad);
-        std::vector<float> grad(x.size()), scratch(kMlpScratch);
-        const float v = build.mlp(net, x.data(), grad.data(), scratch.data());
-        EXPECT_EQ(build.mlp(net, x.data(), nullptr, scratch.data()), v) << "the value does not depend on the gradient";
-        worst_value = std::max(worst_value, std::abs(v - expected));
-        for (std::size_t i = 0; i < x.size(); ++i) {
-          worst_grad = std::max(worst_grad, std::abs(grad[i] - expected_grad[i]));
-          largest_grad = std::max(largest_grad, std::abs(expected_grad[i]));
-        }
-      }
-      EXPECT_LE(worst_value, 1e-4) << build.name;
-      EXPECT_LE(worst_grad, 1e-4) << build.name;
-      EXPECT_GT(largest_grad, 0.05) << "the gradient compared is not near zero";
+    // The same net with column-major copies of the layers after the first (the product that skips the ReLU's zeros).
+    std::vector<std::vector<float>> columns(ref.w.size());
+    MlpView sparse = net;
+    for (int l = 1; l < net.layers; ++l) {
+      const int out = width[static_cast<std::size_t>(l) + 1], in = width[static_cast<std::size_t>(l)];
+      auto& c = columns[static_cast<std::size_t>(l)];
+      c.resize(static_cast<std::size_t>(out * in));
+      for (int o = 0; o < out; ++o)
+        for (int i = 0; i < in; ++i)
+          c[static_cast<std::size_t>(i * out + o)] =
+              ref.w[static_cast<std::size_t>(l)][static_cast<std::size_t>(o * in + i)];
+      sparse.wc[l] = c.data();
     }
+    for (const Build& build : builds())
+      for (const MlpView* view : {&net, &sparse}) {
+        std::uniform_real_distribution<float> uni(-1.0f, 1.0f);
+        double worst_value = 0, worst_grad = 0, largest_grad = 0;
+        for (int t = 0; t < 50; ++t) {
+          std::vector<float> x(static_cast<std::size_t>(width[0]));
+          for (auto& v : x) v = uni(rng);
+          std::vector<double> expected_grad;
+          const double expected = ref.value(x, &expected_grad);
+          std::vector<float> grad(x.size()), scratch(kMlpScratch);
+          const float v = build.mlp(*view, x.data(), grad.data(), scratch.data());
+          EXPECT_EQ(build.mlp(*view, x.data(), nullptr, scratch.data()), v)
+              << "the value does not depend on the gradient";
+          worst_value = std::max(worst_value, std::abs(v - expected));
+          for (std::size_t i = 0; i < x.size(); ++i) {
+            worst_grad = std::max(worst_grad, std::abs(grad[i] - expected_grad[i]));
+            largest_grad = std::max(largest_grad, std::abs(expected_grad[i]));
+          }
+        }
+        const std::string which = std::string(build.name) + (view == &sparse ? ", column-major layers" : "");
+        EXPECT_LE(worst_value, 1e-4) << which;
+        EXPECT_LE(worst_grad, 1e-4) << which;
+        EXPECT_GT(largest_grad, 0.05) << "the gradient compared is not near zero";
+      }
   }
 }
 

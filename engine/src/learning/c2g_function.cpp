@@ -52,6 +52,7 @@ double C2GFunction::evaluate(const Config& q, Eigen::VectorXd* grad) const {
   for (int i = 0; i < net.layers; ++i) {
     const Layer& l = i == 0 ? first_ : (*rest_)[static_cast<std::size_t>(i - 1)];
     net.w[i] = l.w.data();
+    net.wc[i] = l.wc.size() == l.w.size() ? l.wc.data() : nullptr;
     net.b[i] = l.b.data();
     net.out[i] = static_cast<int>(l.w.rows());
   }

@@ -47,6 +47,7 @@ C2GFunction::Layers layers_from(const HofSpec& spec, const float* p) {
     const long out = l == spec.arch.layers ? 1 : spec.arch.hidden;
     C2GFunction::Layer layer;
     layer.w = Eigen::Map<const RowMatrix>(p, out, in);
+    if (l > 0) layer.wc = layer.w;
     p += out * in;
     layer.b = Eigen::Map<const Eigen::VectorXf>(p, out);
     p += out;
@@ -57,7 +58,7 @@ C2GFunction::Layers layers_from(const HofSpec& spec, const float* p) {
 }
 
 std::size_t layer_bytes(const C2GFunction::Layer& l) {
-  return static_cast<std::size_t>(l.w.size() + l.b.size()) * sizeof(float);
+  return static_cast<std::size_t>(l.w.size() + l.b.size() + l.wc.size()) * sizeof(float);
 }
 
 class EigenEncoding : public WorkspaceEncoding {

@@ -10,6 +10,7 @@ constexpr int kMlpMaxWidth = 256;
 constexpr int kMlpScratch = (kMlpMaxLayers + 2) * kMlpMaxWidth;
 struct MlpView {
   const float* w[kMlpMaxLayers];
+  const float* wc[kMlpMaxLayers] = {};  // the same weights column-major, where given: the ReLU's zeros are skipped
   const float* b[kMlpMaxLayers];
   int out[kMlpMaxLayers];
   int in = 0;

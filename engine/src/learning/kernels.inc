@@ -1,5 +1,6 @@
 // The kernels of kernels.hpp, compiled twice: by kernels.cpp (baseline) and by kernels_avx2.cpp (-mavx2 -mfma), each
-// inside a namespace of its own. No include guard: each includer includes it once. Needs <Eigen/Core>, <algorithm>.
+// inside a namespace of its own. No include guard: each includer includes it once. Needs <Eigen/Core>, <algorithm>
+// (and <immintrin.h> in the avx2 build).
 
 void matmul(const float* a, const float* b, float* c, long m, long k, long n) {
   using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
@@ -93,30 +94,75 @@ void conv_one_channel(const float* x, const int* n, const int* taps, const float
   conv_dense_channel(x, n, taps, w, b, out, y, scratch);
 }
 
+// y = b + sum over the k < m with x[k] != 0 of x[k] * column k of the column-major n x m matrix w (b may be null: 0).
+// Behind a ReLU about half of a layer's inputs (and of the gradient's entries) are zero, and their columns are
+// skipped. In the avx2 build the outputs are summed in blocks of 32 held in four AVX registers while the columns
+// stream past (written with intrinsics: GCC keeps neither a plain loop's nor a vector type's sums in registers here).
+void sparse_product(const float* w, const float* x, const float* b, float* y, int n, int m) {
+  int nz[kMlpMaxWidth];
+  int count = 0;
+  for (int k = 0; k < m; ++k)
+    if (x[k] != 0.0f) nz[count++] = k;
+  int o0 = 0;
+#if defined(__AVX2__) && defined(__FMA__)
+  for (; o0 + 32 <= n; o0 += 32) {
+    __m256 a0 = _mm256_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+    if (b) {
+      a0 = _mm256_loadu_ps(b + o0);
+      a1 = _mm256_loadu_ps(b + o0 + 8);
+      a2 = _mm256_loadu_ps(b + o0 + 16);
+      a3 = _mm256_loadu_ps(b + o0 + 24);
+    }
+    for (int t = 0; t < count; ++t) {
+      const __m256 s = _mm256_set1_ps(x[nz[t]]);
+      const float* col = w + static_cast<long>(nz[t]) * n + o0;
+      a0 = _mm256_fmadd_ps(s, _mm256_loadu_ps(col), a0);
+      a1 = _mm256_fmadd_ps(s, _mm256_loadu_ps(col + 8), a1);
+      a2 = _mm256_fmadd_ps(s, _mm256_loadu_ps(col + 16), a2);
+      a3 = _mm256_fmadd_ps(s, _mm256_loadu_ps(col + 24), a3);
+    }
+    _mm256_storeu_ps(y + o0, a0);
+    _mm256_storeu_ps(y + o0 + 8, a1);
+    _mm256_storeu_ps(y + o0 + 16, a2);
+    _mm256_storeu_ps(y + o0 + 24, a3);
+  }
+#endif
+  for (; o0 < n; ++o0) {
+    float sum = b ? b[o0] : 0.0f;
+    for (int t = 0; t < count; ++t) sum += x[nz[t]] * w[static_cast<long>(nz[t]) * n + o0];
+    y[o0] = sum;
+  }
+}
+
 float mlp(const MlpView& net, const float* x, float* grad, float* scratch) {
   using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   using Vector = Eigen::Matrix<float, Eigen::Dynamic, 1>;
   const int last = net.layers - 1;
-  auto weights = [&](int i) {
-    return Eigen::Map<const RowMajor>(net.w[i], net.out[i], i == 0 ? net.in : net.out[i - 1]);
-  };
+  auto in_of = [&](int i) { return i == 0 ? net.in : net.out[i - 1]; };
   // pre[i]: layer i's pre-activations, one after the other in scratch.
   float* pre[kMlpMaxLayers];
   pre[0] = scratch;
   for (int i = 1; i < net.layers; ++i) pre[i] = pre[i - 1] + net.out[i - 1];
   float* spare = pre[last] + net.out[last];
+  // The first layer's inputs are dense (the configuration and its offset from the goal).
   Eigen::Map<Vector>(pre[0], net.out[0]).noalias() =
-      weights(0) * Eigen::Map<const Vector>(x, net.in) + Eigen::Map<const Vector>(net.b[0], net.out[0]);
+      Eigen::Map<const RowMajor>(net.w[0], net.out[0], net.in) * Eigen::Map<const Vector>(x, net.in) +
+      Eigen::Map<const Vector>(net.b[0], net.out[0]);
   for (int i = 1; i < net.layers; ++i) {
-    Eigen::Map<Vector> act(spare, net.out[i - 1]);
-    act = Eigen::Map<const Vector>(pre[i - 1], net.out[i - 1]).cwiseMax(0.0f);
-    Eigen::Map<Vector>(pre[i], net.out[i]).noalias() =
-        weights(i) * act + Eigen::Map<const Vector>(net.b[i], net.out[i]);
+    float* act = spare;
+    for (int k = 0; k < net.out[i - 1]; ++k) act[k] = std::max(pre[i - 1][k], 0.0f);
+    if (net.wc[i]) {
+      sparse_product(net.wc[i], act, net.b[i], pre[i], net.out[i], net.out[i - 1]);
+    } else {
+      Eigen::Map<Vector>(pre[i], net.out[i]).noalias() =
+          Eigen::Map<const RowMajor>(net.w[i], net.out[i], in_of(i)) * Eigen::Map<const Vector>(act, in_of(i)) +
+          Eigen::Map<const Vector>(net.b[i], net.out[i]);
+    }
   }
   const float value = pre[last][0];
   if (!grad) return value;
   // Back-propagation of the single output through the ReLUs: g <- W_i^T (g .* [pre_i > 0]), from the output layer's
-  // row down to the input.
+  // row down to the input. W_i^T is column-major where W_i is row-major: its columns are W_i's rows.
   if (last == 0) {  // one linear layer: its row is the gradient
     std::copy(net.w[0], net.w[0] + net.in, grad);
     return value;
@@ -127,8 +173,7 @@ float mlp(const MlpView& net, const float* x, float* grad, float* scratch) {
   for (int i = last - 1; i >= 0; --i) {
     const int n = net.out[i];
     for (int k = 0; k < n; ++k) g[k] = pre[i][k] > 0.0f ? g[k] : 0.0f;
-    const int in = i == 0 ? net.in : net.out[i - 1];
-    Eigen::Map<Vector>(i == 0 ? grad : h, in).noalias() = weights(i).transpose() * Eigen::Map<const Vector>(g, n);
+    sparse_product(net.w[i], g, nullptr, i == 0 ? grad : h, in_of(i), n);
     std::swap(g, h);
   }
   return value;

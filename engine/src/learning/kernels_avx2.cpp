@@ -5,6 +5,8 @@
 #include "kernels.hpp"  // plain types only
 
 #define Eigen c2g_eigen_avx2
+#include <immintrin.h>
+
 #include <Eigen/Core>
 #include <algorithm>
 

@@ -23,6 +23,8 @@ class C2GFunction {
   struct Layer {
     Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> w;  // out x in
     Eigen::VectorXf b;
+    // w column-major, for the layers after the first: the evaluator skips the columns of the ReLU's zero outputs.
+    Eigen::MatrixXf wc;
   };
   using Layers = std::vector<Layer>;
   static constexpr int kMaxWidth = 256;  // widest hidden layer the stack buffers hold
