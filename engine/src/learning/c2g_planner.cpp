@@ -20,9 +20,8 @@ namespace {
 struct Descent {
   Path path;
   bool reached = false;
-  bool stopped = false;      // by the termination condition
-  bool last_proven = false;  // a lazy descent's last step (a join to the goal) is certified already
-  std::string why;           // when not reached
+  bool stopped = false;  // by the termination condition
+  std::string why;       // when not reached
 };
 
 // Unit directions turned away from d (unit) by `degrees`, toward each direction of an orthonormal basis of d's
@@ -204,15 +203,17 @@ Descent follow_gradient(const C2GFunction& f, const PlanningScene& scene, const 
       out.why = stop.reason();
       return out;
     }
-    // Near the goal any free straight segment joins it; farther away (every fourth step) only one the distance
-    // field certifies whole, which costs a few lookups and never an FCL sweep.
+    // A certified descent: near the goal any free straight segment joins it; farther away (every fourth step) only
+    // one the distance field certifies whole, which costs a few lookups and never an FCL sweep.
     const double to_goal = (q - goal).norm();
     const bool near = to_goal <= set.join_cells * cell;
-    if ((near && (lazy ? m.crosses_free_cells(q, goal) : checker.segment_free(q, goal))) ||
-        (!near && k % 4 == 0 && !checker.collides_along(q, goal) && checker.certified_fraction(q, goal) >= 1)) {
+    // A lazy descent joins the goal wherever the straight segment crosses free cells only (measured against the
+    // certified rule: arm3's bent queries 0.177 -> 0.145 ms, planar2's the same, paths 1% shorter).
+    if (lazy ? m.crosses_free_cells(q, goal)
+             : (near && checker.segment_free(q, goal)) || (!near && k % 4 == 0 && !checker.collides_along(q, goal) &&
+                                                           checker.certified_fraction(q, goal) >= 1)) {
       out.path.push_back(goal);
       out.reached = true;
-      out.last_proven = !lazy || !near;
       return out;
     }
     const double v = f.value_and_gradient(q, &grad);
@@ -346,13 +347,12 @@ struct CertifiedPrefix {
   Path path;           // starts at the descent's start; every segment certified
   bool whole = false;  // it ends where the descent ends
 };
-CertifiedPrefix certify_lazy_path(const PlanningScene& scene, const Path& p, bool last_proven, bool smooth) {
+CertifiedPrefix certify_lazy_path(const PlanningScene& scene, const Path& p, bool smooth) {
   const CollisionChecker& checker = scene.checker();
   const CMap& m = scene.cmap();
   // The steps from..to certified one by one: the last index up to which they are.
   auto step_free = [&](std::size_t k) {
-    return (last_proven && k + 2 == p.size()) ||
-           (!checker.in_collision(p[k + 1]) && checker.segment_free(p[k], p[k + 1]));
+    return !checker.in_collision(p[k + 1]) && checker.segment_free(p[k], p[k + 1]);
   };
   auto free_up_to = [&](std::size_t from, std::size_t to) {
     for (std::size_t k = from; k < to; ++k)
@@ -425,7 +425,7 @@ class C2GPlanner : public Planner {
       out.time_ms["descent"] = t.ms();
       if (!lazy.stopped) {
         t.reset();
-        CertifiedPrefix c = certify_lazy_path(scene, lazy.path, lazy.last_proven, query.options.smooth);
+        CertifiedPrefix c = certify_lazy_path(scene, lazy.path, query.options.smooth);
         out.time_ms["certify"] = t.ms();
         if (c.whole && lazy.reached) {
           out.trajectory = std::move(c.path);
