@@ -29,9 +29,12 @@ std::vector<int> CMap::unflat(std::size_t f) const {
 
 std::vector<int> CMap::cell_of(const Config& q) const {
   std::vector<int> idx(n.size());
-  for (int j = 0; j < dims(); ++j)
-    idx[j] = std::clamp(static_cast<int>(std::floor((q[j] - limits[j].min) / step(j))), 0, n[j] - 1);
+  for (int j = 0; j < dims(); ++j) idx[j] = index_of(j, q[j]);
   return idx;
+}
+
+int CMap::index_of(int j, double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - limits[j].min) / step(j))), 0, n[j] - 1);
 }
 
 bool CMap::crosses_free_cells(const Config& a, const Config& b) const {
@@ -41,11 +44,8 @@ bool CMap::crosses_free_cells(const Config& a, const Config& b) const {
   for (int s = 0; s <= samples; ++s) {
     const double t = static_cast<double>(s) / samples;
     std::size_t f = 0;
-    for (int j = 0; j < dims(); ++j) {
-      const double x = a[j] + t * (b[j] - a[j]);
-      const int i = std::clamp(static_cast<int>(std::floor((x - limits[j].min) / step(j))), 0, n[j] - 1);
-      f = f * static_cast<std::size_t>(n[j]) + static_cast<std::size_t>(i);
-    }
+    for (int j = 0; j < dims(); ++j)
+      f = f * static_cast<std::size_t>(n[j]) + static_cast<std::size_t>(index_of(j, a[j] + t * (b[j] - a[j])));
     if (cells[f]) return false;
   }
   return true;

@@ -422,12 +422,12 @@ class C2GPlanner : public Planner {
       t.reset();
       Descent lazy =
           follow_gradient(*fn, scene, start, goal, settings_, query.stop, settings_.repair_after_checks, true);
-      out.time_ms["descent"] = t.ms();
+      const double descent_ms = t.ms();
       if (!lazy.stopped) {
-        t.reset();
         CertifiedPrefix c = certify_lazy_path(scene, lazy.path, query.options.smooth);
-        out.time_ms["certify"] = t.ms();
         if (c.whole && lazy.reached) {
+          out.time_ms["descent"] = descent_ms;
+          out.time_ms["certify"] = t.ms() - descent_ms;
           out.trajectory = std::move(c.path);
           out.status = Status::kOk;
           out.verified = true;
@@ -435,8 +435,7 @@ class C2GPlanner : public Planner {
         }
         proven = std::move(c.path);
       }
-      out.time_ms["lazy"] = out.time_ms["descent"] + out.time_ms["certify"];
-      out.time_ms.erase("certify");
+      out.time_ms["lazy"] = t.ms();  // the lazy try that was not served
     }
     t.reset();
     // The served planner hands a descent that has checked many candidate steps (slow: near contact every check walks

@@ -14,6 +14,7 @@ void conv_one_channel(const float* x, const int* n, const int* taps, const float
 
 // A ReLU MLP with one output, the generated cost-to-go: layer i (of `layers`) maps out[i-1] (in, for the first) inputs
 // to out[i] with w[i] (row-major, out x in; wc[i] the same column-major, where given, for a product that skips the
-// ReLU's zeros) and b[i]; every layer but the last is followed by a ReLU, and the last has one output. Returns the value at x and, when grad is not null, writes its gradient with respect to x (in floats).
+// ReLU's zeros) and b[i]; every layer but the last is followed by a ReLU, and the last has one output. Returns the
+// value at x and, when grad is not null, writes its gradient with respect to x (in floats).
 // scratch: at least kMlpScratch floats. Layers 1 to kMlpMaxLayers, widths (and inputs) at most kMlpMaxWidth.
 float mlp(const MlpView& net, const float* x, float* grad, float* scratch);

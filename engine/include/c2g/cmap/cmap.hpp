@@ -22,6 +22,8 @@ struct CMap {
   std::vector<int> unflat(std::size_t flat) const;
   // Cell containing q (clamped to the grid, q must be within limits).
   std::vector<int> cell_of(const Config& q) const;
+  // Joint j's cell index of the value x (clamped to the grid).
+  int index_of(int j, double x) const;
   bool blocked(std::size_t flat) const { return cells[flat] != 0; }
   // Whether every cell that the straight segment from a to b passes (sampled at a quarter of each joint's cell, both
   // ends included) is free. A filter, not a proof: a free cell's centre is free, not all of it.
