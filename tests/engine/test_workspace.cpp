@@ -173,6 +173,28 @@ TEST(OctomapSource, RefusesCorruptAndTruncatedFiles) {
   }
 }
 
+// OctoMap's keys end 32768 voxels from 0 (3276.8 m at 0.1 m). A reach past them (fuzzing: OctoMap's box iterator
+// then dereferenced a null tree) reads as unmapped, free space; the part within the keys keeps its voxels.
+TEST(OctomapSource, AReachPastTheMapsKeysIsUnmappedSpace) {
+  const std::shared_ptr<const RobotModel> robot = test::shipped_robot("arm3");
+  octomap::OcTree tree(0.1);
+  tree.updateNode(octomap::point3d(3276.45f, 0.55f, 0.15f), true);  // the last voxel column inside the keys
+  const auto bytes = octree_bytes(tree, true);
+  WorkspaceSpec spec;
+  spec.kind = "octomap";
+  spec.name = "edge.bt";
+  spec.robot.base = Vec3{4000, 0.5, 0};  // the whole reach past the keys
+  EXPECT_EQ(load_workspace(bytes, robot, spec).workspace.occupied_count(), 0u);
+  spec.robot.base = Vec3{3276.5, 0.5, 0};  // the reach straddles the keys' end
+  const Workspace ws = load_workspace(bytes, robot, spec).workspace;
+  ASSERT_EQ(ws.occupied_count(), 1u);
+  ws.for_each_occupied([&](int x, int y, int z) {
+    Eigen::Vector3d lo, hi;
+    ws.box(x, y, z, &lo, &hi);
+    EXPECT_NEAR(((lo + hi) / 2 - Eigen::Vector3d(3276.45, 0.55, 0.15)).norm(), 0.0, 1e-3);
+  });
+}
+
 // A base in the spec places a copy of the robot: the robot passed in (shared by other scenes) keeps its base.
 TEST(LoadWorkspace, TheBaseTravelsWithTheWorkspace) {
   const std::shared_ptr<const RobotModel> robot = test::shipped_robot("planar2");

@@ -2,6 +2,7 @@
 // the geometry exact (a pruned leaf is the union of its children).
 #include <octomap/octomap.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -63,9 +64,17 @@ Workspace workspace_from_octree(const octomap::OcTree& tree, const RobotModel& r
   if (!(res > 0) || !std::isfinite(res)) throw InputError(name + ": OctoMap resolution is not positive");
   Workspace ws = reach_grid(robot, res, name);
   const Eigen::Vector3d top = ws.origin + ws.size.cast<double>().cwiseProduct(ws.voxel);
-  const octomap::point3d bmin(static_cast<float>(ws.origin.x()), static_cast<float>(ws.origin.y()),
-                              static_cast<float>(ws.origin.z()));
-  const octomap::point3d bmax(static_cast<float>(top.x()), static_cast<float>(top.y()), static_cast<float>(top.z()));
+  // OctoMap holds nodes only within its 16-bit keys (+-32768 voxels about 0). Its box iterator given a corner past
+  // them dereferences a null tree (fuzzing: a base at x = 4000 m under a 0.1 m map), so the box is cut to the keys'
+  // range first; past it the map has no nodes, which reads as free, as unmapped space does everywhere.
+  const double key_lo = -32768.0 * res + res / 2, key_hi = 32767.0 * res - res / 2;  // extreme voxels' centres
+  octomap::point3d bmin, bmax;
+  for (int a = 0; a < 3; ++a) {
+    const double from = std::max(ws.origin[a], key_lo), to = std::min(top[a], key_hi);
+    if (!(from <= to)) return ws;  // the reach lies wholly past the map's keys
+    bmin(a) = static_cast<float>(from);
+    bmax(a) = static_cast<float>(to);
+  }
   for (auto it = tree.begin_leafs_bbx(bmin, bmax), end = tree.end_leafs_bbx(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double half = it.getSize() / 2;
