@@ -1,30 +1,18 @@
 // c2g-train (also run as `c2g train`): trains the c2g-HOF network for a robot and writes a model directory. The one
 // binary that loads LibTorch.
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
 
+#include "c2g/common/malloc_tunables.hpp"
 #include "c2g/common/status.hpp"
 #include "c2g/robot/robot_model.hpp"
 #include "c2g/training/hof_training.hpp"
 
-namespace {
-
-// glibc's default malloc thresholds make each small training step page-fault heavily (docs/design.md section 5);
-// re-executing with larger thresholds is measured 3x faster per step.
-void ensure_malloc_tunables(char** argv) {
-  if (std::getenv("C2G_MALLOC_TUNED")) return;
-  setenv("C2G_MALLOC_TUNED", "1", 1);
-  setenv("GLIBC_TUNABLES", "glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296", 1);
-  execv("/proc/self/exe", argv);  // returns only on failure: then train as we are
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  ensure_malloc_tunables(argv);
+  // Small training steps page-fault heavily under glibc's default thresholds: 3x faster per step with these.
+  c2g::reexec_with_malloc_tunables(argv,
+                                   "glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296");
   CLI::App app{"c2g-train (c2g train): train the c2g-HOF network on generated workspaces (CPU; CUDA not needed)"};
   auto* cmd = &app;
   auto opt = std::make_shared<c2g::TrainOptions>();

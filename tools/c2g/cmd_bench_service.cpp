@@ -3,11 +3,14 @@
 // workspace loads by image size, and requests of 1, 10 and 100 goals; then, with the server stopped, a bare echo
 // service on the same topics, QoS, partitions and transport (echo_floor.hpp) with the same client counts and request
 // and reply sizes: the DDS floor of the same run. results.csv, summary.md and PNGs in --out.
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <sstream>
@@ -45,6 +48,12 @@ struct Args {
   int queries = 200, loads = 5, repeats = 5, workers = 0, domain = -1;
   std::uint64_t seed = 5000001;
   bool quick = false;
+};
+
+// Queries per second of a concurrent run: while every client still had queries to send (the steady state: up to the
+// first client's last reply), and up to the last client's last reply (which a short run's slowest client decides).
+struct Throughput {
+  double steady = 0, to_last = 0;
 };
 
 struct Row {
@@ -251,7 +260,8 @@ class Bench {
       rows_.push_back(in_process("warm", setting, static_cast<int>(i), scene_, qs[i]));
       bar.update(i + 1);
     }
-    throughput_[{"in-process", setting}] = 1000.0 * static_cast<double>(qs.size()) / wall.ms();
+    const double local = 1000.0 * static_cast<double>(qs.size()) / wall.ms();
+    throughput_[{"in-process", setting}] = {local, local};
     std::vector<std::unique_ptr<Client>> own;
     std::vector<Client*> cl{&first};
     for (int c = 1; c < clients; ++c) {
@@ -260,7 +270,7 @@ class Bench {
       cl.push_back(own.back().get());
     }
     for (auto* c : cl) c->plan(ws_id_, to_vec(qs[0].start), {to_vec(qs[0].goals[0])}, params());  // warm-up
-    const double qps = concurrently(cl.size(), qs.size(), bar, qs.size(), [&](std::size_t c, std::size_t i) {
+    const Throughput qps = concurrently(cl.size(), qs.size(), bar, qs.size(), [&](std::size_t c, std::size_t i) {
       Timer t;
       const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
       Row row{"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms};
@@ -312,12 +322,11 @@ class Bench {
   }
 
   // Runs queries 0 .. n-1 on `clients` threads (client c takes queries c, c + clients, ...), all starting together;
-  // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput
-  // (queries per second until the last client's last reply).
+  // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput.
   template <class Call>
-  double concurrently(std::size_t clients, std::size_t n, Progress& bar, std::size_t shown, Call call) {
+  Throughput concurrently(std::size_t clients, std::size_t n, Progress& bar, std::size_t shown, Call call) {
     std::vector<std::vector<Row>> per(clients);
-    std::vector<double> finished_ms(clients, 0);  // when each client's last reply came, from the start
+    std::vector<std::vector<double>> replied_ms(clients);  // when each reply came, from the start
     std::atomic<std::size_t> done{0};
     std::promise<void> go;
     std::shared_future<void> started = go.get_future().share();
@@ -328,9 +337,9 @@ class Bench {
         started.wait();
         for (std::size_t i = c; i < n; i += clients) {
           per[c].push_back(call(c, i));
+          replied_ms[c].push_back(wall.ms());
           ++done;
         }
-        finished_ms[c] = wall.ms();
       });
     wall.reset();
     go.set_value();
@@ -341,7 +350,14 @@ class Bench {
     for (auto& t : threads) t.join();
     bar.finish();
     for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
-    return 1000.0 * static_cast<double>(n) / *std::max_element(finished_ms.begin(), finished_ms.end());
+    double first_done = std::numeric_limits<double>::infinity(), last_done = 0;
+    for (const auto& r : replied_ms) {
+      first_done = std::min(first_done, r.back());
+      last_done = std::max(last_done, r.back());
+    }
+    std::size_t steady = 0;
+    for (const auto& r : replied_ms) steady += std::upper_bound(r.begin(), r.end(), first_done) - r.begin();
+    return {1000.0 * static_cast<double>(steady) / first_done, 1000.0 * static_cast<double>(n) / last_done};
   }
 
   // Cold: a new workspace of `side` pixels, loaded and planned once. One untimed load of the size first, so that the
@@ -435,6 +451,8 @@ class Bench {
        << (a_.security.empty()
                ? ", no DDS Security"
                : ", DDS Security on (authentication, access control, encrypted payloads; keystore " + a_.security + ")")
+       << "\n- glibc malloc tunables of the three processes (in-process path, server, echo server): "
+       << (std::getenv("GLIBC_TUNABLES") ? std::getenv("GLIBC_TUNABLES") : "none")
        << "\n- warm workspace: a random 128 px overhead image (1 m x 1 m), "
           "queries random free start/goal pairs in one component\n\n"
           "Times are wall-clock milliseconds per request as the caller sees them; the in-process path calls "
@@ -446,8 +464,8 @@ class Bench {
         int ok = 0, n = 0;
         const auto v = times("warm", s, path, true, &ok, &n);
         md << "| " << s << " | " << path << " | " << ok << "/" << n << " | " << num(median(v)) << " | "
-           << num(percentile(v, 0.9)) << " | " << num(percentile(v, 0.99)) << " | " << num(throughput_.at({path, s}), 4)
-           << " |\n";
+           << num(percentile(v, 0.9)) << " | " << num(percentile(v, 0.99)) << " | "
+           << num(throughput_.at({path, s}).steady, 4) << " |\n";
         if (path == "service" || s == settings("warm").front())
           hist.push_back({path == "service" ? "service, " + s : "in-process", {}, v});
       }
@@ -497,17 +515,21 @@ class Bench {
        << reply_waypoints()
        << " waypoints (the warm replies' median) at once, no c2g logic; run after the server stopped, in the same "
           "run. Targets (issue 22): one client's service round trip <= echo + in-process plan + 0.05 ms; 16 clients' "
-          "service throughput >= 70% of the echo's.\n\n| clients | echo median ms | service median ms | in-process "
-          "median ms | service - echo - in-process ms | echo q/s | service q/s | service / echo throughput "
-          "|\n|---|---|---|---|---|---|---|---|\n";
+          "service throughput >= 70% of the echo's. Throughput is counted while every client still has queries to send "
+          "(up to the first client's last reply); in brackets, up to the last client's last reply, which in a short "
+          "run the slowest client decides.\n\n| clients | echo median ms | service median ms | in-process median ms | "
+          "service - echo - in-process ms | echo q/s | service q/s | service / echo throughput |\n"
+          "|---|---|---|---|---|---|---|---|\n";
     for (const auto& s : settings("echo")) {
       int ok = 0, n = 0;
       const double e = median(times("echo", s, "echo", true, &ok, &n)), v = median(times("warm", s, "service"));
       const double in = median(times("warm", s, "in-process"));
       md << "| " << s << " | " << num(e) << (ok < n ? " (" + std::to_string(n - ok) + " timed out)" : "") << " | "
-         << num(v) << " | " << num(in) << " | " << num(v - e - in) << " | " << num(throughput_.at({"echo", s}), 4)
-         << " | " << num(throughput_.at({"service", s}), 4) << " | "
-         << num(100.0 * throughput_.at({"service", s}) / throughput_.at({"echo", s}), 3) << "% |\n";
+         << num(v) << " | " << num(in) << " | " << num(v - e - in) << " | ";
+      const Throughput te = throughput_.at({"echo", s}), ts = throughput_.at({"service", s});
+      md << num(te.steady, 4) << " (" << num(te.to_last, 4) << ") | " << num(ts.steady, 4) << " (" << num(ts.to_last, 4)
+         << ") | " << num(100.0 * ts.steady / te.steady, 3) << "% (" << num(100.0 * ts.to_last / te.to_last, 3)
+         << "%) |\n";
     }
     md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
     std::ofstream(a_.out + "/summary.md") << md.str();  // before drawing, as bench_report does
@@ -530,7 +552,7 @@ class Bench {
   std::shared_ptr<CMapTables> tables_ = std::make_shared<CMapTables>();  // shared by the in-process scenes
   LocalScene scene_;
   std::vector<Row> rows_;
-  std::map<std::pair<std::string, std::string>, double> throughput_;
+  std::map<std::pair<std::string, std::string>, Throughput> throughput_;
   std::map<int, std::size_t> cold_bytes_;
 };
 

@@ -1,11 +1,18 @@
 // c2g: learned cost-to-go motion planning. `c2g --help` lists the sub-commands.
+#include <cstring>
 #include <iostream>
 
+#include "c2g/common/malloc_tunables.hpp"
 #include "c2g/common/status.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   if (const int rc = c2g::tool::forward_train(argc, argv); rc >= 0) return rc;
+  // The long-running service commands: the goal cache's fresh memory page-faulted at every new goal until the cache
+  // filled (a warm plan 0.022 -> 0.013 ms with transparent huge pages for malloc's heap; docs/design.md section 5).
+  // bench-service measures its in-process path, its server and its echo floor in the same setting (children inherit).
+  if (argc > 1 && (std::strcmp(argv[1], "serve") == 0 || std::strcmp(argv[1], "bench-service") == 0))
+    c2g::reexec_with_malloc_tunables(argv, "glibc.malloc.hugetlb=1");
   CLI::App app{"c2g: learned cost-to-go motion planning for arms (C-maps, planners, training, DDS service)"};
   app.require_subcommand(1);
   c2g::tool::Registry reg;
