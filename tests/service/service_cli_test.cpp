@@ -206,8 +206,12 @@ TEST(ServiceBench, QuickRunWritesEveryRequestAndItsSummary) {
   std::ifstream md(dir + "/summary.md");
   const std::string summary((std::istreambuf_iterator<char>(md)), {});
   for (const char* part : {"## Warm queries", "| 4 clients | service |", "## Cold workspaces by size", "| 10 goals |",
-                           "## The DDS floor", "waypoints (the warm replies' median)"})
+                           "## The DDS floor", "waypoints (the warm replies' median)", "CPU us per request, echo"})
     EXPECT_NE(summary.find(part), std::string::npos) << part;
+  // The floor's CPU columns come from the kernel's process clocks (clock_getcpuclockid): numbers, not nan.
+  const std::size_t floor = summary.find("## The DDS floor");
+  ASSERT_NE(floor, std::string::npos);
+  EXPECT_EQ(summary.find("nan", floor), std::string::npos) << summary.substr(floor);
   for (const char* png : {"warm_latency_histogram.png", "cold_by_size.png", "goals_per_request.png"})
     EXPECT_TRUE(std::ifstream(dir + "/" + png).good()) << png;
   std::system(("rm -rf " + dir).c_str());

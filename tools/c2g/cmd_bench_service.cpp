@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -52,9 +53,21 @@ struct Args {
 
 // Queries per second of a concurrent run: while every client still had queries to send (the steady state: up to the
 // first client's last reply), and up to the last client's last reply (which a short run's slowest client decides).
+// With the CPU time per request of the server process and of this process (the clients), over the whole run.
 struct Throughput {
   double steady = 0, to_last = 0;
+  double server_cpu_us = 0, client_cpu_us = 0;
 };
+
+// CPU time used so far by every thread of process `pid` (0: this process), exited threads included; nan where the
+// kernel does not tell.
+double cpu_seconds(pid_t pid) {
+  clockid_t clock = CLOCK_PROCESS_CPUTIME_ID;
+  timespec t{};
+  if ((pid != 0 && clock_getcpuclockid(pid, &clock) != 0) || clock_gettime(clock, &t) != 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct Row {
   std::string section, setting, path;  // path: in-process | service
@@ -186,6 +199,7 @@ class Bench {
       server::ServerProcess server(args, a_.out + "/server.log");  // SIGTERM at the end of this scope
       std::string error;
       if (!server.start(&error)) throw InputError(error);
+      server_pid_ = server.pid();
       Client client(co_);
       if (!client.connect(60.0)) throw InputError("no server answered: " + client.last_error());
       const LoadReply ws = client.load_workspace(upload_of(main_, robot_name_));
@@ -210,6 +224,7 @@ class Bench {
       server::ServerProcess echo(echo_args, a_.out + "/echo.log");
       std::string error;
       if (!echo.start(&error)) throw InputError(error);
+      echo_pid_ = echo.pid();
       for (int c : parse_ints(a_.clients, "--clients")) echo_floor(c);
     }
     write_csv();
@@ -270,13 +285,14 @@ class Bench {
       cl.push_back(own.back().get());
     }
     for (auto* c : cl) c->plan(ws_id_, to_vec(qs[0].start), {to_vec(qs[0].goals[0])}, params());  // warm-up
-    const Throughput qps = concurrently(cl.size(), qs.size(), bar, qs.size(), [&](std::size_t c, std::size_t i) {
-      Timer t;
-      const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
-      Row row{"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms};
-      if (!r.results.empty()) row.waypoints = static_cast<int>(r.results[0].trajectory.size());
-      return row;
-    });
+    const Throughput qps =
+        concurrently(server_pid_, cl.size(), qs.size(), bar, qs.size(), [&](std::size_t c, std::size_t i) {
+          Timer t;
+          const PlanReply r = cl[c]->plan(ws_id_, to_vec(qs[i].start), {to_vec(qs[i].goals[0])}, params());
+          Row row{"warm", setting, "service", static_cast<int>(i), status_of(r), t.ms(), r.server_ms};
+          if (!r.results.empty()) row.waypoints = static_cast<int>(r.results[0].trajectory.size());
+          return row;
+        });
     throughput_[{"service", setting}] = qps;
   }
 
@@ -314,22 +330,26 @@ class Bench {
     };
     for (auto& c : cl)
       if (!c->call(request(qs[0]), 60.0)) throw InputError("echo warm-up: " + c->error());
-    throughput_[{"echo", setting}] = concurrently(cl.size(), qs.size(), bar, 0, [&](std::size_t c, std::size_t i) {
-      Timer t;
-      const bool ok = cl[c]->call(request(qs[i]), 30.0);
-      return Row{"echo", setting, "echo", static_cast<int>(i), ok ? "ok" : "timeout", t.ms(), 0};
-    });
+    throughput_[{"echo", setting}] =
+        concurrently(echo_pid_, cl.size(), qs.size(), bar, 0, [&](std::size_t c, std::size_t i) {
+          Timer t;
+          const bool ok = cl[c]->call(request(qs[i]), 30.0);
+          return Row{"echo", setting, "echo", static_cast<int>(i), ok ? "ok" : "timeout", t.ms(), 0};
+        });
   }
 
   // Runs queries 0 .. n-1 on `clients` threads (client c takes queries c, c + clients, ...), all starting together;
   // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput.
   template <class Call>
-  Throughput concurrently(std::size_t clients, std::size_t n, Progress& bar, std::size_t shown, Call call) {
+  // `server`: the serving process, whose CPU time is counted.
+  Throughput concurrently(pid_t server, std::size_t clients, std::size_t n, Progress& bar, std::size_t shown,
+                          Call call) {
     std::vector<std::vector<Row>> per(clients);
     std::vector<std::vector<double>> replied_ms(clients);  // when each reply came, from the start
     std::atomic<std::size_t> done{0};
     std::promise<void> go;
     std::shared_future<void> started = go.get_future().share();
+    const double server_cpu0 = cpu_seconds(server), client_cpu0 = cpu_seconds(0);
     Timer wall;
     std::vector<std::thread> threads;
     for (std::size_t c = 0; c < clients; ++c)
@@ -348,6 +368,9 @@ class Bench {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     for (auto& t : threads) t.join();
+    const double per_request_us = 1e6 / static_cast<double>(n);
+    const double server_us = (cpu_seconds(server) - server_cpu0) * per_request_us;
+    const double client_us = (cpu_seconds(0) - client_cpu0) * per_request_us;
     bar.finish();
     for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
     double first_done = std::numeric_limits<double>::infinity(), last_done = 0;
@@ -357,7 +380,8 @@ class Bench {
     }
     std::size_t steady = 0;
     for (const auto& r : replied_ms) steady += std::upper_bound(r.begin(), r.end(), first_done) - r.begin();
-    return {1000.0 * static_cast<double>(steady) / first_done, 1000.0 * static_cast<double>(n) / last_done};
+    return {1000.0 * static_cast<double>(steady) / first_done, 1000.0 * static_cast<double>(n) / last_done, server_us,
+            client_us};
   }
 
   // Cold: a new workspace of `side` pixels, loaded and planned once. One untimed load of the size first, so that the
@@ -517,9 +541,11 @@ class Bench {
           "run. Targets (issue 22): one client's service round trip <= echo + in-process plan + 0.05 ms; 16 clients' "
           "service throughput >= 70% of the echo's. Throughput is counted while every client still has queries to send "
           "(up to the first client's last reply); in brackets, up to the last client's last reply, which in a short "
-          "run the slowest client decides.\n\n| clients | echo median ms | service median ms | in-process median ms | "
-          "service - echo - in-process ms | echo q/s | service q/s | service / echo throughput |\n"
-          "|---|---|---|---|---|---|---|---|\n";
+          "run the slowest client decides. CPU per request: microseconds of CPU time of the server process and of the "
+          "clients (this process) over the run, divided by the requests; both share this machine's cores.\n\n"
+          "| clients | echo median ms | service median ms | in-process median ms | service - echo - in-process ms | "
+          "echo q/s | service q/s | service / echo throughput | CPU us per request, echo: server + clients | service: "
+          "server + clients |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& s : settings("echo")) {
       int ok = 0, n = 0;
       const double e = median(times("echo", s, "echo", true, &ok, &n)), v = median(times("warm", s, "service"));
@@ -529,7 +555,8 @@ class Bench {
       const Throughput te = throughput_.at({"echo", s}), ts = throughput_.at({"service", s});
       md << num(te.steady, 4) << " (" << num(te.to_last, 4) << ") | " << num(ts.steady, 4) << " (" << num(ts.to_last, 4)
          << ") | " << num(100.0 * ts.steady / te.steady, 3) << "% (" << num(100.0 * ts.to_last / te.to_last, 3)
-         << "%) |\n";
+         << "%) | " << num(te.server_cpu_us, 3) << " + " << num(te.client_cpu_us, 3) << " | "
+         << num(ts.server_cpu_us, 3) << " + " << num(ts.client_cpu_us, 3) << " |\n";
     }
     md << "\n![warm](warm_latency_histogram.png) ![cold](cold_by_size.png) ![goals](goals_per_request.png)\n";
     std::ofstream(a_.out + "/summary.md") << md.str();  // before drawing, as bench_report does
@@ -546,6 +573,7 @@ class Bench {
   std::mt19937_64 rng_;
   std::shared_ptr<const RobotModel> robot_;
   std::string robot_name_, planner_, ws_id_;
+  pid_t server_pid_ = 0, echo_pid_ = 0;  // the child processes, while they run
   std::shared_ptr<const LearnedModel> model_;
   Image main_;
   ClientOptions co_;
