@@ -103,6 +103,20 @@ void BM_C2GFunction(benchmark::State& state, const std::string& name, bool gradi
   for (auto _ : state) benchmark::DoNotOptimize(gradient ? f->value_and_gradient(q, &grad) : f->value(q));
 }
 
+// A new goal's cost-to-go function on an encoded workspace (what a warm query with a goal not seen before pays
+// beyond its descent): the goal head of the shipped model, one goal at a time.
+void BM_GoalFunction(benchmark::State& state, const std::string& name) {
+  auto r = robot(name);
+  const auto model = LearnedModel::load(std::string(C2G_SOURCE_DIR) + "/models/" + name, *r);
+  std::mt19937_64 rng(5);
+  const PlanningScene scene(r, random_workspace(*r, DatasetOptions{}, rng));
+  const auto enc = model->encode(scene.cmap(), Termination());
+  std::vector<Config> goals;
+  for (int k = 0; k < 64; ++k) goals.push_back(random_free_config(scene, rng));
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(model->function(*enc, goals[k++ % goals.size()]));
+}
+
 // A 0.2 ms budget on a new workspace (the scene is made outside the timing; its C-map, components and the network's
 // encoding are not): the time to the answer, which should be within the budget + 1 ms for every planner. The grid
 // geometry's C-map table is built once before (a process's first workspace of a geometry pays for it).
@@ -279,6 +293,8 @@ BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_astar, std::string("arm3"), std::string(
 BENCHMARK_CAPTURE(BM_ColdDeadline, arm3_rrtconnect, std::string("arm3"), std::string("rrtconnect"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
+BENCHMARK_CAPTURE(BM_GoalFunction, planar2, std::string("planar2"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_GoalFunction, arm3, std::string("arm3"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_C2GFunction, planar2_value, std::string("planar2"), false);
 BENCHMARK_CAPTURE(BM_C2GFunction, planar2_gradient, std::string("planar2"), true);
 BENCHMARK_CAPTURE(BM_C2GFunction, arm3_value, std::string("arm3"), false);

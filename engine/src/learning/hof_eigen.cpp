@@ -39,6 +39,17 @@ Dense dense(const MappedTensors& t, const std::string& file, const std::string& 
   return {Eigen::Map<const RowMatrix>(w.data, out, in), Eigen::Map<const Eigen::VectorXf>(b.data, out)};
 }
 
+// A dense layer kept column-major, for matmul() (the AVX2 kernels where the CPU has them).
+struct ColumnDense {
+  Eigen::MatrixXf w;  // out x in
+  Eigen::VectorXf b;
+};
+
+ColumnDense column_dense(const MappedTensors& t, const std::string& file, const std::string& name, long out, long in) {
+  Dense d = dense(t, file, name, out, in);
+  return {d.w, std::move(d.b)};
+}
+
 // The c2g MLP's layers from its flat parameter vector (per layer: out x in weights row-major, then out biases).
 C2GFunction::Layers layers_from(const HofSpec& spec, const float* p) {
   C2GFunction::Layers layers;
@@ -120,8 +131,8 @@ class EigenLearnedModel : public LearnedModel {
     const auto& base = tensor(t, file, "base", {spec_.mlp_params()});
     base_ = Eigen::Map<const Eigen::VectorXf>(base.data, spec_.mlp_params());
     if (!full) {
-      goal1_ = dense(t, file, "goal1", a.goal_hidden, a.latent + d);
-      goal2_ = dense(t, file, "fc2_goal", spec_.first_layer_params(), a.goal_hidden);
+      goal1_ = column_dense(t, file, "goal1", a.goal_hidden, a.latent + d);
+      goal2_ = column_dense(t, file, "fc2_goal", spec_.first_layer_params(), a.goal_hidden);
     }
     // Cell-centre coordinates of the trunk's output in [-1, 1], for the full head's goal-distance channel.
     coords_.resize(d, trunk_grid_.positions());
@@ -176,13 +187,15 @@ class EigenLearnedModel : public LearnedModel {
         gn(j, k) = static_cast<float>(2 * (goals[static_cast<std::size_t>(k)][j] - l.min) / (l.max - l.min) - 1);
       }
     if (spec_.first_layer_head()) {
-      // [code; goal_n] for every goal as the columns of one matrix: two small GEMMs.
-      const long latent = enc.code.size();
-      Eigen::MatrixXf in(latent + d, n);
+      // [code; goal_n] for every goal as the columns of one matrix: two small GEMMs (a new goal's whole cost).
+      const long latent = enc.code.size(), gh = goal1_.w.rows(), params = goal2_.w.rows();
+      Eigen::MatrixXf in(latent + d, n), hidden(gh, n), offsets(params, n);
       in.topRows(latent) = enc.code.replicate(1, n);
       in.bottomRows(d) = gn;
-      const Eigen::MatrixXf hidden = ((goal1_.w * in).colwise() + goal1_.b).cwiseMax(0.0f);
-      const Eigen::MatrixXf offsets = (goal2_.w * hidden).colwise() + goal2_.b;
+      matmul(goal1_.w.data(), in.data(), hidden.data(), gh, latent + d, n);
+      hidden = (hidden.colwise() + goal1_.b).cwiseMax(0.0f);
+      matmul(goal2_.w.data(), hidden.data(), offsets.data(), params, gh, n);
+      offsets.colwise() += goal2_.b;
       const long h = enc.first.w.rows(), inputs = enc.first.w.cols();
       for (int k = 0; k < n; ++k) {
         C2GFunction::Layer first = enc.first;
@@ -275,7 +288,8 @@ class EigenLearnedModel : public LearnedModel {
   std::string description_;
   std::vector<ConvLayer> trunk_, branch_;
   ConvGrid grid_, trunk_grid_, branch_grid_;
-  Dense fc1_, goal1_, goal2_;
+  Dense fc1_;
+  ColumnDense goal1_, goal2_;
   Eigen::MatrixXf fc2_w_;
   Eigen::VectorXf fc2_b_;
   Eigen::VectorXf base_;
