@@ -290,6 +290,17 @@ struct Client::Impl {
     return ids;
   }
 
+  // The largest per-goal default budget and whole-request bound that live servers announce (0 where none has).
+  void announced_timeouts(double* per_goal, double* whole) const {
+    std::lock_guard<std::mutex> lk(mu);
+    *per_goal = *whole = 0;
+    for (const auto& id : live_servers_locked()) {
+      const ServerStatus& st = servers.at(id).status;
+      *per_goal = std::max(*per_goal, st.default_timeout_s);
+      *whole = std::max(*whole, st.max_timeout_s);
+    }
+  }
+
   std::string route_locked(const std::string& key) const {
     auto live = live_servers_locked();
     if (live.empty()) return "";
@@ -304,9 +315,9 @@ struct Client::Impl {
     return best;
   }
 
-  // Sends `req` (client_id and request_id filled in) and waits for its reply, re-sending it (first_resend_s, then
-  // doubling up to resend_interval_s); status timeout when none came within timeout_s.
-  Reply call(Request req, double timeout_s, const std::string& route_key) {
+  // Sends `req` (its client_id, request_id and server_id filled in here) and waits for its reply, re-sending it
+  // (first_resend_s, then doubling up to resend_interval_s); status timeout when none came within timeout_s.
+  Reply call(Request& req, double timeout_s, const std::string& route_key) {
     Reply timeout_reply;
     timeout_reply.client_id(opt->client_id);
     timeout_reply.kind(req.kind());
@@ -468,7 +479,7 @@ LoadReply Client::load_workspace(const WorkspaceUpload& up, double call_timeout_
   Request req;
   req.kind(msg::RequestKind::KIND_LOAD_WORKSPACE);
   wire::put_upload(up, &req);
-  Reply r = impl_->call(std::move(req), call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, upload_key(up));
+  Reply r = impl_->call(req, call_timeout_s > 0 ? call_timeout_s : opt_.request_timeout_s, upload_key(up));
   LoadReply out = to_load_reply(r, ms_since(t0));
   if (out.status == Status::kOk) {
     std::lock_guard<std::mutex> lk(impl_->mu);
@@ -499,11 +510,8 @@ PlanReply Client::plan(const std::string& workspace_id, const std::vector<double
   }
   // Without an explicit budget, leave room for every goal's planner budget: the servers announce their default and
   // the bound of a whole request from its arrival (5 s and no bound where none has announced them yet).
-  double announced_default = 0, announced_max = 0;
-  for (const auto& s : servers()) {
-    announced_default = std::max(announced_default, s.status.default_timeout_s);
-    announced_max = std::max(announced_max, s.status.max_timeout_s);
-  }
+  double announced_default, announced_max;  // read in place: a copy of the servers' status costs dozens of strings
+  impl_->announced_timeouts(&announced_default, &announced_max);
   const double per_goal = params.timeout_s > 0 ? params.timeout_s : announced_default > 0 ? announced_default : 5.0;
   double wanted = goals.size() * per_goal + 10.0;
   if (announced_max > 0) wanted = std::min(wanted, announced_max + 10.0);
