@@ -208,6 +208,8 @@ TEST(ServiceBench, QuickRunWritesEveryRequestAndItsSummary) {
   for (const char* part : {"## Warm queries", "| 4 clients | service |", "## Cold workspaces by size", "| 10 goals |",
                            "## The DDS floor", "waypoints (the warm replies' median)", "CPU us per request, echo"})
     EXPECT_NE(summary.find(part), std::string::npos) << part;
+  // bench-service re-executed itself with huge pages for malloc (c2g/common/malloc_tunables.hpp), and says so.
+  EXPECT_NE(summary.find("echo server): glibc.malloc.hugetlb=1"), std::string::npos);
   // The floor's CPU columns come from the kernel's process clocks (clock_getcpuclockid): numbers, not nan.
   const std::size_t floor = summary.find("## The DDS floor");
   ASSERT_NE(floor, std::string::npos);
