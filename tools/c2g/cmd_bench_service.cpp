@@ -339,9 +339,9 @@ class Bench {
   }
 
   // Runs queries 0 .. n-1 on `clients` threads (client c takes queries c, c + clients, ...), all starting together;
-  // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput.
+  // call(c, i) returns query i's row. Keeps the rows, shows progress from `shown` on, and returns the throughput and
+  // the CPU time per request of `server` (the serving process) and of this one.
   template <class Call>
-  // `server`: the serving process, whose CPU time is counted.
   Throughput concurrently(pid_t server, std::size_t clients, std::size_t n, Progress& bar, std::size_t shown,
                           Call call) {
     std::vector<std::vector<Row>> per(clients);
@@ -375,6 +375,7 @@ class Bench {
     for (auto& v : per) rows_.insert(rows_.end(), v.begin(), v.end());
     double first_done = std::numeric_limits<double>::infinity(), last_done = 0;
     for (const auto& r : replied_ms) {
+      if (r.empty()) continue;  // more clients than queries: this one sent none
       first_done = std::min(first_done, r.back());
       last_done = std::max(last_done, r.back());
     }
@@ -603,7 +604,9 @@ void register_bench_service(CLI::App& app, Registry& reg) {
   cmd->add_option("--model", a->model, "trained model directory, named after the robot (needed for c2g)");
   cmd->add_option("--planner", a->planner, "planner (default: c2g with --model, else astar)");
   cmd->add_option("--out", a->out, "output directory (results.csv, summary.md, *.png, server.log)")->required();
-  cmd->add_option("--queries", a->queries, "warm queries per client count")->capture_default_str();
+  cmd->add_option("--queries", a->queries, "warm queries per client count")
+      ->check(CLI::Range(1, 100000000))
+      ->capture_default_str();
   cmd->add_option("--clients", a->clients, "concurrent client counts")->capture_default_str();
   cmd->add_option("--sizes", a->sizes, "image sides (pixels) of the cold loads")->capture_default_str();
   cmd->add_option("--loads", a->loads, "cold loads per size")->capture_default_str();
